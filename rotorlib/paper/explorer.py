@@ -4,43 +4,50 @@
   at the probe over the whole 1000-speed grid, the transmissibility of both supports, the peak
   and the static sag for a design (h1 [mm], h2 [mm], m [kg]) at a sheet temperature [degC]
   and material;
-* :func:`plot_explorer` -- draws a state (and a reference state) and returns (fig, axes);
-* :func:`explorer` -- the ipywidgets UI (sliders, material dropdown, message area);
-* :func:`time_update` -- median computation time of one update [s].
+* :func:`explorer` -- the live UI: one figure on an ipympl canvas kept for the life of the UI
+  (only the artists' data change), a slider paired with a validated text box per number, a
+  material menu, a readout and a message line;
+* :func:`time_update` -- median computation time of one update [s]; :func:`time_redraw` --
+  median in-kernel time to update the artists and render the figure [s].
 
 Units are converted here, at the edge (:mod:`rotorlib.units`): the widgets speak mm, kg, degC,
 rpm and um; everything below is SI. One :class:`~rotorlib.paper.objective.SupportObjective`
 per case holds the primary-system solver (exact low-rank GEP); a temperature or material
-change only re-evaluates G(Omega, T) on the grid (``SupportObjective.at``, cached by
-(case, T, material)), so an update costs a few milliseconds.
+change only re-evaluates G(Omega, T) on the grid (``results.objective(case, material, T)``,
+cached), so an update costs a few milliseconds.
+
+The sheet temperature is limited to the material's stated validity range
+(:meth:`rotorlib.material.FractionalMaterial.validity_range`; an assumption, row
+``common,vem_validity`` of ``data/assumptions.csv``), not merely kept above the WLF singularity.
+
+Why the UI holds no ``ipywidgets.Output``: nbclient (nbmake, nbconvert, voila) mimics an Output
+widget by sending ``comm_msg`` updates on the shell channel while it waits for the cell's
+``execute_reply`` there; jupyter_client sends through a blocking shadow of the asyncio socket,
+which can swallow the socket's edge-triggered wake-up, so nbclient then sleeps until its cell
+timeout although the reply has arrived. Messages therefore go to an ``HTML`` widget and the plot
+is an ipympl canvas.
 
 Notebook: 10_explorer.ipynb
 """
-import math
+import html
 import statistics
 import time
+import traceback
 from functools import lru_cache
 
 import numpy as np
 
 from .. import checks
 from ..material import load_table4
-from ..units import (
-    celsius_to_kelvin,
-    kelvin_to_celsius,
-    m_to_mm,
-    m_to_um,
-    mm_to_m,
-    rad_s_to_rpm,
-)
+from ..units import celsius_to_kelvin, kelvin_to_celsius, m_to_mm, m_to_um, mm_to_m, rad_s_to_rpm
 from . import cases, results
-from .figures.explorer import plot_explorer, plot_temperature_sweep  # noqa: F401 (re-exported)
+from .figures.explorer import ExplorerFigure, live_figure, plot_explorer, plot_temperature_sweep  # noqa: F401
 
 MATERIALS = ("Butylic", "Neoprene")  #: Table 4 materials offered by the explorer
-T_MAX_C = 120.0  #: degC, top of the temperature slider
-#: K kept between the slider's lowest temperature and the WLF singularity T0 - phi2: closer,
-#: the shift factor 10**(phi1 (T0 - T) / (T - T0 + phi2)) overflows a float
-T_MARGIN_K = 5.0
+#: where the temperature range comes from (shown next to the T control)
+VALIDITY_SOURCE = "assumed: data/assumptions.csv, row common,vem_validity"
+BAND_C = (0.0, 50.0)  #: degC, the service band of the robust objective (readout line, when wired)
+CONTROLS = ("h1", "h2", "m", "T", "material")  #: the explorer's controls, in display order
 
 
 @lru_cache(maxsize=None)
@@ -60,37 +67,76 @@ def material(name):
 
 
 def temperature_range_c(material_name):
-    """(lowest, highest) sheet temperature [degC] offered for a material: T0 - phi2 + T_MARGIN_K
-    (rounded up to a whole degree) to T_MAX_C.
+    """(lowest, highest) sheet temperature [degC] the explorer accepts for a material: the stated
+    validity range of its Table 4 fit (:meth:`FractionalMaterial.validity_range`; source
+    :data:`VALIDITY_SOURCE`).
 
     Notebook: 10_explorer.ipynb
     """
-    mat = material(material_name)
-    return float(math.ceil(float(kelvin_to_celsius(mat.T_min + T_MARGIN_K)))), T_MAX_C
+    lo, hi = material(material_name).validity_range()
+    return float(np.round(kelvin_to_celsius(lo), 9)), float(np.round(kelvin_to_celsius(hi), 9))
+
+
+def validity_note():
+    """The reason given in data/assumptions.csv for the temperature range (row common,vem_validity).
+
+    Notebook: 10_explorer.ipynb
+    """
+    return cases.assumptions()[("common", "vem_validity")][2]
 
 
 def design_bounds_display(case):
-    """Design bounds in the explorer's units: {'h1_mm': (lo, hi), 'h2_mm': (lo, hi), 'm_kg': (lo, hi)}."""
+    """Design bounds in the explorer's units: {'h1_mm': (lo, hi), 'h2_mm': (lo, hi), 'm_kg': (lo, hi)}.
+
+    Notebook: 10_explorer.ipynb
+    """
     (h1lo, h1hi), (h2lo, h2hi), (mlo, mhi) = cases.design_bounds(case)
     return {"h1_mm": (float(m_to_mm(h1lo)), float(m_to_mm(h1hi))),
             "h2_mm": (float(m_to_mm(h2lo)), float(m_to_mm(h2hi))),
             "m_kg": (float(mlo), float(mhi))}
 
 
-def _check_inputs(h1_mm, h2_mm, m_kg, T_C, material_name, case):
+def check_temperature_c(T_C, material_name):
+    """T [degC] as float; ValueError outside the material's validity range (message names the range
+    and its source).
+
+    Notebook: 10_explorer.ipynb
+    """
+    T = float(checks.finite("T", T_C, "degC"))
+    lo, hi = temperature_range_c(material_name)
+    if not lo <= T <= hi:
+        raise ValueError(f"T [degC] must be in [{lo:g}, {hi:g}] for {material_name}, the stated validity range of "
+                         f"its Table 4 fit ({VALIDITY_SOURCE}); got {T!r}")
+    return T
+
+
+def check_inputs(h1_mm, h2_mm, m_kg, T_C, material_name, case):
+    """Validate explorer inputs: returns (h1 [mm], h2 [mm], m [kg], T [degC]) as floats.
+
+    Raises ValueError naming the parameter, its unit and its range (design bounds of the case;
+    the material's validity range for T).
+
+    Notebook: 10_explorer.ipynb
+    """
     if case not in cases.CASES:
         raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
     b = design_bounds_display(case)
     h1 = checks.in_range("h1", h1_mm, "mm", *b["h1_mm"], low_open=False, high_open=False)
     h2 = checks.in_range("h2", h2_mm, "mm", *b["h2_mm"], low_open=False, high_open=False)
     m = checks.in_range("m", m_kg, "kg", *b["m_kg"], low_open=False, high_open=False)
-    mat = material(material_name)
-    T = float(checks.finite("T", T_C, "degC"))
-    lo, hi = temperature_range_c(material_name)
-    if not lo <= T <= hi:
-        raise ValueError(f"T [degC] must be in [{lo:g}, {hi:g}] for {material_name} (the WLF shift is singular at "
-                         f"T0 - phi2 = {float(kelvin_to_celsius(mat.T_min)):.2f} degC); got {T!r}")
-    return h1, h2, m, T
+    material(material_name)
+    return h1, h2, m, check_temperature_c(T_C, material_name)
+
+
+def _objective(case, material_name, T_K):
+    # The design-independent weight share behind static_sag is cached on the objective instance
+    # and copied by SupportObjective.at(): computing it once on the case's base objective keeps every
+    # new (material, T) variant from repeating the static FE solve (55 ms for the commercial rotor).
+    base = results.objective(case)
+    if not getattr(base, "_rotorlib_explorer_warm", False):
+        base.static_sag(base.bounds.mean(axis=1))
+        base._rotorlib_explorer_warm = True
+    return results.objective(case, material_name, T_K)
 
 
 def explorer_state(h1_mm, h2_mm, m_kg, T_C, material_name="Butylic", case="didactic"):
@@ -103,7 +149,7 @@ def explorer_state(h1_mm, h2_mm, m_kg, T_C, material_name="Butylic", case="didac
     m_kg : float
         Tuning mass [kg], inside the case's design bounds.
     T_C : float
-        Sheet temperature [degC], in :func:`temperature_range_c` (above the WLF singularity).
+        Sheet temperature [degC], in :func:`temperature_range_c` (the material's validity range).
     material_name : {'Butylic', 'Neoprene'}
     case : {'didactic', 'commercial'}
 
@@ -113,8 +159,9 @@ def explorer_state(h1_mm, h2_mm, m_kg, T_C, material_name="Butylic", case="didac
         ``speeds_rpm`` (nf,), ``amplitude_um`` (nf,) (the larger of |u| and |w| at the probe,
         the quantity of Eq. (39)), ``amplitude_x_um``, ``amplitude_z_um`` (nf,),
         ``transmissibility`` (nf, 2) (supports 1, 2; z), ``peak_um``, ``peak_rpm``,
-        ``transmissibility_peak`` (2,), ``static_sag_mm``, and the inputs (``h1_mm``,
-        ``h2_mm``, ``m_kg``, ``T_C``, ``material``, ``case``, ``probe_m``).
+        ``transmissibility_peak`` (2,), ``static_sag_mm`` (the objective's ``static_sag``: the
+        larger of the two supports), and the inputs (``h1_mm``, ``h2_mm``, ``m_kg``, ``T_C``,
+        ``material``, ``case``, ``probe_m``).
 
     Raises
     ------
@@ -123,16 +170,16 @@ def explorer_state(h1_mm, h2_mm, m_kg, T_C, material_name="Butylic", case="didac
 
     Notebook: 10_explorer.ipynb
     """
-    h1, h2, m, T = _check_inputs(h1_mm, h2_mm, m_kg, T_C, material_name, case)
+    h1, h2, m, T = check_inputs(h1_mm, h2_mm, m_kg, T_C, material_name, case)
     T_K = round(float(celsius_to_kelvin(T)), 9)
-    f = results.objective(case, material_name, T_K)
+    f = _objective(case, material_name, T_K)
     x = np.array([float(mm_to_m(h1)), float(mm_to_m(h2)), m])
     q, _ = f.response(x)
     tr = f.transmissibility(x)
     amp = np.abs(q)
     if not (np.all(np.isfinite(amp)) and np.all(np.isfinite(tr))):
-        raise ValueError(f"T [degC] = {T!r} gives a non-finite response for {material_name} (too close to the "
-                         f"WLF singularity); raise T")
+        raise ValueError(f"the response is not finite for h1 = {h1} mm, h2 = {h2} mm, m = {m} kg, T = {T} degC, "
+                         f"{material_name}")
     a = amp.max(axis=1)
     i = int(np.argmax(a))
     rpm = rad_s_to_rpm(f.omega)
@@ -156,118 +203,299 @@ def reference_state(case="didactic"):
                           float(kelvin_to_celsius(cases.temperature())), cases.sheet_material(case).name, case)
 
 
-def explorer(case="didactic"):
-    """The explorer UI: sliders for h1, h2 [mm], m [kg], T [degC] and a material dropdown.
-
-    Sliders stay inside the case's design bounds; the temperature slider's minimum follows the
-    selected material's WLF singularity (see :func:`temperature_range_c`); every control uses
-    ``continuous_update=False``. A ValueError from the computation is shown as a message in an
-    Output widget, never as a traceback. The paper-style optimum is drawn for reference.
-
-    Returns
-    -------
-    ipywidgets.VBox
-        The UI (ipywidgets is imported here, not at module import); ``.show(...)`` recomputes for given values, ``.state`` holds
-        the last state and ``.last_error`` the last message (or None).
+def parse_number(name, unit, text):
+    """A number typed into a text box, as float; ValueError in the house style for anything else.
 
     Notebook: 10_explorer.ipynb
     """
-    return _ui_class()(case)
+    if isinstance(text, str):
+        try:
+            return float(text.strip())
+        except ValueError:
+            raise ValueError(f"{name} [{unit}] must be a real number; got {text!r}") from None
+    return float(checks.finite(name, text, unit))
+
+
+def readout_html(state, reference, compute_ms=None, band=None):
+    """The explorer's readout for a state, as HTML: what each number is and where it is measured.
+
+    Parameters
+    ----------
+    state, reference : dict
+        Explorer states (the design shown and the paper-style optimum).
+    compute_ms : float, optional
+        Kernel time of the computation [ms] (response on the grid, transmissibility, sag).
+    band : tuple, optional
+        (worst peak [um], at T [degC]) over :data:`BAND_C` from the robust objective; the line is
+        left out when None.
+
+    Notebook: 10_explorer.ipynb
+    """
+    red = 100.0 * (1.0 - state["peak_um"] / reference["peak_um"])
+    nf = len(state["speeds_rpm"])
+    trp = state["transmissibility_peak"]
+    rows = [
+        ("peak displacement amplitude", f"{state['peak_um']:.3g} µm at {state['peak_rpm']:.0f} rpm "
+         f"(largest of |u|, |w| at {state['probe_m']:.2f} m over {nf} speeds, "
+         f"{state['speeds_rpm'][0]:.0f}–{state['speeds_rpm'][-1]:.0f} rpm; "
+         f"{'+' if red < 0 else '−'}{abs(red):.1f} % vs the paper-style optimum, {reference['peak_um']:.3g} µm)"),
+        ("static sag (support weight included)", f"{state['static_sag_mm']:.2f} mm (the larger of the two supports)"),
+        ("max transmissibility", f"{trp[0]:.3g} (support 1), {trp[1]:.3g} (support 2): transmitted / applied "
+         "force in z, maximum over the speed grid"),
+    ]
+    if band is not None:
+        rows.append((f"worst peak over the {BAND_C[0]:.0f}–{BAND_C[1]:.0f} °C band",
+                     f"{band[0]:.3g} µm at {band[1]:.0f} °C"))
+    if compute_ms is not None:
+        rows.append(("computed in", f"{compute_ms:.1f} ms in the kernel (response, transmissibility and sag on "
+                     "the grid; drawing and the transfer to the browser come on top)"))
+    cells = "".join(f"<tr><td style='padding-right:1em'><b>{k}</b></td><td>{html.escape(v)}</td></tr>"
+                    for k, v in rows)
+    return f"<table style='font-size:90%'>{cells}</table>"
+
+
+def explorer(case="didactic", band_peak=None):
+    """The live explorer: h1, h2 [mm], m [kg], T [degC] and the sheet material.
+
+    Each number has a slider (inside the case's design bounds; T inside the material's validity
+    range, whose source is shown) and a text box beside it: a typed value outside the range or
+    not a number is rejected with a message under the controls, and nothing is redrawn. A
+    slider updates on release (``continuous_update=False``), a text box on Enter or leaving it.
+
+    The plot is one matplotlib figure on an ipympl canvas, kept for the life of the UI: an
+    update sets the artists' data and axis limits and asks the canvas to redraw
+    (``draw_idle``). The paper-style optimum is drawn for reference.
+
+    Parameters
+    ----------
+    case : {'didactic', 'commercial'}
+    band_peak : callable, optional
+        ``band_peak(state) -> (peak [um], T [degC])``: the worst peak over the 0-50 degC band
+        (robust objective), shown as a readout line when given.
+
+    Returns
+    -------
+    ExplorerUI (an ipywidgets.VBox)
+        ``.state`` the last state shown; ``.rejection`` the message of the last rejected input
+        (None after an accepted one); ``.last_error`` the last exception raised inside a callback
+        (never cleared: any one is a bug) with ``.last_traceback``; ``.errors`` all of them;
+        ``.set(name, value)`` acts as a user typing ``value`` into a control.
+
+    Notebook: 10_explorer.ipynb
+    """
+    return _ui_class()(case, band_peak=band_peak)
+
+
+_STILL_CSS = ("<style>.jp-OutputArea:has(.jupyter-matplotlib) .rotorlib-explorer-still, "
+              ".output_area:has(.jupyter-matplotlib) .rotorlib-explorer-still {display: none}</style>")
+
+
+def still_html(fig, note):
+    """HTML of a figure as an embedded PNG with a note above it, hidden by CSS wherever a live
+    ipympl canvas renders in the same output area (JupyterLab, voila) -- the static-HTML
+    stand-in for the explorer.
+
+    Notebook: 10_explorer.ipynb
+    """
+    import base64
+    import io
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    data = base64.b64encode(buf.getvalue()).decode("ascii")
+    return (f"{_STILL_CSS}<div class='rotorlib-explorer-still'><p><i>{html.escape(note)}</i></p>"
+            f"<img src='data:image/png;base64,{data}' style='max-width:100%'/></div>")
 
 
 def _make_ui_class():
     import ipywidgets as w
+    from IPython.display import HTML, display
 
     class ExplorerUI(w.VBox):
         """See :func:`explorer`."""
 
-        def __init__(self, case="didactic"):
+        def __init__(self, case="didactic", band_peak=None):
             if case not in cases.CASES:
                 raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
-            self.case = case
-            self.reference = reference_state(case)
+            self.case, self.band_peak = case, band_peak
+            self.state, self.rejection, self.errors = None, None, []
+            self.compute_ms, self.last_render = None, None
+            self.reference = r = reference_state(case)
             b = design_bounds_display(case)
-            r = self.reference
-            lay = dict(continuous_update=False, style={"description_width": "80px"},
-                       layout=w.Layout(width="420px"))
-            mstep = 0.1 if b["m_kg"][1] <= 50 else 1.0
-            self.h1 = w.FloatSlider(value=r["h1_mm"], min=b["h1_mm"][0], max=b["h1_mm"][1], step=0.1,
-                                    description="h1 [mm]", readout_format=".1f", **lay)
-            self.h2 = w.FloatSlider(value=r["h2_mm"], min=b["h2_mm"][0], max=b["h2_mm"][1], step=0.1,
-                                    description="h2 [mm]", readout_format=".1f", **lay)
-            self.m = w.FloatSlider(value=r["m_kg"], min=b["m_kg"][0], max=b["m_kg"][1], step=mstep,
-                                   description="m [kg]", readout_format=".1f", **lay)
             lo, hi = temperature_range_c(r["material"])
-            self.T = w.FloatSlider(value=r["T_C"], min=lo, max=hi, step=1.0, description="T [°C]",
-                                   readout_format=".0f", **lay)
+            mstep = 0.1 if b["m_kg"][1] <= 50 else 1.0
+            self.spec = {"h1": ("mm", b["h1_mm"], 0.1, ".1f"), "h2": ("mm", b["h2_mm"], 0.1, ".1f"),
+                         "m": ("kg", b["m_kg"], mstep, ".1f"), "T": ("degC", (lo, hi), 1.0, ".0f")}
+            start = {"h1": r["h1_mm"], "h2": r["h2_mm"], "m": r["m_kg"], "T": r["T_C"]}
+            self.sliders, self.boxes = {}, {}
+            rows = []
+            for name, (unit, (vlo, vhi), step, fmt) in self.spec.items():
+                label = f"{name} [{'°C' if unit == 'degC' else unit}]"
+                s = w.FloatSlider(value=start[name], min=vlo, max=vhi, step=step, description=label, readout=False,
+                                  continuous_update=False, style={"description_width": "60px"},
+                                  layout=w.Layout(width="300px"))
+                t = w.Text(value=format(start[name], fmt), continuous_update=False, layout=w.Layout(width="80px"),
+                           tooltip=f"type a value in [{vlo:g}, {vhi:g}] {unit} and press Enter")
+                s.observe(self._guard(self._on_slider, name), names="value")
+                t.observe(self._guard(self._on_box, name), names="value")
+                s.add_class(f"rotorlib-{name}-slider")
+                t.add_class(f"rotorlib-{name}-box")
+                self.sliders[name], self.boxes[name] = s, t
+                rows.append(w.HBox([s, t, w.HTML(f"<span style='font-size:85%'>{vlo:g} … {vhi:g} {unit}</span>")]))
+            self.h1, self.h2, self.m, self.T = (self.sliders[k] for k in ("h1", "h2", "m", "T"))
             self.material = w.Dropdown(options=list(MATERIALS), value=r["material"], description="material",
-                                       style={"description_width": "80px"})
+                                       style={"description_width": "60px"}, layout=w.Layout(width="220px"))
+            self.material.add_class("rotorlib-material")
+            self.material.observe(self._guard(self._on_material, "material"), names="value")
+            self.t_source = w.HTML()
+            self.message = w.HTML()
+            self.message.add_class("rotorlib-message")
             self.summary = w.HTML()
-            self.message = w.Output()
-            self.plot = w.Output()
-            self.state, self.last_error = None, None
+            self.summary.add_class("rotorlib-readout")
+            self._set_t_source()
+            self.fig, self.canvas = live_figure()
+            self.canvas.add_class("rotorlib-canvas")
+            self.figure = ExplorerFigure(r, r, figure=self.fig, title=False)
             self._hold = False
-            for c in (self.h1, self.h2, self.m, self.T):
-                c.observe(self._on_change, names="value")
-            self.material.observe(self._on_material, names="value")
-            super().__init__([w.HBox([w.VBox([self.h1, self.h2, self.m]), w.VBox([self.T, self.material])]),
-                              self.summary, self.message, self.plot])
+            controls = w.HBox([w.VBox(rows[:3]), w.VBox([rows[3], self.material, self.t_source])])
+            super().__init__([controls, self.message, self.summary, self.canvas])
+            self.add_class(f"rotorlib-explorer-{case}")
             self.update()
 
-        # -- callbacks
-        def _on_change(self, change):
-            if not self._hold:
-                self.update()
+        # -- errors: a rejected input is a message; any exception in a callback is recorded
+        @property
+        def last_error(self):
+            """The last exception raised inside a widget callback, or None (never cleared)."""
+            return self.errors[-1][0] if self.errors else None
 
-        def _on_material(self, change):
-            lo, hi = temperature_range_c(change["new"])
-            self._hold = True          # moving the minimum may clamp T: one update, not two
+        @property
+        def last_traceback(self):
+            """Traceback (str) of :attr:`last_error`, or None."""
+            return self.errors[-1][1] if self.errors else None
+
+        def _guard(self, fn, name):
+            def callback(change):
+                try:
+                    fn(name, change)
+                except Exception as e:        # noqa: BLE001 - recorded, shown, and failed by the tests
+                    self.errors.append((e, traceback.format_exc()))
+                    self.message.value = (f"<span style='color:#b00'><b>Internal error</b> in the {name} callback: "
+                                          f"{html.escape(type(e).__name__)}: {html.escape(str(e))} "
+                                          "(recorded in ui.last_error)</span>")
+            return callback
+
+        def _reject(self, name, message):
+            self.rejection = message
+            cur = self.state[{"h1": "h1_mm", "h2": "h2_mm", "m": "m_kg", "T": "T_C"}[name]] if self.state else None
+            kept = f" The plot still shows {name} = {cur:g}." if cur is not None else ""
+            self.message.value = (f"<span style='color:#b00'><b>Not updated:</b> {html.escape(message)}."
+                                  f"{html.escape(kept)}</span>")
+
+        def _set_t_source(self):
+            lo, hi = temperature_range_c(self.material.value)
+            self.t_source.value = (f"<span style='font-size:85%'>T range {lo:g} … {hi:g} °C: the stated validity "
+                                   f"range of the {html.escape(self.material.value)} fit — an assumption, "
+                                   "<code>data/assumptions.csv</code> row <code>common,vem_validity</code></span>")
+
+        # -- callbacks
+        def _on_slider(self, name, change):
+            if self._hold:
+                return
+            self._sync_box(name)
+            self.update()
+
+        def _on_box(self, name, change):
+            if self._hold:
+                return
+            unit, (lo, hi), _, _ = self.spec[name]
             try:
-                self.T.min, self.T.max = min(lo, self.T.min), hi
-                self.T.min = lo
+                v = parse_number(name, unit, change["new"])
+                if name == "T":
+                    v = check_temperature_c(v, self.material.value)
+                else:
+                    v = checks.in_range(name, v, unit, lo, hi, low_open=False, high_open=False)
+            except ValueError as e:
+                self._reject(name, str(e))
+                return
+            self._hold = True
+            try:
+                self.sliders[name].value = v      # inside the slider's range: no clamping
             finally:
                 self._hold = False
             self.update()
 
+        def _on_material(self, name, change):
+            lo, hi = temperature_range_c(change["new"])
+            self._set_t_source()
+            self._hold = True
+            try:
+                T = self.T
+                T.min, T.max = min(lo, T.min), max(hi, T.max)
+                T.min, T.max = lo, hi
+                self.spec["T"] = ("degC", (lo, hi)) + self.spec["T"][2:]
+                self._sync_box("T")
+            finally:
+                self._hold = False
+            self.update()
+
+        def _sync_box(self, name):
+            hold, self._hold = self._hold, True
+            try:
+                self.boxes[name].value = format(self.sliders[name].value, self.spec[name][3])
+            finally:
+                self._hold = hold
+
+        # -- public
         def values(self):
             """The controls' values as keyword arguments of :func:`explorer_state`."""
             return dict(h1_mm=self.h1.value, h2_mm=self.h2.value, m_kg=self.m.value, T_C=self.T.value,
                         material_name=self.material.value)
 
+        def set(self, name, value):
+            """Act as a user: type ``value`` into control ``name`` ('h1', 'h2', 'm', 'T') and press
+            Enter, or pick a material (``name='material'``). Returns the state shown afterwards."""
+            if name == "material":
+                self.material.value = value
+            elif name in self.boxes:
+                box = self.boxes[name]
+                text = value if isinstance(value, str) else repr(float(value))
+                if box.value == text:          # retyping the same text sends no change: force one
+                    self._hold, box.value, self._hold = True, "", False
+                box.value = text
+            else:
+                raise ValueError(f"name must be one of {CONTROLS}; got {name!r}")
+            return self.state
+
         def update(self):
-            """Recompute and redraw for the controls' values."""
-            return self.show(**self.values())
-
-        def show(self, h1_mm, h2_mm, m_kg, T_C, material_name):
-            """Recompute and redraw for given values (e.g. typed in); a ValueError becomes a message.
-
-            Returns the new state, or None if the values were rejected.
-            """
-            import matplotlib.pyplot as plt
-            from IPython.display import display
+            """Recompute for the controls' values and update the figure in place."""
             try:
-                st = explorer_state(h1_mm, h2_mm, m_kg, T_C, material_name, self.case)
-            except ValueError as e:
-                self.last_error = str(e)
-                self.message.clear_output()
-                with self.message:
-                    print(f"Not updated: {e}")
+                v = check_inputs(**self.values(), case=self.case)
+            except ValueError as e:   # unreachable from the widgets (they stay inside the ranges)
+                self._reject("T", str(e))
                 return None
-            self.last_error = None
-            self.message.clear_output()
-            self.state = st
-            ref = self.reference
-            red = 100.0 * (1.0 - st["peak_um"] / ref["peak_um"])
-            self.summary.value = (f"<b>peak</b> {st['peak_um']:.3g} µm at {st['peak_rpm']:.0f} rpm "
-                                  f"({'+' if red < 0 else '−'}{abs(red):.1f} % vs the paper-style optimum, "
-                                  f"{ref['peak_um']:.3g} µm) &nbsp; <b>static sag</b> {st['static_sag_mm']:.2f} mm "
-                                  f"&nbsp; <b>max transmissibility</b> {st['transmissibility_peak'].max():.3g}")
-            with self.plot:
-                self.plot.clear_output(wait=True)
-                fig, _ = plot_explorer(st, ref)
-                display(fig)
-                plt.close(fig)
+            t0 = time.perf_counter()
+            st = explorer_state(*v, self.material.value, self.case)
+            self.compute_ms = 1e3 * (time.perf_counter() - t0)
+            self.state, self.rejection = st, None
+            self.message.value = ""
+            band = self.band_peak(st) if self.band_peak is not None else None
+            self.summary.value = readout_html(st, self.reference, self.compute_ms, band)
+            self.figure.update(st)
+            self.last_render = self.figure.render()   # 'blit' (curves only) or 'full' (new limits)
+            self.canvas.blit()                        # send the changed pixels to the browser
             return st
+
+        def still(self):
+            """Display a still of the current figure with a note that the controls need a live
+            kernel (shown by static renderings such as nbconvert HTML; hidden by CSS where the live
+            canvas renders)."""
+            note = (f"Still of the {self.case} explorer's default state (a static rendering): the sliders and "
+                    "text boxes need a live kernel -- open the notebook in JupyterLab or run "
+                    "`voila notebooks/10_explorer.ipynb`.")
+            display(HTML(still_html(self.fig, note)))
+
+        def _ipython_display_(self, **kwargs):
+            display(w.VBox._repr_mimebundle_(self, **kwargs), raw=True)   # the live widget
+            self.still()                                                   # its static stand-in
 
     return ExplorerUI
 
@@ -282,9 +510,10 @@ def time_update(n=20, case="didactic"):
     """Median computation time [s] of one explorer update (no drawing).
 
     Each of the n timed updates changes every input -- h1, h2, m, a new temperature (so the
-    G(Omega, T) cache misses and ``SupportObjective.at`` runs) and alternately the material --
-    and computes the response over the whole speed grid plus the transmissibility, as a
-    slider move does. The case's objective is built once before timing (as when the UI opens).
+    objective cache misses and G(Omega, T) is recomputed) and alternately the material -- and
+    computes the response over the whole speed grid plus the transmissibility and the static
+    sag, as a control change does. The case's objective is built once before timing (as when
+    the UI opens).
 
     Parameters
     ----------
@@ -309,18 +538,55 @@ def time_update(n=20, case="didactic"):
     return float(statistics.median(times))
 
 
+def time_redraw(n=10, case="didactic"):
+    """Median in-kernel time [s] to show a new state in the explorer's figure, per kind of redraw:
+    update the artists (:meth:`ExplorerFigure.update`), render into the canvas buffer
+    (:meth:`ExplorerFigure.render`: 'blit' redraws only the design's curves, 'full' the whole
+    figure when an axis limit changed) and encode the changed pixels as PNG, on the live explorer's
+    canvas class (ipympl; nothing is sent without a browser). The browser's part is not included (``tests/test_browser.py``
+    measures the whole path, input event to pixels).
+
+    Returns
+    -------
+    dict
+        {'blit': median [s], 'full': median [s]} (n updates each: small h1 steps, then jumps
+        between the two ends of the mass range).
+
+    Notebook: 10_explorer.ipynb
+    """
+    n = checks.integer("n", n, low=1)
+    b = design_bounds_display(case)
+    ref = reference_state(case)
+    fig, canvas = live_figure()
+    ef = ExplorerFigure(ref, ref, figure=fig, title=False)
+    ef.render()
+    canvas.get_diff_image()
+    h1 = np.clip(ref["h1_mm"] + 0.1 * (np.arange(n) + 1) * (1 if ref["h1_mm"] < b["h1_mm"][1] - 5 else -1), *b["h1_mm"])
+    small = [explorer_state(v, ref["h2_mm"], ref["m_kg"], ref["T_C"], ref["material"], case) for v in h1]
+    jumps = [explorer_state(b["h1_mm"][0], b["h2_mm"][0], b["m_kg"][k % 2], ref["T_C"], ref["material"], case)
+             for k in range(n)]
+    times = {"blit": [], "full": []}
+    for st in small + jumps:
+        t0 = time.perf_counter()
+        ef.update(st)
+        mode = ef.render()
+        canvas._png_is_old = True
+        canvas.get_diff_image()
+        times[mode].append(time.perf_counter() - t0)
+    return {k: (float(statistics.median(v)) if v else float("nan")) for k, v in times.items()}
+
+
 def temperature_sweep(h1_mm, h2_mm, m_kg, T_C, material_name="Butylic", case="didactic"):
     """Peak probe amplitude [um] and static sag [mm] of one design over sheet temperatures [degC].
 
-    Pure (no plotting); one :func:`explorer_state` per temperature. Returns dict(T_C (nT,),
-    peak_um (nT,), peak_rpm (nT,)).
+    Pure (no plotting); one :func:`explorer_state` per temperature (each inside the material's
+    validity range). Returns dict(T_C (nT,), peak_um (nT,), peak_rpm (nT,), static_sag_mm (nT,)).
 
     Notebook: 10_explorer.ipynb
     """
     T_C = np.atleast_1d(checks.finite("T_C", T_C, "degC"))
     st = [explorer_state(h1_mm, h2_mm, m_kg, float(t), material_name, case) for t in T_C]
     return {"T_C": T_C, "peak_um": np.array([s["peak_um"] for s in st]),
-            "peak_rpm": np.array([s["peak_rpm"] for s in st]), "material": material_name, "case": case,
+            "peak_rpm": np.array([s["peak_rpm"] for s in st]),
+            "static_sag_mm": np.array([s["static_sag_mm"] for s in st]), "material": material_name, "case": case,
             "design": (float(h1_mm), float(h2_mm), float(m_kg))}
-
-
