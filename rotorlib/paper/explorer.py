@@ -238,7 +238,8 @@ def readout_html(state, reference, compute_ms=None, band=None):
         ("peak displacement amplitude", f"{state['peak_um']:.3g} µm at {state['peak_rpm']:.0f} rpm "
          f"(largest of |u|, |w| at {state['probe_m']:.2f} m over {nf} speeds, "
          f"{state['speeds_rpm'][0]:.0f}–{state['speeds_rpm'][-1]:.0f} rpm; "
-         f"{'+' if red < 0 else '−'}{abs(red):.1f} % vs the paper-style optimum, {reference['peak_um']:.3g} µm)"),
+         + (f"{'+' if red < 0 else '−'}{abs(red):.1f} % vs the paper-style optimum, {reference['peak_um']:.3g} µm)"
+            if abs(red) >= 0.05 else f"the paper-style optimum's, {reference['peak_um']:.3g} µm)")),
         ("static sag (support weight included)", f"{state['static_sag_mm']:.2f} mm (the larger of the two supports)"),
         ("max transmissibility", f"{trp[0]:.3g} (support 1), {trp[1]:.3g} (support 2): transmitted / applied "
          "force in z, maximum over the speed grid"),
@@ -249,9 +250,9 @@ def readout_html(state, reference, compute_ms=None, band=None):
     if compute_ms is not None:
         rows.append(("computed in", f"{compute_ms:.1f} ms in the kernel (response, transmissibility and sag on "
                      "the grid; drawing and the transfer to the browser come on top)"))
-    cells = "".join(f"<tr><td style='padding-right:1em'><b>{k}</b></td><td>{html.escape(v)}</td></tr>"
-                    for k, v in rows)
-    return f"<table style='font-size:90%'>{cells}</table>"
+    cells = "".join(f"<tr><td style='padding:0 1em 0 0;white-space:nowrap'><b>{k}</b></td>"
+                    f"<td style='padding:0'>{html.escape(v)}</td></tr>" for k, v in rows)
+    return f"<table style='font-size:90%;line-height:1.35'>{cells}</table>"
 
 
 def explorer(case="didactic", band_peak=None):
@@ -332,21 +333,23 @@ def _make_ui_class():
                 label = f"{name} [{'°C' if unit == 'degC' else unit}]"
                 s = w.FloatSlider(value=start[name], min=vlo, max=vhi, step=step, description=label, readout=False,
                                   continuous_update=False, style={"description_width": "60px"},
-                                  layout=w.Layout(width="300px"))
-                t = w.Text(value=format(start[name], fmt), continuous_update=False, layout=w.Layout(width="80px"),
+                                  layout=w.Layout(width="280px"))
+                t = w.Text(value=format(start[name], fmt), continuous_update=False, layout=w.Layout(width="70px"),
                            tooltip=f"type a value in [{vlo:g}, {vhi:g}] {unit} and press Enter")
                 s.observe(self._guard(self._on_slider, name), names="value")
                 t.observe(self._guard(self._on_box, name), names="value")
                 s.add_class(f"rotorlib-{name}-slider")
                 t.add_class(f"rotorlib-{name}-box")
                 self.sliders[name], self.boxes[name] = s, t
-                rows.append(w.HBox([s, t, w.HTML(f"<span style='font-size:85%'>{vlo:g} … {vhi:g} {unit}</span>")]))
+                shown_unit = "°C" if unit == "degC" else unit
+                rows.append(w.HBox([s, t, w.HTML(f"<span style='font-size:85%;white-space:nowrap'>&nbsp;{vlo:g} … "
+                                                 f"{vhi:g} {shown_unit}</span>")]))
             self.h1, self.h2, self.m, self.T = (self.sliders[k] for k in ("h1", "h2", "m", "T"))
             self.material = w.Dropdown(options=list(MATERIALS), value=r["material"], description="material",
                                        style={"description_width": "60px"}, layout=w.Layout(width="220px"))
             self.material.add_class("rotorlib-material")
             self.material.observe(self._guard(self._on_material, "material"), names="value")
-            self.t_source = w.HTML()
+            self.t_source = w.HTML(layout=w.Layout(width="360px"))
             self.message = w.HTML()
             self.message.add_class("rotorlib-message")
             self.summary = w.HTML()
@@ -386,15 +389,17 @@ def _make_ui_class():
         def _reject(self, name, message):
             self.rejection = message
             cur = self.state[{"h1": "h1_mm", "h2": "h2_mm", "m": "m_kg", "T": "T_C"}[name]] if self.state else None
-            kept = f" The plot still shows {name} = {cur:g}." if cur is not None else ""
+            unit = self.spec[name][0]
+            kept = (f" The plot still shows {name} = {format(cur, self.spec[name][3])} {'°C' if unit == 'degC' else unit}."
+                    if cur is not None else "")
             self.message.value = (f"<span style='color:#b00'><b>Not updated:</b> {html.escape(message)}."
                                   f"{html.escape(kept)}</span>")
 
         def _set_t_source(self):
             lo, hi = temperature_range_c(self.material.value)
-            self.t_source.value = (f"<span style='font-size:85%'>T range {lo:g} … {hi:g} °C: the stated validity "
-                                   f"range of the {html.escape(self.material.value)} fit — an assumption, "
-                                   "<code>data/assumptions.csv</code> row <code>common,vem_validity</code></span>")
+            self.t_source.value = (f"<span style='font-size:80%;line-height:1.2;display:block'>T range {lo:g} … {hi:g} °C:"
+                                   f" where the {html.escape(self.material.value)} fit is trusted (assumed; "
+                                   "data/assumptions.csv, row common,vem_validity)</span>")
 
         # -- callbacks
         def _on_slider(self, name, change):
@@ -476,12 +481,20 @@ def _make_ui_class():
             st = explorer_state(*v, self.material.value, self.case)
             self.compute_ms = 1e3 * (time.perf_counter() - t0)
             self.state, self.rejection = st, None
-            self.message.value = ""
-            band = self.band_peak(st) if self.band_peak is not None else None
-            self.summary.value = readout_html(st, self.reference, self.compute_ms, band)
+            # the plot first (what the user waits for), then the text
             self.figure.update(st)
             self.last_render = self.figure.render()   # 'blit' (curves only) or 'full' (new limits)
-            self.canvas.blit()                        # send the changed pixels to the browser
+            if not self.canvas.syncing_data_url:
+                # a browser view has initialised the canvas: send it the changed pixels. Before that
+                # (cell still running, or no browser at all: nbclient) nothing is sent -- ipympl would
+                # store the image as a bare base64 string the browser cannot load -- and the view asks
+                # for a full draw when it initialises.
+                self.canvas.blit()
+            self.message.value = ""
+            for name in self.boxes:               # a box left holding a refused text shows the value again
+                self._sync_box(name)
+            band = self.band_peak(st) if self.band_peak is not None else None
+            self.summary.value = readout_html(st, self.reference, self.compute_ms, band)
             return st
 
         def still(self):

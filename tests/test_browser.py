@@ -1,0 +1,452 @@
+"""Notebook 10's explorer as a person meets it: JupyterLab (and voila) in headless Chromium.
+
+Playwright drives Debian's ``chromium`` (no browser download): the test starts JupyterLab on
+127.0.0.1 on a free port, opens a copy of notebooks/10_explorer.ipynb, runs all cells, moves
+every control of both rotors' explorers several times (arrow and page keys on the sliders,
+Enter in the text boxes, the material menu), and asserts that the plot's pixels changed after
+every move, that rejected values (out of range, not a number) show a message and leave the plot
+unchanged, and that no widget error, page error or console error appeared. Each move's latency
+is measured in the page, from the input event to the first animation frame whose canvas pixels
+differ (``requestAnimationFrame`` polling of the ipympl canvas). Then voila serves the same
+notebook and one control is moved there. The medians go to ``browser-latency.json`` in
+``$ROTORLIB_BENCH_DIR`` (default: the current directory); the latency goal is judged from that
+file (``python -m rotorlib.bench`` prints it), not asserted here.
+
+Without chromium (or playwright) the test skips with one line -- except in CI (``CI=true``),
+where that fails. Every server the test starts is stopped by its process group.
+"""
+import json
+import os
+import pathlib
+import platform
+import shutil
+import signal
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+NOTEBOOK = ROOT / "notebooks" / "10_explorer.ipynb"
+ROTORS = ("didactic", "commercial")
+NUMBERS = ("h1", "h2", "m", "T")
+CHROMIUM_ARGS = ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync"]
+MOVE_TIMEOUT_MS = 30_000      # a move whose plot has not changed by then fails the test
+RUN_ALL_TIMEOUT_MS = 240_000
+LATENCY = {}                  # rotor -> control -> [ms], filled by the tests, written to the JSON file
+WALL = {}
+
+# In the page: arm a latency measurement for the next input event of a kind (optionally one key):
+# snapshot the canvas pixels, note the event's time (capture phase, before any handler), then poll
+# on every animation frame until the pixels differ.
+ARM_JS = """([root, evType, key]) => {
+  const cv = document.querySelector(root + ' .rotorlib-canvas canvas');
+  const ctx = cv.getContext('2d');
+  const snap = () => new Uint32Array(ctx.getImageData(0, 0, cv.width, cv.height).data.buffer);
+  const before = snap();
+  const st = window.__rl = {t0: null, t1: null, changed: false, frames: 0, cancelled: false};
+  const onEv = (e) => { if (st.t0 === null && (!key || e.key === key)) st.t0 = performance.now(); };
+  document.addEventListener(evType, onEv, {capture: true});
+  const tick = () => {
+    if (st.cancelled) return;
+    st.frames++;
+    if (st.t0 !== null) {
+      const now = snap();
+      let diff = now.length !== before.length;
+      for (let i = 0; !diff && i < now.length; i++) diff = now[i] !== before[i];
+      if (diff) { st.t1 = performance.now(); st.changed = true;
+                  document.removeEventListener(evType, onEv, {capture: true}); return; }
+    }
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+}"""
+
+
+# ------------------------------------------------------------------------------------ set-up
+def _browser():
+    """(sync_playwright, chromium path), or skip (fail in CI) with one line."""
+    ci = os.environ.get("CI", "").lower() == "true"
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        (pytest.fail if ci else pytest.skip)("playwright is not installed (pip install playwright)")
+    path = shutil.which("chromium") or shutil.which("chromium-browser")
+    if path is None:
+        (pytest.fail if ci else pytest.skip)("chromium not found: install Debian's chromium (apt-get install chromium)")
+    return sync_playwright, path
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _wait_ready(port, path, proc, timeout=120.0):
+    """Wait until the server answers GET `path` with 200 (or, for path None, accepts a connection)."""
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        if proc.poll() is not None:
+            raise RuntimeError(f"server exited with {proc.returncode} before it was ready on port {port}")
+        try:
+            if path is None:
+                with socket.create_connection(("127.0.0.1", port), timeout=2):
+                    return
+            with urllib.request.urlopen(f"http://127.0.0.1:{port}{path}", timeout=2) as r:
+                if r.status == 200:
+                    return
+        except OSError:
+            time.sleep(0.3)
+    raise RuntimeError(f"server not ready on port {port} within {timeout:.0f} s")
+
+
+def _stop(proc):
+    """Stop a server started in its own session: SIGTERM to its process group (jupyter_server and
+    voila then shut their kernels down), SIGKILL if it lingers."""
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=10)
+
+
+@pytest.fixture(scope="module")
+def workdir():
+    d = pathlib.Path(tempfile.mkdtemp(prefix="rotorlib-browser-"))
+    (d / "root").mkdir()
+    shutil.copy(NOTEBOOK, d / "root" / NOTEBOOK.name)     # Lab may autosave: never touch the repository's copy
+    settings = d / "config" / "lab" / "user-settings" / "@jupyterlab" / "apputils-extension"
+    settings.mkdir(parents=True)
+    (settings / "notification.jupyterlab-settings").write_text(json.dumps({"fetchNews": "false",
+                                                                           "checkForUpdates": False}))
+    yield d
+    shutil.rmtree(d, ignore_errors=True)
+
+
+def _env(workdir):
+    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(workdir / "config"), JUPYTER_RUNTIME_DIR=str(workdir / "runtime"),
+               JUPYTERLAB_SETTINGS_DIR=str(workdir / "config" / "lab" / "user-settings"),
+               JUPYTERLAB_WORKSPACES_DIR=str(workdir / "config" / "lab" / "workspaces"),
+               OPENBLAS_NUM_THREADS=os.environ.get("OPENBLAS_NUM_THREADS", "1"))
+    env.pop("MPLBACKEND", None)       # the kernel picks its own (inline); CI exports Agg for the test process
+    return env
+
+
+def _server(cmd, workdir, log_name, ready_path, port):
+    log = open(workdir / log_name, "w")
+    proc = subprocess.Popen(cmd, cwd=workdir / "root", env=_env(workdir), stdout=log, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+    try:
+        _wait_ready(port, ready_path, proc)
+    except Exception:
+        _stop(proc)
+        raise
+    return proc
+
+
+class PageWatch:
+    """Collect page errors and console errors of a page."""
+
+    def __init__(self, page):
+        self.errors = []
+        page.on("pageerror", lambda e: self.errors.append(f"page error: {e}"))
+        page.on("console", lambda m: self.errors.append(f"console {m.type}: {m.text}") if m.type == "error" else None)
+
+    def check(self, where):
+        assert not self.errors, f"{where}: " + "; ".join(self.errors[:5])
+
+
+def _kernel_ready(page, timeout_s=120.0):
+    """Wait until the notebook's kernel reports idle in the status bar; accept the default kernel
+    if JupyterLab asks for one."""
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout_s:
+        dialog = page.locator(".jp-Dialog")
+        if dialog.count() and dialog.first.is_visible():
+            page.locator(".jp-Dialog .jp-mod-accept").first.click()
+        bar = page.locator("#jp-main-statusbar")
+        if bar.count() and "| Idle" in bar.inner_text() and \
+                page.locator(".jp-Notebook-ExecutionIndicator[data-status='idle']").count():
+            return
+        page.wait_for_timeout(250)
+    raise AssertionError(f"the notebook's kernel did not become idle within {timeout_s:.0f} s")
+
+
+def _launch(pw, chromium, workdir, name):
+    profile = workdir / f"chromium-profile-{name}"          # a fresh user-data-dir
+    return pw.chromium.launch_persistent_context(str(profile), executable_path=chromium, headless=True,
+                                                 args=CHROMIUM_ARGS, viewport={"width": 1400, "height": 1000})
+
+
+# ------------------------------------------------------------------------------------ moves
+def _measure(page, root, ev, key, action, what):
+    """Latency [ms] from the next `ev` input event (key `key`) to changed canvas pixels."""
+    page.evaluate(ARM_JS, [root, ev, key])
+    action()
+    try:
+        page.wait_for_function("() => window.__rl.changed", timeout=MOVE_TIMEOUT_MS, polling="raf")
+    except Exception:
+        st = page.evaluate("() => ({t0: window.__rl.t0, frames: window.__rl.frames})")
+        page.evaluate("() => { window.__rl.cancelled = true; }")
+        raise AssertionError(f"{what}: the plot did not change within {MOVE_TIMEOUT_MS / 1e3:.0f} s "
+                             f"(input event seen: {st['t0'] is not None}, frames polled: {st['frames']})") from None
+    return page.evaluate("() => window.__rl.t1 - window.__rl.t0")
+
+
+def _unchanged(page, root, action, ms=1500):
+    """True if the canvas pixels stay unchanged for `ms` after `action`."""
+    page.evaluate(ARM_JS, [root, "keydown", "Enter"])
+    action()
+    page.wait_for_timeout(ms)
+    changed = page.evaluate("() => { window.__rl.cancelled = true; return window.__rl.changed; }")
+    return not changed
+
+
+def _settle(page, root, quiet_ms=1500, timeout_s=90.0):
+    """Wait until the kernel is idle and the canvas has not changed for `quiet_ms` (the view's
+    initial full draws, queued behind the cells, are done)."""
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout_s:
+        if page.locator(".jp-Notebook-ExecutionIndicator[data-status='busy']").count() == 0:
+            page.evaluate(ARM_JS, [root, "rotorlib-never", None])
+            page.evaluate("() => { window.__rl.t0 = performance.now(); }")     # watch from now on
+            page.wait_for_timeout(quiet_ms)
+            if not page.evaluate("() => { window.__rl.cancelled = true; return window.__rl.changed; }"):
+                return
+        else:
+            page.wait_for_timeout(200)
+    raise AssertionError(f"{root}: the page did not settle within {timeout_s:.0f} s")
+
+
+def _message(page, root):
+    return page.locator(f"{root} .rotorlib-message").inner_text()
+
+
+def _check_no_internal_error(page, root, what):
+    msg = _message(page, root)
+    assert "Internal error" not in msg, f"{what}: {msg}"
+
+
+def _slider_moves(page, root, name, n_pairs):
+    """Keyboard moves of one slider: pairs of (away from the nearer bound, back), arrow keys
+    (one step) alternating with page keys (several steps). Returns the latencies [ms]."""
+    handle = page.locator(f"{root} .rotorlib-{name}-slider .noUi-handle")
+    handle.scroll_into_view_if_needed()
+    lo, hi, now = (float(handle.get_attribute(a)) for a in ("aria-valuemin", "aria-valuemax", "aria-valuenow"))
+    up = now < 0.5 * (lo + hi)
+    out = []
+    for k in range(n_pairs):
+        step = ("ArrowRight", "ArrowLeft") if k % 2 == 0 else ("PageUp", "PageDown")
+        for key in (step if up else step[::-1]):
+            handle.focus()
+            out.append(_measure(page, root, "keydown", key, lambda: page.keyboard.press(key),
+                                f"{root} {name} slider, {key}"))
+            _check_no_internal_error(page, root, f"{root} {name} {key}")
+    return out
+
+
+def _typed_move(page, root, name):
+    """Type a valid value (30 % or 70 % into the range, whichever is farther from the current one)."""
+    handle = page.locator(f"{root} .rotorlib-{name}-slider .noUi-handle")
+    lo, hi, now = (float(handle.get_attribute(a)) for a in ("aria-valuemin", "aria-valuemax", "aria-valuenow"))
+    a, b = lo + 0.3 * (hi - lo), lo + 0.7 * (hi - lo)
+    text = f"{a if abs(a - now) > abs(b - now) else b:.1f}"
+    box = page.locator(f"{root} .rotorlib-{name}-box input")
+    box.scroll_into_view_if_needed()
+
+    def act():
+        box.fill(text)
+        box.press("Enter")
+    lat = _measure(page, root, "keydown", "Enter", act, f"{root} {name} box, typed {text!r}")
+    _check_no_internal_error(page, root, f"{root} {name} typed")
+    assert "Not updated" not in _message(page, root), _message(page, root)
+    return lat
+
+
+def _material_moves(page, root, n):
+    select = page.locator(f"{root} .rotorlib-material select")
+    select.scroll_into_view_if_needed()
+    out = []
+    for k in range(n):
+        target = "Neoprene" if select.input_value() == "Butylic" else "Butylic"
+        out.append(_measure(page, root, "change", None, lambda: select.select_option(target),
+                            f"{root} material -> {target}"))
+        _check_no_internal_error(page, root, f"{root} material")
+    return out
+
+
+def _rejections(page, root):
+    """Typed values a slider would clamp: a visible message, and no redraw."""
+    for name, text, expect in (("h1", "25", "h1 [mm] must be in"), ("m", "abc", "must be a real number"),
+                               ("T", "-140", "T [degC] must be in")):
+        box = page.locator(f"{root} .rotorlib-{name}-box input")
+        box.scroll_into_view_if_needed()
+
+        def act():
+            box.fill(text)
+            box.press("Enter")
+        assert _unchanged(page, root, act), f"{root}: typing {text!r} into {name} redrew the plot"
+        msg = _message(page, root)
+        assert "Not updated" in msg and expect in msg, f"{root}: typing {text!r} into {name} showed {msg!r}"
+
+
+def _record(rotor, control, values):
+    LATENCY.setdefault(rotor, {}).setdefault(control, []).extend(values)
+
+
+def _write_latency(chromium):
+    out = pathlib.Path(os.environ.get("ROTORLIB_BENCH_DIR", ".")) / "browser-latency.json"
+    from jupyterlab import __version__ as lab_version
+    try:
+        browser = subprocess.run([chromium, "--version"], capture_output=True, text=True, timeout=30).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        browser = "chromium"
+    data = {"schema": 1, "target_ms": 100.0, "browser": browser, "jupyterlab": f"JupyterLab {lab_version}",
+            "machine": f"{platform.machine()}, {os.cpu_count()} CPUs, {platform.system()} {platform.release()}",
+            "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "wall_s": WALL,
+            "latency_ms": {rotor: {c: {"median_ms": round(statistics.median(v), 1), "max_ms": round(max(v), 1),
+                                       "moves": len(v)} for c, v in controls.items()}
+                           for rotor, controls in LATENCY.items()}}
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(data, indent=1) + "\n")
+    return out
+
+
+def _shot(page, workdir, name):
+    path = workdir / f"{name}.png"
+    page.screenshot(path=str(path), full_page=False)
+    keep = os.environ.get("ROTORLIB_BROWSER_SHOTS")
+    if keep:
+        pathlib.Path(keep).mkdir(parents=True, exist_ok=True)
+        shutil.copy(path, pathlib.Path(keep) / path.name)
+
+
+# ------------------------------------------------------------------------------------ tests
+class Diagnose:
+    """On an exception inside the block: a screenshot of each registered page and the servers' log
+    tails, printed with the failure."""
+
+    def __init__(self, workdir):
+        self.workdir, self.pages = workdir, []
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is None:
+            return False
+        for page, name in self.pages:
+            try:
+                _shot(page, self.workdir, f"failure-{name}")
+                print(f"screenshot: {self.workdir / f'failure-{name}.png'}")
+            except Exception as e:          # noqa: BLE001 - best-effort diagnostics
+                print(f"no screenshot: {e}")
+        for log in self.workdir.glob("*.log"):
+            print(f"--- {log.name} (tail)\n" + "\n".join(log.read_text().splitlines()[-30:]))
+        return False
+
+
+def test_explorer_live_in_jupyterlab(workdir):
+    """Run notebook 10 in JupyterLab, move every control of both explorers, measure latency."""
+    sync_playwright, chromium = _browser()
+    t_start = time.monotonic()
+    port = _free_port()
+    lab = _server([sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root", f"--ServerApp.port={port}",
+                   "--ServerApp.ip=127.0.0.1", "--ServerApp.token=", "--ServerApp.password=",
+                   "--ServerApp.port_retries=0", "--ServerApp.root_dir=."],
+                  workdir, "lab.log", "/api/status", port)
+    try:
+        with sync_playwright() as pw, Diagnose(workdir) as failing:
+            ctx = _launch(pw, chromium, workdir, "lab")
+            page = ctx.new_page()
+            watch = PageWatch(page)
+            failing.pages.append((page, "lab"))
+            page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK.name}")
+            _kernel_ready(page)
+            page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
+            page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
+            page.wait_for_selector(".jp-OutputArea-output:has-text('all checks passed')", timeout=RUN_ALL_TIMEOUT_MS)
+            assert page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.error']").count() == 0
+            for bad in ("Error displaying widget", "Model not found"):
+                assert page.get_by_text(bad).count() == 0, bad
+            for rotor in ROTORS:
+                page.wait_for_function(f"() => {{ const c = document.querySelector('.rotorlib-explorer-{rotor} "
+                                       f".rotorlib-canvas canvas'); return c && c.width > 0; }}", timeout=60_000)
+            watch.check("after running all cells")
+            t_run = time.monotonic()
+            for rotor in ROTORS:
+                root = f".rotorlib-explorer-{rotor}"
+                page.locator(root).scroll_into_view_if_needed()
+                _settle(page, root)
+                if rotor == "didactic":
+                    _rejections(page, root)
+                for name in NUMBERS:
+                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=3))
+                _record(rotor, "material", _material_moves(page, root, 4))
+                _record(rotor, "typed (h1, h2, m, T)", [_typed_move(page, root, name) for name in NUMBERS])
+                page.locator(root).scroll_into_view_if_needed()
+                _shot(page, workdir, f"lab-{rotor}")
+                watch.check(f"after moving the {rotor} explorer")
+            # the kernel's side: no callback raised (ExplorerUI.errors)
+            page.locator(".jp-Cell").last.locator(".jp-InputPrompt").click()     # select it (command mode)
+            page.keyboard.press("Escape")
+            page.keyboard.press("b")                                               # new cell below
+            page.keyboard.press("Enter")                                           # edit it
+            page.keyboard.insert_text("print('callback errors:', len(ui.errors) + len(ui_c.errors))")
+            page.keyboard.press("Shift+Enter")
+            out = page.locator(".jp-OutputArea-output:has-text('callback errors:')")
+            out.wait_for(timeout=60_000)
+            assert out.inner_text().strip() == "callback errors: 0", out.inner_text()
+            watch.check("at the end")
+            ctx.close()
+        WALL["lab_run_all"] = round(t_run - t_start, 1)
+        WALL["lab_moves"] = round(time.monotonic() - t_run, 1)
+    finally:
+        _stop(lab)
+        _write_latency(chromium)
+    assert lab.returncode is not None
+
+
+def test_explorer_as_voila_dashboard(workdir):
+    """`voila notebooks/10_explorer.ipynb`: the explorer without code cells, live."""
+    sync_playwright, chromium = _browser()
+    t_start = time.monotonic()
+    port = _free_port()
+    voila = _server([sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
+                     "--Voila.port_retries=0", NOTEBOOK.name], workdir, "voila.log", None, port)
+    try:
+        with sync_playwright() as pw, Diagnose(workdir) as failing:
+            ctx = _launch(pw, chromium, workdir, "voila")
+            page = ctx.new_page()
+            watch = PageWatch(page)
+            failing.pages.append((page, "voila"))
+            page.goto(f"http://127.0.0.1:{port}/", timeout=RUN_ALL_TIMEOUT_MS)
+            root = ".rotorlib-explorer-didactic"
+            page.wait_for_function(f"() => {{ const c = document.querySelector('{root} .rotorlib-canvas canvas');"
+                                   " return c && c.width > 0; }", timeout=RUN_ALL_TIMEOUT_MS)
+            page.wait_for_selector("text=all checks passed", timeout=RUN_ALL_TIMEOUT_MS)
+            assert "widgets.explorer(" not in page.locator("body").inner_text()     # no code cells
+            assert page.locator(".jp-CodeCell .jp-InputArea, .jp-CodeMirrorEditor, .jp-InputArea-editor").count() == 0
+            page.locator(root).scroll_into_view_if_needed()
+            _settle(page, root)
+            _record("voila", "h1", _slider_moves(page, root, "h1", n_pairs=2))
+            _record("voila", "material", _material_moves(page, root, 2))
+            _shot(page, workdir, "voila-didactic")
+            watch.check("voila")
+            ctx.close()
+        WALL["voila"] = round(time.monotonic() - t_start, 1)
+    finally:
+        _stop(voila)
+        _write_latency(chromium)
+    assert voila.returncode is not None
