@@ -1,30 +1,57 @@
-"""The explorer: a pure state function with checked inputs, sliders inside valid ranges,
-invalid values shown as messages (not tracebacks), and the update time measured (not asserted
-tightly: timings are for `python -m rotorlib.bench` and notebook 10)."""
+"""The explorer (notebook 10) without a browser: a pure state function with checked inputs, a
+temperature range that is the material's validity range, a closed-form transmissibility equal
+to the general chain recursion, a live figure updated in place whose blit gives the pixels of a
+full draw, every control of both rotors driven with no callback error, typed invalid values
+refused with a message and no redraw, and any exception inside a callback recorded (so that it
+fails here and in the notebook's Checks cell). Timings are measured, not asserted tightly (they
+belong to `python -m rotorlib.bench` and notebook 10)."""
+import doctest
+import io
+import json
+
 import numpy as np
 import pytest
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
+from rotorlib.paper import bench_browser, results
 from rotorlib.paper import explorer as widgets
-from rotorlib.paper import results
-from rotorlib.units import kelvin_to_celsius
+from rotorlib.paper.figures import explorer as explorer_figures
+from rotorlib.units import celsius_to_kelvin, kelvin_to_celsius
+
+CASES = ("didactic", "commercial")
 
 
+# ------------------------------------------------------------------------ the pure state
 def test_state_shapes_and_physics():
     s = widgets.explorer_state(10.0, 10.0, 5.0, 25.0, "Butylic")
     assert s["speeds_rpm"].shape == (1000,) and s["transmissibility"].shape == (1000, 2)
     assert np.all(np.isfinite(s["amplitude_um"])) and s["peak_um"] == pytest.approx(s["amplitude_um"].max())
-    # same number as the objective the optimiser uses
+    # the same numbers as the objective the optimiser uses (the workbook's cache)
     f = results.objective("didactic")
     assert s["peak_um"] == pytest.approx(1e6 * f([10e-3, 10e-3, 5.0]), rel=1e-12)
     assert s["static_sag_mm"] == pytest.approx(1e3 * f.static_sag([10e-3, 10e-3, 5.0]), rel=1e-12)
 
 
+@pytest.mark.parametrize("case", CASES)
+def test_state_at_another_temperature_and_material_equals_the_workbook_objective(case):
+    """The explorer's variant cache and results.objective(case, material, T) give the same numbers."""
+    b = widgets.design_bounds_display(case)
+    h1, h2, m = (float(np.mean(b[k])) for k in ("h1_mm", "h2_mm", "m_kg"))
+    s = widgets.explorer_state(h1, h2, m, 41.0, "Neoprene", case)
+    f = results.objective(case, "Neoprene", round(float(celsius_to_kelvin(41.0)), 9))
+    assert s["peak_um"] == pytest.approx(1e6 * f([h1 * 1e-3, h2 * 1e-3, m]), rel=1e-12)
+
+
 @pytest.mark.parametrize("args, match", [
-    ((0.5, 10.0, 5.0, 25.0, "Butylic"), r"h1 \[mm\]"),
+    ((0.5, 10.0, 5.0, 25.0, "Butylic"), r"h1 \[mm\] must be in \[1.0, 20.0\]"),
     ((10.0, 25.0, 5.0, 25.0, "Butylic"), r"h2 \[mm\]"),
     ((10.0, 10.0, 0.1, 25.0, "Butylic"), r"m \[kg\]"),
-    ((10.0, 10.0, 5.0, -150.0, "Butylic"), r"T \[degC\]"),
-    ((10.0, 10.0, 5.0, float("nan"), "Butylic"), r"T \[degC\]"),
+    ((10.0, 10.0, 5.0, -150.0, "Butylic"), r"T \[degC\] must be in \[-20, 80\] .*validity range"),
+    ((10.0, 10.0, 5.0, -21.0, "Butylic"), r"T \[degC\].*data/assumptions.csv"),
+    ((10.0, 10.0, 5.0, 80.5, "Neoprene"), r"T \[degC\]"),
+    ((10.0, 10.0, 5.0, float("nan"), "Butylic"), r"T \[degC\] must be finite"),
+    ((10.0, 10.0, 5.0, "25", "Butylic"), r"T \[degC\] must be a real number"),
     ((10.0, 10.0, 5.0, 25.0, "Silicone"), r"material"),
 ])
 def test_bad_values_raise_clear_errors(args, match):
@@ -33,24 +60,194 @@ def test_bad_values_raise_clear_errors(args, match):
 
 
 @pytest.mark.parametrize("name", widgets.MATERIALS)
-def test_temperature_slider_stays_above_wlf_singularity(name):
+def test_temperature_range_is_the_materials_validity_range(name):
+    mat = widgets.material(name)
     lo, hi = widgets.temperature_range_c(name)
-    t_min = float(kelvin_to_celsius(widgets.material(name).T_min))
-    assert lo > t_min and hi > lo
-    s = widgets.explorer_state(10.0, 10.0, 5.0, lo, name)   # the slider's lowest value computes
-    assert np.all(np.isfinite(s["amplitude_um"]))
+    v_lo, v_hi = (float(kelvin_to_celsius(t)) for t in mat.validity_range())
+    assert (lo, hi) == (pytest.approx(v_lo, abs=1e-9), pytest.approx(v_hi, abs=1e-9))
+    assert lo > float(kelvin_to_celsius(mat.T_min)) + 50.0      # far above the WLF singularity
+    for t in (lo, hi):                                          # both ends compute
+        assert np.all(np.isfinite(widgets.explorer_state(10.0, 10.0, 5.0, t, name)["amplitude_um"]))
+    assert "vem_validity" in widgets.VALIDITY_SOURCE and "-20..80" in widgets.validity_note()
 
 
-def test_ui_shows_messages_not_tracebacks():
+@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("name, T_C", [("Butylic", 25.0), ("Neoprene", -20.0), ("Butylic", 80.0)])
+def test_closed_form_transmissibility_equals_the_chain_recursion(case, name, T_C):
+    """ve_transmissibility (scalar closed form) against SupportObjective.transmissibility (the
+    general 2x2 chain back-substitution of rotorlib.supports on a rebuilt RotorSystem)."""
+    f = results.objective(case, name, round(float(celsius_to_kelvin(T_C)), 9))
+    for x in np.array(f.bounds).T.tolist() + [list(np.mean(f.bounds, axis=1))]:
+        x = np.array(x)
+        _, xU = f.response(x)
+        np.testing.assert_allclose(widgets.ve_transmissibility(f, x, xU), f.transmissibility(x), rtol=1e-10)
+
+
+# ------------------------------------------------------------------------ the figure
+def test_png_rgba_decodes_to_the_same_pixels():
+    from PIL import Image
+    rng = np.random.default_rng(1)
+    a = np.zeros((37, 53, 4), np.uint8)
+    a.reshape(-1, 4)[rng.integers(0, 37 * 53, 300)] = rng.integers(0, 256, (300, 4))
+    back = np.asarray(Image.open(io.BytesIO(explorer_figures.png_rgba(a))).convert("RGBA"))
+    assert np.array_equal(back, a)
+    with pytest.raises(ValueError, match="pixels must be an"):
+        explorer_figures.png_rgba(np.zeros((3, 3, 3), np.uint8))
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_a_blit_gives_the_pixels_of_a_full_draw(case):
+    """After an update, redrawing only the curves over the kept background must give exactly the
+    image a full draw gives; a jump across decades changes a limit and redraws in full."""
+    ref = widgets.reference_state(case)
+    b = widgets.design_bounds_display(case)
+    fig = Figure(figsize=explorer_figures.FIGSIZE, dpi=explorer_figures.DPI)
+    FigureCanvasAgg(fig)
+    ef = explorer_figures.ExplorerFigure(ref, ref, figure=fig, title=False)
+    assert ef.render() == "full"
+    near = widgets.explorer_state(np.clip(ref["h1_mm"] - 0.5, *b["h1_mm"]), ref["h2_mm"], ref["m_kg"], 30.0,
+                                  "Butylic", case)
+    far = widgets.explorer_state(b["h1_mm"][0], b["h2_mm"][0], b["m_kg"][0], -20.0, "Neoprene", case)
+    modes = []
+    for st in (near, far, near):
+        ef.update(st)
+        modes.append(ef.render())
+        fast = np.asarray(fig.canvas.buffer_rgba()).copy()
+        FigureCanvasAgg.draw(fig.canvas)
+        assert np.array_equal(fast, np.asarray(fig.canvas.buffer_rgba())), modes
+        np.testing.assert_array_equal(ef.lines["amplitude"].get_ydata(), st["amplitude_um"])
+    assert modes[0] == "blit"
+
+
+def test_static_plot_helper_returns_a_figure():
+    fig, axes = widgets.plot_explorer(widgets.explorer_state(10.0, 10.0, 5.0, 25.0, "Butylic"),
+                                      widgets.reference_state())
+    assert len(axes) == 2 and "static sag (support weight included)" in fig._suptitle.get_text()
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+
+
+def test_figure_module_examples():
+    r = doctest.testmod(explorer_figures, raise_on_error=False)
+    assert r.attempted > 0 and r.failed == 0
+
+
+# ------------------------------------------------------------------------ the UI
+def _live(ui):
+    """Emulate an initialised browser view: from now on each update sends its pixels (ipympl's
+    own path, over the comm that exists without a kernel)."""
+    ui.canvas.syncing_data_url = False
+    return ui
+
+
+@pytest.fixture(scope="module", params=CASES)
+def ui(request):
+    return _live(widgets.explorer(request.param))
+
+
+def _assert_shows(ui, **expect):
+    st = ui.state
+    for k, v in expect.items():
+        assert st[k] == pytest.approx(v) if isinstance(v, float) else st[k] == v, (k, st[k], v)
+    np.testing.assert_array_equal(ui.figure.lines["amplitude"].get_ydata(), st["amplitude_um"])
+    np.testing.assert_array_equal(ui.figure.lines["tr1"].get_ydata(), st["transmissibility"][:, 1])
+    assert ui.last_error is None, ui.last_traceback
+
+
+def test_every_control_updates_the_same_figure_without_error(ui):
+    fig, line, canvas = ui.fig, ui.figure.lines["amplitude"], ui.canvas
+    assert ui.h1.continuous_update is False and ui.h1.readout is False        # the text box is the readout
+    assert (ui.T.min, ui.T.max) == widgets.temperature_range_c("Butylic")
+    for name, key in (("h1", "h1_mm"), ("h2", "h2_mm"), ("m", "m_kg"), ("T", "T_C")):
+        s = ui.sliders[name]
+        for v in (s.min, s.max, s.min + 0.37 * (s.max - s.min)):
+            s.value = v                                       # a slider move
+            _assert_shows(ui, **{key: float(s.value)})
+            assert ui.boxes[name].value == format(s.value, ui.spec[name][3])
+        text = format(s.min + 0.61 * (s.max - s.min), ".3f")
+        ui.set(name, text)                                    # typed + Enter
+        _assert_shows(ui, **{key: float(text)})
+        assert s.value == pytest.approx(float(text)) and ui.rejection is None
+    for mat in ("Neoprene", "Butylic", "Neoprene", "Butylic"):
+        ui.set("material", mat)                               # the menu
+        _assert_shows(ui, material=mat)
+        assert (ui.T.min, ui.T.max) == widgets.temperature_range_c(mat) and mat in ui.t_source.value
+    assert ui.fig is fig and ui.figure.lines["amplitude"] is line and ui.canvas is canvas    # one figure
+    assert ui.last_render in ("blit", "full") and "static sag (support weight included)" in ui.summary.value
+    assert "computed in" in ui.summary.value and "ms in the kernel" in ui.summary.value
+
+
+@pytest.mark.parametrize("name, text, match", [
+    ("h1", "31", r"h1 \[mm\] must be in"), ("h1", "0", r"h1 \[mm\] must be in"),
+    ("h2", "", r"h2 \[mm\] must be a real number"), ("m", "abc", r"m \[kg\] must be a real number; got 'abc'"),
+    ("m", "nan", r"m \[kg\] must be finite"), ("m", "inf", r"m \[kg\] must be finite"),
+    ("T", "-140", r"T \[degC\] must be in \[-20, 80\]"), ("T", "85", r"T \[degC\] must be in"),
+])
+def test_typed_invalid_values_show_a_message_and_do_not_redraw(ui, name, text, match):
+    ui.set("T", "25")
+    shown, ydata = ui.state, ui.figure.lines["amplitude"].get_ydata().copy()
+    slider = ui.sliders[name].value
+    assert ui.set(name, text) is shown                       # no new state ...
+    assert ui.rejection is not None and __import__("re").search(match, ui.rejection), ui.rejection
+    assert "Not updated" in ui.message.value and "still shows" in ui.message.value
+    assert ui.sliders[name].value == slider                   # ... no clamped slider value ...
+    np.testing.assert_array_equal(ui.figure.lines["amplitude"].get_ydata(), ydata)   # ... no redraw
+    assert ui.last_error is None
+    ui.set(name, ui.boxes[name].value if ui.boxes[name].value != text else format(slider, ".3f"))
+
+
+def test_a_callback_exception_is_recorded_not_swallowed(monkeypatch):
+    """An exception inside any callback (here: the material change) is kept in ui.errors /
+    ui.last_error with its traceback and shown as an internal error -- the Checks cell of
+    notebook 10 and test_every_control... assert there is none."""
     ui = widgets.explorer("didactic")
-    assert ui.h1.continuous_update is False
-    assert ui.T.min == widgets.temperature_range_c("Butylic")[0]
-    assert ui.show(h1_mm=10.0, h2_mm=10.0, m_kg=5.0, T_C=-140.0, material_name="Butylic") is None
-    assert ui.last_error and "T [degC]" in ui.last_error
-    ui.T.value = 30.0          # a slider move recomputes and clears the message
-    assert ui.last_error is None and ui.state["T_C"] == 30.0
+    real = widgets.explorer_state
+
+    def broken(*a, **k):
+        if a[4] == "Neoprene":
+            raise RuntimeError("injected failure in the material path")
+        return real(*a, **k)
+    monkeypatch.setattr(widgets, "explorer_state", broken)
+    ui.set("material", "Neoprene")
+    assert isinstance(ui.last_error, RuntimeError) and "injected failure" in ui.last_traceback
+    assert "Internal error" in ui.message.value and "material" in ui.message.value
+    monkeypatch.setattr(widgets, "explorer_state", real)
+    ui.set("material", "Butylic")
+    assert isinstance(ui.last_error, RuntimeError)             # never cleared: any one is a bug
 
 
-def test_update_time_is_measured():
+def test_display_offers_the_widget_and_a_still_for_static_renderings():
+    ui = widgets.explorer("didactic")
+    html = widgets.still_html(ui.fig, "the sliders need a live kernel")
+    assert "data:image/png;base64," in html and "need a live kernel" in html
+    assert ".jupyter-matplotlib" in html and "display: none" in html      # hidden where the canvas renders
+    from IPython.core.interactiveshell import InteractiveShell
+    shell = InteractiveShell.instance()
+    published = []
+    shell.display_pub.publish = lambda data, *a, **k: published.append(data)
+    ui._ipython_display_()
+    assert "application/vnd.jupyter.widget-view+json" in published[0]
+    assert "need a live kernel" in published[1]["text/html"]
+
+
+def test_timings_are_measured():
     t = widgets.time_update(n=3)
-    assert 0 < t < 5.0
+    r = widgets.time_redraw(n=2)
+    assert 0 < t < 5.0 and 0 < r["blit"] < 5.0
+
+
+# ------------------------------------------------------------------------ the latency file
+def test_browser_latency_file_is_read_and_formatted(tmp_path):
+    with pytest.raises(ValueError, match="written by `pytest -m browser`"):
+        bench_browser.read_browser_latency(tmp_path)
+    (tmp_path / bench_browser.FILE_NAME).write_text("{not json")
+    with pytest.raises(ValueError, match="not valid JSON"):
+        bench_browser.read_browser_latency(tmp_path)
+    data = {"schema": 1, "target_ms": 100.0, "browser": "Chromium", "latency_ms": {
+        "didactic": {"h1": {"median_ms": 42.0, "max_ms": 80.0, "moves": 6}},
+        "commercial": {"material": {"median_ms": 130.5, "max_ms": 300.0, "moves": 4}}}}
+    (tmp_path / bench_browser.FILE_NAME).write_text(json.dumps(data))
+    text = bench_browser.format_browser_latency(tmp_path)
+    assert "didactic" in text and "42" in text and "NO" in text and "yes" in text
+    md = bench_browser.format_browser_latency(tmp_path / bench_browser.FILE_NAME, markdown=True)
+    assert md.startswith("| rotor | control |") and md.count("\n|") >= 3

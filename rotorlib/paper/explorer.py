@@ -129,14 +129,27 @@ def check_inputs(h1_mm, h2_mm, m_kg, T_C, material_name, case):
 
 
 def _objective(case, material_name, T_K):
-    # The design-independent weight share behind static_sag is cached on the objective instance
-    # and copied by SupportObjective.at(): computing it once on the case's base objective keeps every
-    # new (material, T) variant from repeating the static FE solve (55 ms for the commercial rotor).
+    """The objective of a case at a material and sheet temperature [K], for the explorer.
+
+    The case's default objective comes from the workbook's cache (``results.objective(case)``);
+    variants are its :meth:`SupportObjective.at` (shared primary-system solver, only G(Omega, T)
+    recomputed), kept in :func:`_variant` -- ``results.objective(case, material, T)`` builds the same
+    object but re-reads Table 4 from disk for each new temperature (10+ ms a slider step).
+    """
     base = results.objective(case)
     if not getattr(base, "_rotorlib_explorer_warm", False):
+        # static_sag caches its design-independent weight share on the instance and .at() copies it:
+        # computing it once here spares every variant the static FE solve (55 ms, commercial rotor)
         base.static_sag(base.bounds.mean(axis=1))
         base._rotorlib_explorer_warm = True
-    return results.objective(case, material_name, T_K)
+    if material_name == base.material.name and T_K == round(base.temperature, 9):
+        return base
+    return _variant(case, material_name, T_K)
+
+
+@lru_cache(maxsize=1024)
+def _variant(case, material_name, T_K):
+    return results.objective(case).at(T_K, material(material_name))
 
 
 def explorer_state(h1_mm, h2_mm, m_kg, T_C, material_name="Butylic", case="didactic"):
@@ -174,8 +187,8 @@ def explorer_state(h1_mm, h2_mm, m_kg, T_C, material_name="Butylic", case="didac
     T_K = round(float(celsius_to_kelvin(T)), 9)
     f = _objective(case, material_name, T_K)
     x = np.array([float(mm_to_m(h1)), float(mm_to_m(h2)), m])
-    q, _ = f.response(x)
-    tr = f.transmissibility(x)
+    q, xU = f.response(x)
+    tr = ve_transmissibility(f, x, xU)
     amp = np.abs(q)
     if not (np.all(np.isfinite(amp)) and np.all(np.isfinite(tr))):
         raise ValueError(f"the response is not finite for h1 = {h1} mm, h2 = {h2} mm, m = {m} kg, T = {T} degC, "
@@ -189,6 +202,48 @@ def explorer_state(h1_mm, h2_mm, m_kg, T_C, material_name="Butylic", case="didac
             "amplitude_x_um": m_to_um(amp[:, 0]), "amplitude_z_um": m_to_um(amp[:, 1]),
             "transmissibility": tr, "peak_um": float(m_to_um(a[i])), "peak_rpm": float(rpm[i]),
             "transmissibility_peak": tr.max(axis=0), "static_sag_mm": float(m_to_mm(f.static_sag(x)))}
+
+
+def _applied_force(f):
+    """|sum m_k e_k e^{i phi_k}| Omega^2 on the objective's grid [N] (design-independent, cached on f)."""
+    a = f.__dict__.get("_rotorlib_explorer_applied")
+    if a is None:
+        a = f.__dict__["_rotorlib_explorer_applied"] = f.system.applied_force_magnitude(f.omega)
+    return a
+
+
+def ve_transmissibility(f, x, xU):
+    """Transmissibility (nf, 2) in z of the two VE supports of design x, in closed form.
+
+    The VE support of Fig. 1 is an isotropic chain -- bearing k_b(Omega), shell mass m_bs,
+    sheet 1 (k_1 = G(Omega, T) A / h_1), tuning mass m, sheet 2 (k_2 = G A / h_2), frame -- so
+    its 2x2 recursion (:meth:`rotorlib.supports.ChainSupport.frame_force`) is scalar per
+    direction: with d_m = k_1 + k_2 - Omega^2 m and d_s = k_b + k_1 - Omega^2 m_bs - k_1^2 / d_m,
+    the shell moves x_s = k_b x_U / d_s, the tuning mass x_m = k_1 x_s / d_m, and the frame takes
+    F_T = k_2 x_m. Transmissibility = |F_T,z| / |sum m_k e_k Omega^2 e^{i phi_k}|, as
+    :func:`rotorlib.response.transmissibility` (``tests/test_widgets.py`` checks the two agree).
+
+    Parameters
+    ----------
+    f : SupportObjective
+        The objective (case, temperature, material) of the explorer state.
+    x : array_like (3,)
+        Design (h1 [m], h2 [m], m [kg]).
+    xU : ndarray (nf, 4)
+        Support-node motion [m] (u, w of support 1, then support 2) from ``f.response(x)``.
+
+    Returns
+    -------
+    ndarray (nf, 2)
+
+    Notebook: 10_explorer.ipynb
+    """
+    h1, h2, m = (float(v) for v in f.check_design(x))
+    k1, k2 = f.GA / h1, f.GA / h2
+    d_m = k1 + k2 - f.w2 * m
+    d_s = f.kb + k1 - f.w2 * f.shell_mass - k1 * k1 / d_m
+    gain = k2 * (k1 / d_m) * (f.kb / d_s)                 # F_T / x_U, (nf,)
+    return np.abs(gain[:, None] * xU[:, 1::2]) / _applied_force(f)[:, None]
 
 
 def reference_state(case="didactic"):

@@ -95,14 +95,15 @@ class ExplorerFigure:
                                            label=f"support {j + 1}")
         a.set_ylabel(f"displacement amplitude at {state['probe_m']:.2f} m [µm]")
         t.set_ylabel("transmitted / applied force [-]")
-        for x in axes:
+        for x, title in zip(axes, ("unbalance response", "transmissibility (z)")):
             x.set_yscale("log")
             x.set_xlabel("speed [rpm]")
             x.set_xlim(0.0, float(state["speeds_rpm"][-1]))
             x.grid(True, which="both", alpha=0.3)
-            x.legend(fontsize=8, loc="upper right")
-        a.set_title("unbalance response")
-        t.set_title("transmissibility (z)")
+            # above the axes, clear of the curves: an update redraws only what lies inside the axes
+            x.legend(fontsize=8, loc="lower left", bbox_to_anchor=(0.0, 1.01), ncol=2, frameon=False,
+                     borderaxespad=0.0, handlelength=2.5)
+            x.set_title(title, pad=34 if reference is not None else 22, fontsize=10)
         self.suptitle = fig.suptitle("", fontsize=10)
         self._has_limits, self._background, self._background_key = False, None, None
         self._limits(state)
@@ -115,6 +116,12 @@ class ExplorerFigure:
         """The artists an update changes (the design's curves and its peak marker)."""
         return [self.lines["amplitude"], self.lines["peak"]] + [self.lines[f"tr{j}"]
                                                                for j in range(len(TRANSMISSIBILITY_COLORS))]
+
+    @property
+    def overlay(self):
+        """Artists drawn above the curves inside the axes (the spines): redrawn after them on a
+        blit, so that a blit gives the same pixels as a full draw. (The legends sit above the axes.)"""
+        return [sp for ax in self.axes for sp in ax.spines.values() if sp.get_visible()]
 
     def _wanted(self, state):
         """Data ranges the axes must show: ((amp lo, amp hi), (tr lo, tr hi))."""
@@ -171,21 +178,22 @@ class ExplorerFigure:
             raise TypeError(f"render needs an Agg-based canvas; got {type(canvas).__name__}")
         key = (canvas.get_width_height(physical=True), self.fig.dpi, self.suptitle.get_text())
         if self._background is None or self._background_key != key:
-            dyn = self.dynamic
-            for a in dyn:
+            hidden = self.dynamic + self.overlay
+            for a in hidden:
                 a.set_visible(False)
             try:
                 FigureCanvasAgg.draw(canvas)        # into the buffer only (no send on webagg/ipympl)
                 self._background = canvas.copy_from_bbox(self.fig.bbox)
                 self._background_key = key
             finally:
-                for a in dyn:
+                for a in hidden:
                     a.set_visible(True)
             mode = "full"
         else:
             canvas.restore_region(self._background)
             mode = "blit"
-        for a in self.dynamic:
+        # the same order as a full draw: curves (zorder 2), then spines (2.5) and legends (5)
+        for a in self.dynamic + self.overlay:
             a.axes.draw_artist(a)
         return mode
 
@@ -232,18 +240,40 @@ def _import_ipympl():
     return nbagg
 
 
+def png_rgba(pixels, level=1):
+    """Encode an (h, w, 4) uint8 RGBA array as PNG bytes: no row filter, zlib at ``level``.
+
+    The live canvas sends a PNG of the changed pixels per update (the rest transparent-black,
+    mostly zeros); PIL's encoder spends ~15 ms choosing row filters on such an image, zlib at
+    level 1 alone ~3 ms. Any PNG decoder reads the result (``tests/test_widgets.py`` decodes it
+    with PIL).
+
+    Notebook: 10_explorer.ipynb
+    """
+    import struct
+    import zlib
+    a = np.asarray(pixels)
+    if a.dtype != np.uint8 or a.ndim != 3 or a.shape[2] != 4:
+        raise ValueError(f"pixels must be an (h, w, 4) uint8 array; got {a.dtype} of shape {a.shape}")
+    h, w, _ = a.shape
+    raw = np.zeros((h, 4 * w + 1), np.uint8)          # each row: filter type 0, then RGBA bytes
+    raw[:, 1:] = a.reshape(h, 4 * w)
+
+    def chunk(tag, body):
+        return struct.pack(">I", len(body)) + tag + body + struct.pack(">I", zlib.crc32(tag + body) & 0xFFFFFFFF)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(raw.tobytes(), level)) + chunk(b"IEND", b""))
+
+
 @lru_cache(maxsize=None)
 def _live_canvas_class():
-    """ipympl's canvas widget with a faster PNG encoding of the changed pixels (zlib level 1
-    instead of 6: half the encoding time, the same image)."""
-    from io import BytesIO
-
-    from PIL import Image
+    """ipympl's canvas widget with a faster PNG encoding of the changed pixels (:func:`png_rgba`
+    instead of PIL: the same image, a fifth of the time)."""
     Canvas = _import_ipympl().Canvas
 
     class LiveCanvas(Canvas):
         def get_diff_image(self):
-            # matplotlib's FigureCanvasWebAggCore.get_diff_image (3.11), PNG compress_level=1
+            # matplotlib's FigureCanvasWebAggCore.get_diff_image (3.11), encoded by png_rgba
             if not self._png_is_old:
                 return None
             pixels = np.asarray(self.get_renderer().buffer_rgba())
@@ -257,10 +287,7 @@ def _live_canvas_class():
             self._last_buff = buff.copy()
             self._force_full = False
             self._png_is_old = False
-            with BytesIO() as png:
-                Image.fromarray(output.view(dtype=np.uint8).reshape((*output.shape, 4))).save(
-                    png, format="png", compress_level=1)
-                return png.getvalue()
+            return png_rgba(output.view(dtype=np.uint8).reshape((*output.shape, 4)))
 
     return LiveCanvas
 
