@@ -156,12 +156,33 @@ def _server(cmd, workdir, log_name, ready_path, port):
 
 
 class PageWatch:
-    """Collect page errors and console errors of a page."""
+    """Collect page errors, console errors and failed requests of a page.
+
+    A resource the page asks of another host (the machine is offline: voila's template asks a
+    CDN for MathJax) fails with a console error that says nothing about the explorer; such
+    requests are listed in ``external`` and their console lines are not counted as errors. Any
+    failed request to the local server, and every other console error, is."""
 
     def __init__(self, page):
-        self.errors = []
+        self.errors, self.external, self._failed_local = [], [], []
         page.on("pageerror", lambda e: self.errors.append(f"page error: {e}"))
-        page.on("console", lambda m: self.errors.append(f"console {m.type}: {m.text}") if m.type == "error" else None)
+        page.on("console", self._console)
+        page.on("requestfailed", self._failed)
+
+    def _failed(self, request):
+        if request.url.startswith(("http://127.0.0.1", "ws://127.0.0.1")):
+            self.errors.append(f"request failed: {request.url} ({request.failure})")
+        else:
+            self.external.append(request.url)
+
+    def _console(self, m):
+        if m.type != "error":
+            return
+        url = (m.location or {}).get("url", "")
+        offline = "net::ERR_NAME_NOT_RESOLVED" in m.text or "net::ERR_INTERNET_DISCONNECTED" in m.text
+        if offline and not url.startswith("http://127.0.0.1"):
+            return                                            # an external resource, listed in .external
+        self.errors.append(f"console {m.type}: {m.text} ({url})")
 
     def check(self, where):
         assert not self.errors, f"{where}: " + "; ".join(self.errors[:5])
@@ -444,6 +465,8 @@ def test_explorer_as_voila_dashboard(workdir):
             _record("voila", "material", _material_moves(page, root, 2))
             _shot(page, workdir, "voila-didactic")
             watch.check("voila")
+            if watch.external:
+                print("voila: external resources not loaded (offline):", sorted(set(watch.external)))
             ctx.close()
         WALL["voila"] = round(time.monotonic() - t_start, 1)
     finally:

@@ -556,9 +556,9 @@ def _make_ui_class():
             """Display a still of the current figure with a note that the controls need a live
             kernel (shown by static renderings such as nbconvert HTML; hidden by CSS where the live
             canvas renders)."""
-            note = (f"Still of the {self.case} explorer's default state (a static rendering): the sliders and "
-                    "text boxes need a live kernel -- open the notebook in JupyterLab or run "
-                    "`voila notebooks/10_explorer.ipynb`.")
+            note = (f"A still of the {self.case} explorer's default state. This is a static rendering: the "
+                    "sliders and text boxes need a live kernel (open the notebook in JupyterLab, or run "
+                    "voila notebooks/10_explorer.ipynb from the repository root).")
             display(HTML(still_html(self.fig, note)))
 
         def _ipython_display_(self, **kwargs):
