@@ -33,6 +33,20 @@ def latency_path(directory=None):
     return pathlib.Path(d) / FILE_NAME
 
 
+def find_latency_file():
+    """The latency file a reader most likely means, or None: in ``$ROTORLIB_BENCH_DIR``, else the
+    current directory, else its parent (a notebook runs in notebooks/, the test in the repository root).
+
+    Notebook: 10_explorer.ipynb
+    """
+    env = os.environ.get("ROTORLIB_BENCH_DIR")
+    dirs = [pathlib.Path(env)] if env else [pathlib.Path.cwd(), pathlib.Path.cwd().parent]
+    for d in dirs:
+        if (d / FILE_NAME).is_file():
+            return d / FILE_NAME
+    return None
+
+
 def read_browser_latency(path=None):
     """The latency file as a dict (see the module docstring); ValueError if it is missing or malformed.
 

@@ -261,6 +261,15 @@ def reference_state(case="didactic"):
 def parse_number(name, unit, text):
     """A number typed into a text box, as float; ValueError in the house style for anything else.
 
+    Parameters
+    ----------
+    name : str
+        The control's name (in the message).
+    unit : str
+        Its unit, e.g. 'mm', 'kg', 'degC' (in the message; no conversion).
+    text : str or float
+        What was typed.
+
     Notebook: 10_explorer.ipynb
     """
     if isinstance(text, str):
