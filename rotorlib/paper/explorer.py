@@ -5,16 +5,19 @@
   and the static sag for a design (h1 [mm], h2 [mm], m [kg]) at a sheet temperature [degC]
   and material;
 * :func:`explorer` -- the live UI: one figure on an ipympl canvas kept for the life of the UI
-  (only the artists' data change), a slider paired with a validated text box per number, a
-  material menu, a readout and a message line;
+  (only the artists' data change; most updates redraw only the curves over a kept background),
+  a slider paired with a validated text box per number, a material menu, a readout and a
+  message line;
 * :func:`time_update` -- median computation time of one update [s]; :func:`time_redraw` --
-  median in-kernel time to update the artists and render the figure [s].
+  median in-kernel time to update the artists, render and encode the changed pixels [s].
+  (The browser's share is measured by ``tests/test_browser.py``, :mod:`rotorlib.paper.bench_browser`.)
 
 Units are converted here, at the edge (:mod:`rotorlib.units`): the widgets speak mm, kg, degC,
 rpm and um; everything below is SI. One :class:`~rotorlib.paper.objective.SupportObjective`
 per case holds the primary-system solver (exact low-rank GEP); a temperature or material
-change only re-evaluates G(Omega, T) on the grid (``results.objective(case, material, T)``,
-cached), so an update costs a few milliseconds.
+change only re-evaluates G(Omega, T) on the grid (:meth:`SupportObjective.at`, cached), the
+transmissibility of the isotropic VE chain has a closed form (:func:`ve_transmissibility`), so
+an update's computation costs well under a millisecond.
 
 The sheet temperature is limited to the material's stated validity range
 (:meth:`rotorlib.material.FractionalMaterial.validity_range`; an assumption, row
@@ -328,8 +331,13 @@ def explorer(case="didactic", band_peak=None):
     slider updates on release (``continuous_update=False``), a text box on Enter or leaving it.
 
     The plot is one matplotlib figure on an ipympl canvas, kept for the life of the UI: an
-    update sets the artists' data and axis limits and asks the canvas to redraw
-    (``draw_idle``). The paper-style optimum is drawn for reference.
+    update sets the artists' data (and the axis limits, when the curves leave them), renders
+    into the canvas buffer -- only the curves over a kept background unless a limit changed
+    (:meth:`ExplorerFigure.render`) -- and sends the changed pixels (``canvas.blit()``; going
+    through ``draw_idle`` would add a browser round trip and a full redraw per move). The
+    paper-style optimum is drawn for reference. Displayed, the UI also emits a still of its
+    figure with a note that the controls need a live kernel: static renderings (nbconvert HTML)
+    show it, JupyterLab and voila hide it by CSS once the live canvas renders.
 
     Parameters
     ----------
