@@ -10,9 +10,9 @@ File layout (``schema`` 1)::
 
     {"schema": 1, "target_ms": 100, "browser": "...", "jupyterlab": "...", "machine": "...",
      "created": "ISO time", "wall_s": {"lab": s, "voila": s},
-     "latency_ms": {"didactic": {"h1": {"median_ms": ..., "max_ms": ..., "moves": n,
-                                        "kinds": {"blit": n, "full": n}}, ...},
-                    "commercial": {...}, "voila": {"h1": {...}}}}
+     "latency_ms": {"didactic": {"h1": {"median_ms": ..., "max_ms": ..., "moves": n}, ...,
+                                 "typed (h1, h2, m, T)": {...}},
+                    "commercial": {...}, "voila": {"h1": {...}, "material": {...}}}}
 
 Notebook: 10_explorer.ipynb
 """
@@ -73,7 +73,7 @@ def read_browser_latency(path=None):
 
 def format_browser_latency(path=None, markdown=False):
     """The in-browser latency table as text: one row per rotor and control, median [ms], max [ms],
-    number of moves, blit/full redraws, and whether the median meets the target.
+    number of moves, and whether the median meets the target.
 
     Parameters
     ----------
@@ -90,17 +90,18 @@ def format_browser_latency(path=None, markdown=False):
     """
     data = read_browser_latency(path)
     target = float(data.get("target_ms", TARGET_MS))
-    head = ("rotor", "control", "median [ms]", "max [ms]", "moves", "blit/full", f"median <= {target:g} ms")
+    head = ("rotor", "control", "median [ms]", "max [ms]", "moves", f"median <= {target:g} ms")
     rows = []
     for rotor, controls in data["latency_ms"].items():
         for control, v in controls.items():
-            kinds = v.get("kinds", {})
-            rows.append((rotor, control, f"{v['median_ms']:.0f}", f"{v.get('max_ms', float('nan')):.0f}", str(v["moves"]),
-                         f"{kinds.get('blit', 0)}/{kinds.get('full', 0)}" if kinds else "-",
-                         "yes" if v["median_ms"] <= target else "NO"))
+            rows.append((rotor, control, f"{v['median_ms']:.0f}", f"{v.get('max_ms', float('nan')):.0f}",
+                         str(v["moves"]), "yes" if v["median_ms"] <= target else "NO"))
     where = ", ".join(str(data[k]) for k in ("browser", "jupyterlab", "machine", "created") if data.get(k))
     note = ("Latency: input event (key press, Enter, menu choice) to the updated plot pixels in the page, "
             f"headless Chromium driven by tests/test_browser.py ({where}).")
+    wall = data.get("wall_s") or {}
+    if wall:
+        note += " Test wall time [s]: " + ", ".join(f"{k} {v:g}" for k, v in wall.items()) + "."
     if markdown:
         lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         lines += ["| " + " | ".join(r) + " |" for r in rows]

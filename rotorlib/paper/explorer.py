@@ -462,15 +462,16 @@ def _make_ui_class():
             self.rejection = message
             cur = self.state[{"h1": "h1_mm", "h2": "h2_mm", "m": "m_kg", "T": "T_C"}[name]] if self.state else None
             unit = self.spec[name][0]
-            kept = (f" The plot still shows {name} = {format(cur, self.spec[name][3])} {'°C' if unit == 'degC' else unit}."
+            shown_unit = "°C" if unit == "degC" else unit
+            kept = (f" The plot still shows {name} = {format(cur, self.spec[name][3])} {shown_unit}."
                     if cur is not None else "")
             self.message.value = (f"<span style='color:#b00'><b>Not updated:</b> {html.escape(message)}."
                                   f"{html.escape(kept)}</span>")
 
         def _set_t_source(self):
             lo, hi = temperature_range_c(self.material.value)
-            self.t_source.value = (f"<span style='font-size:80%;line-height:1.2;display:block'>T range {lo:g} … {hi:g} °C:"
-                                   f" where the {html.escape(self.material.value)} fit is trusted (assumed; "
+            self.t_source.value = (f"<span style='font-size:80%;line-height:1.2;display:block'>T range {lo:g} … "
+                                   f"{hi:g} °C: where the {html.escape(self.material.value)} fit is trusted (assumed; "
                                    "data/assumptions.csv, row common,vem_validity)</span>")
 
         # -- callbacks
@@ -628,8 +629,8 @@ def time_redraw(n=10, case="didactic"):
     update the artists (:meth:`ExplorerFigure.update`), render into the canvas buffer
     (:meth:`ExplorerFigure.render`: 'blit' redraws only the design's curves, 'full' the whole
     figure when an axis limit changed) and encode the changed pixels as PNG, on the live explorer's
-    canvas class (ipympl; nothing is sent without a browser). The browser's part is not included (``tests/test_browser.py``
-    measures the whole path, input event to pixels).
+    canvas class (ipympl; nothing is sent without a browser). The browser's part is not included
+    (``tests/test_browser.py`` measures the whole path, input event to pixels).
 
     Returns
     -------
