@@ -82,15 +82,17 @@ class FractionalMaterial:
     T_valid: tuple = None
 
     def __post_init__(self):
-        checks.positive("G0", self.G0, "Pa")
-        checks.positive("G1", self.G1, "Pa")
+        if not isinstance(self.name, str):
+            checks.fail("name", None, "be a str", type(self.name).__name__, kind=checks.InputTypeError)
+        checks.positive_scalar("G0", self.G0, "Pa")
+        checks.positive_scalar("G1", self.G1, "Pa")
         if not self.G1 > self.G0:
             raise ValueError(f"G1 [Pa] must be > G0 (glassy above rubbery modulus); got G0={self.G0!r}, G1={self.G1!r}")
-        checks.positive("b1", self.b1, "s^beta")
+        checks.positive_scalar("b1", self.b1, "s^beta")
         checks.in_range("beta", self.beta, "-", 0.0, 1.0, high_open=False)
-        checks.positive("phi1", self.phi1, "-")
-        checks.positive("phi2", self.phi2, "K")
-        checks.positive("T0", self.T0, "K")
+        checks.positive_scalar("phi1", self.phi1, "-")
+        checks.positive_scalar("phi2", self.phi2, "K")
+        checks.positive_scalar("T0", self.T0, "K")
         if self.T_valid is not None:
             tv = checks.finite("T_valid", self.T_valid, "K")
             if tv.shape != (2,) or not self.T_min < tv[0] < tv[1]:
@@ -108,7 +110,7 @@ class FractionalMaterial:
         T = checks.finite("T", T, "K")
         if T.ndim != 0:
             raise ValueError(f"T [K] must be a single temperature; got shape {T.shape}")
-        T = float(T)
+        T = checks.real_scalar("T", T, "K", high=checks.LIMITS["K"][1])
         if T <= self.T_min:
             raise ValueError(
                 f"T [K] must be > T0 - phi2 = {self.T_min:.2f} K (WLF singularity of {self.name}); got {T!r}")
@@ -242,23 +244,37 @@ class FractionalMaterial:
         return (self.G1 - self.G0) * r0 * s / (self.G0 + (self.G0 + self.G1) * r0 * c + self.G1 * r0 ** 2)
 
 
+TABLE4_COLUMNS = ("material", "G0_MPa", "G1_MPa", "b1_s_beta", "beta", "phi1", "phi2_K", "T0_K")
+
+
 def load_table4(path=None):
     """Read Table 4 (Neoprene, Butylic) into a dict of FractionalMaterial (SI units).
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        A CSV file with the columns of data/table4_vem.csv (default: that file); one row per
+        material, finite numbers. A missing file, a header-only file, a duplicated material or a
+        missing column raises ValueError.
 
     Notebook: 01_viscoelastic_material.ipynb
     """
     import pandas as pd
 
-    path = Path(path) if path is not None else DATA_DIR / "table4_vem.csv"
-    df = pd.read_csv(path)
+    path = DATA_DIR / "table4_vem.csv" if path is None else path
+    df = checks.csv_table(path, TABLE4_COLUMNS, key="material", numeric=TABLE4_COLUMNS[1:])
     out = {}
     for _, r in df.iterrows():
         tv = None
         if "T_valid_min_K" in df.columns and not (pd.isna(r["T_valid_min_K"]) or pd.isna(r["T_valid_max_K"])):
             tv = (float(r["T_valid_min_K"]), float(r["T_valid_max_K"]))
-        out[r["material"]] = FractionalMaterial(
-            name=r["material"], G0=r["G0_MPa"] * MPA, G1=r["G1_MPa"] * MPA, b1=float(r["b1_s_beta"]),
-            beta=float(r["beta"]), phi1=float(r["phi1"]), phi2=float(r["phi2_K"]), T0=float(r["T0_K"]), T_valid=tv)
+        try:
+            out[r["material"]] = FractionalMaterial(
+                name=str(r["material"]), G0=r["G0_MPa"] * MPA, G1=r["G1_MPa"] * MPA, b1=float(r["b1_s_beta"]),
+                beta=float(r["beta"]), phi1=float(r["phi1"]), phi2=float(r["phi2_K"]), T0=float(r["T0_K"]),
+                T_valid=tv)
+        except ValueError as exc:
+            checks.fail("path", None, f"be a CSV file of valid materials (row {r['material']!r}: {exc})", repr(str(path)))
     return out
 
 
@@ -272,6 +288,6 @@ def material_example(name="Butylic"):
     Notebook: 01_viscoelastic_material.ipynb
     """
     table = load_table4()
-    if name not in table:
+    if not isinstance(name, str) or name not in table:
         raise ValueError(f"name must be one of the Table 4 materials {sorted(table)}; got {name!r}")
     return table[name]

@@ -12,6 +12,7 @@ Four routes to the same answer:
 
 Notebooks: 06_modal_response.ipynb, 07_gep_response.ipynb
 """
+import weakref
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -20,9 +21,11 @@ import scipy.linalg as sla
 
 from . import checks
 from .system import RotorSystem
+from .threads import single_threaded
 
 DEFAULT_REFERENCE = 1e7 * (1 + 0.2j)  #: N/m, reference spring of the primary system
-DIRECT_CHUNK = 100  #: speeds per batched solve in response_direct
+DIRECT_CHUNK = 100  #: speeds per batched solve in response_direct(method="dense")
+BANDED_CHUNK = 32  #: speeds whose band storage response_direct(method="banded") holds at once
 
 
 @dataclass
@@ -86,7 +89,171 @@ def _outputs(system, probe, dofs, n_max=None):
     return system.probe_dofs(probe)
 
 
-def response_direct(system, omega, probe=None, dofs=None):
+class BandedLayout:
+    """A DOF order that keeps the composed (DOF-addition) system banded, and its band storage.
+
+    ``RotorSystem.composed_matrices`` appends the supports' internal DOFs after the rotor
+    DOFs, which couples the last rows to the support nodes and breaks the band. Here each
+    support's internal DOFs are placed right after the 4 DOFs of its node, so every
+    coupling (shaft elements, the spring chain node -- mass 0 -- mass 1 ...) stays within
+    ``bandwidth`` of the diagonal: 11 for the bare rotor (3-node elements), 11 + 2 x
+    (internal masses of a support) with supports. The permutation is exact (a relabelling
+    of the same DOF-addition system, Eq. (6)-(9)).
+
+    Parameters
+    ----------
+    system : RotorSystem
+
+    Attributes
+    ----------
+    order : ndarray (N,)
+        Composed-system DOF held at each banded position.
+    position : ndarray (N,)
+        Banded position of each composed-system DOF (inverse of ``order``).
+    bandwidth : int
+        Half bandwidth kl = ku [-].
+
+    Examples
+    --------
+    >>> from rotorlib.paper import cases
+    >>> lay = BandedLayout(cases.system("didactic", "ve", design=(5e-3, 5e-3, 5.0)))
+    >>> lay.bandwidth, len(lay.order) == lay.n
+    (15, True)
+
+    Notebook: 06_modal_response.ipynb
+    """
+
+    def __init__(self, system):
+        _check_system(system)
+        self.system = system
+        r = system.rotor
+        self.n = system.n_composed
+        internal = {node: idof.reshape(-1) for (node, _), idof in zip(system.supports, system.internal_dofs)}
+        order = []
+        for node in range(r.n_nodes):
+            order.extend(range(4 * node, 4 * node + 4))
+            order.extend(internal.get(node, ()))
+        self.order = np.asarray(order, dtype=int)
+        self.position = np.empty_like(self.order)
+        self.position[self.order] = np.arange(self.n)
+        # rotor band pattern (shaft elements, discs) in composed numbering
+        ri, rj = np.nonzero((r.M != 0) | (r.K != 0) | (r.G != 0))
+        # support chains: node (u, w) -- internal 0 (x, z) -- internal 1 ... full 2x2 couplings
+        ci, cj = [], []
+        for (node, s), idof in zip(system.supports, system.internal_dofs):
+            chain = [np.array([4 * node, 4 * node + 1])] + [idof[j] for j in range(s.n_internal)]
+            for a in range(len(chain)):
+                for b in range(max(a - 1, 0), min(a + 2, len(chain))):
+                    ii, jj = np.meshgrid(chain[a], chain[b], indexing="ij")
+                    ci.append(ii.ravel())
+                    cj.append(jj.ravel())
+        self._rotor_ij = (ri, rj)
+        self._const = None
+        allp = self.position[np.concatenate([ri] + ci)] - self.position[np.concatenate([rj] + cj)]
+        self.bandwidth = int(np.max(np.abs(allp))) if allp.size else 0
+        self.rows = 2 * self.bandwidth + self.bandwidth + 1   # LAPACK gbsv storage (kl extra rows)
+
+    def band_index(self, i, j):
+        """(row, column) in LAPACK gbsv band storage of composed entries (i, j)."""
+        pi, pj = self.position[np.asarray(i)], self.position[np.asarray(j)]
+        b = self.bandwidth
+        if np.any(np.abs(pi - pj) > b):
+            raise ValueError("entry outside the band of the composed system")
+        return 2 * b + pi - pj, pj
+
+    def to_band(self, A):
+        """Band storage (rows, N) of a composed (N, N) matrix (entries outside the band must be zero)."""
+        A = np.asarray(A)
+        b, N = self.bandwidth, self.n
+        P = A[np.ix_(self.order, self.order)]
+        ab = np.zeros((self.rows, N), dtype=np.result_type(A.dtype, complex))
+        for k in range(-b, b + 1):          # diagonal k: P[i, i + k] -> ab[2b - k, i + k]
+            d = np.diagonal(P, k)
+            if k >= 0:
+                ab[2 * b - k, k:] = d
+            else:
+                ab[2 * b - k, :N + k] = d
+        return ab
+
+    def _constant_band(self):
+        """Rotor K and M - i G in transposed band storage (N, rows), computed once."""
+        if self._const is None:
+            r = self.system.rotor
+            ri, rj = self._rotor_ij
+            rows, cols = self.band_index(ri, rj)
+            kt = np.zeros((self.n, self.rows), dtype=complex)
+            mt = np.zeros((self.n, self.rows), dtype=complex)
+            kt[cols, rows] = r.K[ri, rj]
+            mt[cols, rows] = r.M[ri, rj] - 1j * r.G[ri, rj]
+            springs = []
+            for (node, s), idof in zip(self.system.supports, self.system.internal_dofs):
+                chain = [np.array([4 * node, 4 * node + 1])] + [idof[j] for j in range(s.n_internal)]
+                for j in range(len(s.springs)):
+                    a = chain[j]
+                    pairs = [(a, a, 1.0)]
+                    if j + 1 < len(chain):
+                        b = chain[j + 1]
+                        pairs += [(b, b, 1.0), (a, b, -1.0), (b, a, -1.0)]
+                    for p, q, sign in pairs:
+                        ii, jj = np.meshgrid(p, q, indexing="ij")
+                        br, bc = self.band_index(ii.ravel(), jj.ravel())
+                        springs.append((s, j, bc, br, sign))
+                for j, m in enumerate(s.masses):
+                    br, bc = self.band_index(idof[j], idof[j])
+                    mt[bc, br] += m
+            self._const = kt, mt, springs
+        return self._const
+
+    def dynamic_band(self, omega):
+        """Z_c(Omega) = K_c(Omega) - Omega^2 (M_c - i G_c) in band storage, (nf, N, rows) complex.
+
+        Eq. (25) on the DOF-addition system, assembled without the dense (nf, N, N) matrices:
+        the rotor part once, the support springs per speed (spin = excitation). Stored
+        transposed per speed: ``out[f].T`` is the Fortran-ordered (rows, N) array of LAPACK's
+        band storage, entry (i, j) of the permuted matrix at row 2 b + i - j, column j.
+        """
+        omega = checks.speeds("omega", omega)
+        kt, mt, springs = self._constant_band()
+        Z = (omega ** 2)[:, None, None] * mt[None]
+        np.subtract(kt[None], Z, out=Z)
+        values = {}
+        for s, j, bc, br, sign in springs:
+            if id(s) not in values:
+                values[id(s)] = s.spring_values(omega)
+            k = values[id(s)][j].reshape(len(omega), 4)
+            Z[:, bc, br] += k if sign > 0 else -k
+        return Z
+
+
+_LAYOUTS = weakref.WeakKeyDictionary()
+
+
+def banded_layout(system):
+    """The :class:`BandedLayout` of a system, built once per RotorSystem object and cached.
+
+    Notebook: 06_modal_response.ipynb
+    """
+    lay = _LAYOUTS.get(system)
+    if lay is None:
+        lay = _LAYOUTS[system] = BandedLayout(system)
+    return lay
+
+
+_zgbsv = sla.get_lapack_funcs("gbsv", dtype=complex)
+
+
+def _solve_band(lay, zt, rhs):
+    """Solve one banded system; zt (N, rows) C-ordered (its .T is the Fortran band storage), rhs (N,) or (N, k)."""
+    b = lay.bandwidth
+    _, _, x, info = _zgbsv(b, b, zt.T, rhs, overwrite_ab=True, overwrite_b=True)
+    if info > 0:
+        raise ValueError("the dynamic stiffness is singular at a speed omega [rad/s] of the grid (an undamped "
+                         "resonance falls exactly on it); add damping or move the grid")
+    return x
+
+
+@single_threaded
+def response_direct(system, omega, probe=None, dofs=None, method="banded"):
     """Route (2): DOF addition (Eq. (6)-(9), (25)) solved directly at each speed.
 
     Parameters
@@ -98,19 +265,65 @@ def response_direct(system, omega, probe=None, dofs=None):
         Position [m] of the output node (u, w); default all rotor DOFs.
     dofs : array_like of int, optional
         Explicit composed-system DOFs to return (overrides ``probe``).
+    method : {'banded', 'dense'}
+        'banded' (default): the composed system with each support's internal DOFs next to its
+        node (:class:`BandedLayout`) is banded; one banded LU per speed, memory
+        O(N x bandwidth) per speed. 'dense': the dense batched LU of the (N, N) matrices
+        (the reference; ~30x slower and O(N^2) memory per speed).
+
+    Returns
+    -------
+    Response
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotorlib.paper import cases
+    >>> s = cases.system("didactic", "ve", design=(5e-3, 5e-3, 5.0))
+    >>> w = np.linspace(100.0, 1500.0, 50)
+    >>> a = response_direct(s, w, probe=0.4)
+    >>> b = response_direct(s, w, probe=0.4, method="dense")
+    >>> bool(np.max(np.abs(a.q - b.q)) < 1e-10 * np.max(np.abs(b.q)))
+    True
+
+    Examples
+    --------
+    >>> from rotorlib import rotor_example
+    >>> resp = response_direct(rotor_example(), np.linspace(100.0, 1000.0, 10), probe=0.6)
+    >>> resp.q.shape                                      # speeds x (u, w) at the probe
+    (10, 2)
+    >>> round(float(resp.amplitude.max()) * 1e6, 2)       # um
+    12.05
 
     Notebook: 06_modal_response.ipynb
     """
     _check_system(system)
     omega = checks.speeds("omega", omega)
+    if method not in ("banded", "dense"):
+        raise ValueError(f"method must be 'banded' or 'dense'; got {method!r}")
     out = _outputs(system, probe, dofs, n_max=system.n_composed)
     q = np.empty((len(omega), len(out)), dtype=complex)
-    for a in range(0, len(omega), DIRECT_CHUNK):       # chunks bound the memory of the batched solve
-        w = omega[a:a + DIRECT_CHUNK]
-        Mc, Gc, Kc = system.composed_matrices(w)
-        F = np.zeros((len(w), system.n_composed), dtype=complex)
-        F[:, :system.n] = system.unbalance_force(w)
-        q[a:a + DIRECT_CHUNK] = np.linalg.solve(_dynamic_matrix(Mc, Gc, Kc, w), F[..., None])[..., 0][:, out]
+    if method == "dense":
+        for a in range(0, len(omega), DIRECT_CHUNK):       # chunks bound the memory of the batched solve
+            w = omega[a:a + DIRECT_CHUNK]
+            Mc, Gc, Kc = system.composed_matrices(w)
+            F = np.zeros((len(w), system.n_composed), dtype=complex)
+            F[:, :system.n] = system.unbalance_force(w)
+            q[a:a + DIRECT_CHUNK] = np.linalg.solve(_dynamic_matrix(Mc, Gc, Kc, w), F[..., None])[..., 0][:, out]
+    else:
+        lay = banded_layout(system)
+        pos_out = lay.position[out]
+        pos_rotor = lay.position[:system.n]
+        for a in range(0, len(omega), BANDED_CHUNK):      # chunks bound the memory of the band storage
+            w = omega[a:a + BANDED_CHUNK]
+            Z = lay.dynamic_band(w)
+            F = np.zeros((len(w), system.n_composed), dtype=complex)
+            F[:, pos_rotor] = system.unbalance_force(w)
+            for i in range(len(w)):
+                q[a + i] = _solve_band(lay, Z[i], F[i])[pos_out]
+    if not np.all(np.isfinite(q)):
+        raise ValueError("response_direct: the response overflowed (non-finite); omega [rad/s] must stay in a "
+                         f"physical range, got up to {float(np.max(omega))!r}")
     return Response(omega, q, out)
 
 
@@ -123,6 +336,7 @@ def _normalised_modes(K, Mhat):
     return lam, Theta, Psi
 
 
+@single_threaded
 def response_modal_dof(system, omega, probe=None, dofs=None):
     """Route (1): the paper's DOF-addition modal route, Eq. (26)-(28).
 
@@ -170,16 +384,13 @@ class PrimarySystem:
     def __init__(self, system, reference_stiffness=DEFAULT_REFERENCE):
         if not isinstance(system, RotorSystem):
             raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
-        try:
-            kr = complex(reference_stiffness)
-        except (TypeError, ValueError):
-            raise ValueError(f"reference_stiffness [N/m] must be a complex number; got {reference_stiffness!r}") \
-                from None
+        kr = checks.complex_scalar("reference_stiffness", reference_stiffness, "N/m")
         if not system.supports:
             raise ValueError("system must have at least one support: the GEP primary system puts its reference "
                              "springs on the support DOFs (use response_direct for a free-free rotor)")
-        if not np.isfinite(kr) or abs(kr) == 0 or kr.real <= 0:
-            raise ValueError(f"reference_stiffness [N/m] must be finite with a positive real part; got {kr!r}")
+        if not np.isfinite(kr) or abs(kr) == 0 or kr.real <= 0 or abs(kr) > checks.LIMITS["N/m"][1]:
+            raise ValueError(f"reference_stiffness [N/m] must be finite with a positive real part and a magnitude "
+                             f"<= {checks.LIMITS['N/m'][1]!r}; got {kr!r}")
         self.system = system
         self.k_ref = kr
         r = system.rotor
@@ -190,6 +401,7 @@ class PrimarySystem:
         self.Mhat = self.M - 1j * self.G1
         self._modes = None
 
+    @single_threaded
     def modes(self):
         """(lam, Theta, Psi) of Eq. (31)-(32), sorted by |lam|, Psi^T Mhat Theta = I."""
         if self._modes is None:
@@ -232,6 +444,7 @@ class PrimarySystem:
         return X
 
 
+@single_threaded
 def response_gep_modal(system, omega, probe=None, dofs=None, n_modes=None, max_frequency=None,
                        reference_stiffness=DEFAULT_REFERENCE, primary=None, residual=False):
     """Route (3): GEP in the primary system's modal basis, Eq. (33)-(36).
@@ -265,11 +478,14 @@ def response_gep_modal(system, omega, probe=None, dofs=None, n_modes=None, max_f
     if primary is not None and not (isinstance(primary, PrimarySystem) and _compatible(primary.system, system)):
         raise ValueError("primary must be a PrimarySystem built on the same rotor and support nodes as system")
     prim = primary if primary is not None else PrimarySystem(system, reference_stiffness)
+    if max_frequency is not None:
+        max_frequency = checks.positive_scalar("max_frequency", max_frequency, "rad/s")
+    if not isinstance(residual, (bool, np.bool_)):
+        checks.fail("residual", None, "be True or False", checks.describe(residual), kind=checks.InputTypeError)
     lam, Theta, Psi = prim.modes()
     if n_modes is not None:
         keep = np.arange(checks.integer("n_modes", n_modes, 1, len(lam)))
     elif max_frequency is not None:
-        checks.positive("max_frequency", max_frequency, "rad/s")
         keep = np.nonzero(np.sqrt(np.abs(lam)) <= max_frequency)[0]
         if len(keep) == 0:
             raise ValueError("max_frequency [rad/s] keeps no mode; raise it")
@@ -351,6 +567,7 @@ class LowRankGEP:
     Notebook: 07_gep_response.ipynb
     """
 
+    @single_threaded
     def __init__(self, system, omega, probe=None, dofs=None, reference_stiffness=DEFAULT_REFERENCE):
         self.system = system
         self.omega = checks.speeds("omega", omega)
@@ -406,12 +623,13 @@ class LowRankGEP:
         """
         return self._h if self.forward_ok else None
 
+    @single_threaded
     def solve_blocks(self, S):
         """Response for support stiffness blocks S (nf, s, 2, 2) [N/m].
 
         Returns (q_out (nf, o), q_support (nf, r)).
         """
-        S = checks.finite_complex("S", S, "N/m")
+        S = checks.complex_bounded("S", S, "N/m")
         nf, s = len(self.omega), self.r // 2
         if S.shape != (nf, s, 2, 2):
             raise ValueError(f"S [N/m] must have shape (n_speeds, n_supports, 2, 2) = {(nf, s, 2, 2)}; "
@@ -425,12 +643,13 @@ class LowRankGEP:
         q = self.h0 - (self.H_OU @ fU[..., None])[..., 0]
         return q, xU
 
+    @single_threaded
     def solve_isotropic(self, k):
         """Fast path for isotropic supports: k (nf, s) complex scalar stiffnesses [N/m].
 
         Returns (q_out (nf, o), q_support (nf, r)).
         """
-        k = np.asarray(k)
+        k = checks.complex_bounded("k", k, "N/m")
         if k.shape != (len(self.omega), self.r // 2):
             raise ValueError(f"k [N/m] must have shape (n_speeds, n_supports) = {(len(self.omega), self.r // 2)}; "
                              f"got {k.shape}")
@@ -468,6 +687,11 @@ class LowRankGEP:
         """
         if self._h is None:
             raise ValueError("forward_two_supports needs a system with exactly two supports; use solve_blocks")
+        s0, s1 = checks.complex_bounded("s0", s0, "N/m"), checks.complex_bounded("s1", s1, "N/m")
+        for name, v in (("s0", s0), ("s1", s1)):
+            if v.ndim == 0 or v.shape[-1] != len(self.omega):
+                checks.fail(name, "N/m", f"have shape (..., {len(self.omega)}) (a value per grid speed)",
+                            f"shape {v.shape}")
         h00, h01, h10, h11, g0, g1, o0, o1 = self._h
         a00, a01, a10, a11 = 1.0 + h00 * s0, h01 * s1, h10 * s0, 1.0 + h11 * s1
         det = a00 * a11 - a01 * a10
@@ -481,6 +705,7 @@ class LowRankGEP:
         q, _ = self.solve_isotropic(k)
         return float(np.sqrt(np.max(q.real ** 2 + q.imag ** 2)))
 
+    @single_threaded
     def response(self, system=None):
         """Response of ``system`` (default: the one given) on the grid, as a :class:`Response`."""
         system = self.system if system is None else _check_system(system)
@@ -522,6 +747,7 @@ def transmissibility(system, omega, q_rotor, direction="z"):
         qs = q_rotor[:, system.support_dofs]
     else:
         qs = q_rotor
+    system.check_net_unbalance("transmissibility")
     applied = system.applied_force_magnitude(omega)
     out = np.zeros((len(omega), len(system.supports)))
     for j, (_, s) in enumerate(system.supports):

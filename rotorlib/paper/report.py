@@ -9,8 +9,9 @@ import numpy as np
 
 from .. import checks
 from ..response import response_modal_dof
+from ..threads import single_threaded
 from ..units import rpm_to_rad_s
-from . import cases, results
+from . import cases, results, stability_maps
 
 SIG = 10  #: significant digits kept in summary.json (byte-identical across runs)
 
@@ -19,6 +20,9 @@ FIGURES = [  #: (function name in rotorlib.paper.figures, output file stem) in t
     "fig05a_campbell", "fig05b_auxiliary_campbell", "fig05c_campbell_3d", "fig06_primary_vs_compound",
     "fig07_dof_vs_gep", "fig08_didactic_mesh", "fig09_bearing_comparison", "fig10_transmissibility",
     "fig11_commercial_mesh", "fig12a_commercial_z", "fig12b_commercial_x",
+    # not in the paper (issue 8): stability
+    "fig13a_stability_didactic", "fig13b_stability_commercial", "fig13c_campbell_commercial",
+    "fig14a_campbell_damping", "fig14b_root_locus_commercial",
 ]
 
 PAPER_CLAIMS = {
@@ -45,6 +49,7 @@ def _design(x):
     return {"h1_m": float(x[0]), "h2_m": float(x[1]), "m_kg": float(x[2])}
 
 
+@single_threaded
 def summary():
     """All headline numbers of the workbook as a nested dict (SI units; speeds in rpm).
 
@@ -66,7 +71,7 @@ def summary():
     pkc, rpmc = results.peak(results.probe_response("didactic", "ve", tuple(con.x)))
     d["ve_sag_limited"] = {"sag_limit_m": results.SAG_LIMIT, "design": _design(con.x), "peak_m": pkc,
                            "peak_rpm": rpmc, "static_sag_m": float(f.static_sag(con.x)),
-                           "feasible": bool(f.static_sag(con.x) <= results.SAG_LIMIT * (1 + 1e-6))}
+                           "feasible": bool(con.feasible), "least_sag_m": con.least_sag_m}
     d["reduction_vs_roller_pct"] = 100.0 * (1.0 - pk / d["roller"]["peak_m"])
     d["reduction_vs_roller_sag_limited_pct"] = 100.0 * (1.0 - pkc / d["roller"]["peak_m"])
     d["gep_vs_dof_max_rel_diff"] = results.gep_vs_dof_max_rel_diff("didactic", tuple(opt.x))
@@ -80,9 +85,16 @@ def summary():
     sj = cases.system("commercial", "journal")
     c["journal"] = {"peak_x_m": px, "peak_x_rpm": rx, "peak_z_m": pz, "peak_z_rpm": rz,
                     "load_per_bearing_N": [float(v) for v in sj.weight_shares()]}
-    onset = results.instability_onset_rpm("commercial", "journal")
-    c["journal"]["instability_onset_rpm"] = None if onset is None else onset[0]
-    c["journal"]["instability_mode_hz"] = None if onset is None else onset[1]
+    mj = stability_maps.stability_map("commercial", "journal")
+    c["journal"]["instability_onset_rpm"] = mj.onset_rpm
+    c["journal"]["instability_mode_hz"] = mj.onset_frequency_hz
+    c["journal"]["bearing"] = {k: float(v) for k, v in cases.journal_data("commercial", "calibrated").items()}
+    rs = results.probe_response("commercial", "journal_sensitivity")
+    ms = stability_maps.stability_map("commercial", "journal_sensitivity")
+    c["journal_sensitivity"] = {"peak_x_m": results.peak(rs, 0)[0], "peak_z_m": results.peak(rs, 1)[0],
+                                "instability_onset_rpm": ms.onset_rpm, "instability_mode_hz": ms.onset_frequency_hz,
+                                "bearing": {k: float(v) for k, v in
+                                            cases.journal_data("commercial", "sensitivity").items()}}
     optc = results.optimum("commercial")
     fc = results.objective("commercial")
     rv = results.probe_response("commercial", "ve", tuple(optc.x))
@@ -93,14 +105,56 @@ def summary():
     pvc, rvc = results.peak(results.probe_response("commercial", "ve", tuple(conc.x)))
     c["ve_sag_limited"] = {"sag_limit_m": results.SAG_LIMIT, "design": _design(conc.x), "peak_m": pvc,
                            "peak_rpm": rvc, "static_sag_m": float(fc.static_sag(conc.x)),
-                           "feasible": bool(fc.static_sag(conc.x) <= results.SAG_LIMIT * (1 + 1e-6)),
-                           "min_sag_within_bounds_m": float(fc.static_sag(fc.bounds[:, 0]))}
+                           "feasible": bool(conc.feasible), "least_sag_m": conc.least_sag_m,
+                           "min_sag_within_bounds_m": float(fc.least_sag()[0])}
     jpk = max(px, pz)
     c["reduction_vs_journal_pct"] = 100.0 * (1.0 - pv / jpk)
     c["reduction_vs_journal_sag_limited_pct"] = 100.0 * (1.0 - pvc / jpk)
+    jspk = max(c["journal_sensitivity"]["peak_x_m"], c["journal_sensitivity"]["peak_z_m"])
+    c["reduction_vs_journal_sensitivity_pct"] = 100.0 * (1.0 - pv / jspk)
+    rjv = results.probe_response("commercial", "journal_ve", tuple(optc.x))
+    c["journal_ve"] = {"design": _design(optc.x), "peak_m": results.peak(rjv)[0], "peak_rpm": results.peak(rjv)[1],
+                       "peak_x_m": results.peak(rjv, 0)[0], "peak_z_m": results.peak(rjv, 1)[0]}
+    c["reduction_journal_ve_vs_journal_pct"] = 100.0 * (1.0 - c["journal_ve"]["peak_m"] / jpk)
+    d["stability"] = stability_maps.summary("didactic")
+    c["stability"] = stability_maps.summary("commercial")
     c["rotor_mass_kg"] = float(cases.rotor("commercial").mass)
     d["rotor_mass_kg"] = float(cases.rotor("didactic").mass)
+    _service_summary(out)
     return _round(out)
+
+
+def _service_summary(out):
+    """Design for service (issue 9, notebook 12): robust optima over the temperature band, the
+    nominal optimum's band-worst peak, bounds flags, sheet strain and the commercial area for 1 mm sag."""
+    from . import design
+    for case in cases.CASES:
+        o = out[case]
+        o["robust"] = {}
+        for mat in design.MATERIALS:
+            r = design.robust_summary(case, mat)
+            o["robust"][mat] = {"design": r["design"], "worst_peak_m": r["worst_peak_m"], "worst_T_K": r["worst_T_K"],
+                                "nominal_peak_m": r["nominal_peak_m"], "band_K": r["band_K"], "on_bound": r["on_bound"],
+                                "nominal_optimum_worst_peak_m": r["nominal_design_worst_peak_m"],
+                                "nominal_optimum_peak_m": r["nominal_design_peak_m"]}
+        best, _ = design.best_robust(case)
+        o["robust_best"] = {"material": best, "worst_peak_m": o["robust"][best]["worst_peak_m"]}
+        x = results.optimum(case).x
+        w, tw = design.band_objective(case).worst(x)
+        o["ve"]["band_worst_peak_m"] = w
+        o["ve"]["band_worst_T_K"] = tw
+        o["ve"]["band_K"] = list(design.service_band(case))
+        o["ve"]["on_bound"] = design.on_bound(x, results.objective(case).bounds)
+        st = design.sheet_strain(case, x)
+        o["ve"]["max_sheet_strain"] = st["max_strain"]
+        o["ve"]["strain_limit"] = st["limit"]
+        o["ve"]["strain_exceeds_limit"] = st["exceeds"]
+    a = design.area_for_sag_summary("commercial")
+    out["commercial"]["area_for_sag_limit"] = {"sag_limit_m": a["sag_limit_m"], "area_m2": a["area_m2"],
+                                               "area_ratio": a["area_ratio"], "peak_m": a["peak_m"],
+                                               "free_area_peak_m": a["free_area"]["peak_m"],
+                                               "free_area_design": a["free_area"]["design"],
+                                               "free_area_bounds_m2": a["free_area"]["area_bounds_m2"]}
 
 
 def summary_json(s=None):
@@ -123,6 +177,7 @@ def _median_time(fun, runs):
     return float(np.median(t)), t
 
 
+@single_threaded
 def timings(n_calls=200, runs=TIMING_RUNS, setup_runs=SETUP_RUNS):
     """Cost of one objective evaluation (Eq. 39, didactic rotor, paper-style optimum) by the
     paper's two routes and by the exact low-rank GEP [s], each the median of several runs.
@@ -218,6 +273,37 @@ def _fmt_s(t):
     return f"{t * 1e6:.3g} us"
 
 
+def _band(st):
+    """'0-X rpm' (unstable above X) or 'stable to Y rpm' for one summary stability entry."""
+    if st["onset_rpm"] is None:
+        return f"stable to {st['max_rpm']:.0f} rpm (least log dec {st['min_log_decrement']:.3f})"
+    return f"stable to {st['onset_rpm']:.0f} rpm (onset, {st['onset_frequency_hz']:.1f} Hz {st['onset_whirl']})"
+
+
+def _widening(st, ref):
+    """Stable band of ``st`` over that of ``ref`` [-] (a lower bound when ``st`` is stable throughout)."""
+    if ref["onset_rpm"] is None:
+        return float("nan"), ""
+    top = st["max_rpm"] if st["onset_rpm"] is None else st["onset_rpm"]
+    return top / ref["onset_rpm"], (">= " if st["onset_rpm"] is None else "")
+
+
+def _stability_rows(d, c):
+    """claims.md rows on the paper's stability hypothesis (Sec. 6), from summary.json."""
+    ds, cs = d["stability"], c["stability"]
+    rows = [("Stability (Sec. 6 hypothesis: 'a large rotational speed band in stable conditions'), didactic, "
+             "every mode in 1-500 Hz up to 45000 rpm (3x Fig. 9): roller / roller + sheet / VE / VE sag <= 1 mm",
+             "not studied", " / ".join(_band(ds[k]) for k in ("roller", "roller_sheet", "ve", "ve_sag_limited")),
+             float("nan"))]
+    for ref, what in (("journal", "calibrated journal bearing"), ("journal_sensitivity", "sensitivity-case bearing")):
+        for k, lab in (("ve", "VE support"), ("journal_ve", "journal bearing in VE support")):
+            w, pre = _widening(cs[k], cs[ref])
+            rows.append((f"... commercial, 1-200 Hz up to 30000 rpm: stable band of the {lab} vs the {what} "
+                         f"({_band(cs[ref])})", "not studied",
+                         f"{_band(cs[k])}: band x {pre}{w:.2f}" if np.isfinite(w) else _band(cs[k]), float("nan")))
+    return rows
+
+
 def claims_markdown(s, t=None):
     """claims.md: each claim of the paper, our value and the ratio ours / paper (only where the
     paper gives a number). ``t``: :func:`timings` (optional)."""
@@ -233,9 +319,25 @@ def claims_markdown(s, t=None):
          f"{PAPER_CLAIMS['reduction_vs_journal_pct']:.1f} %", f"{c['reduction_vs_journal_pct']:.2f} %",
          c["reduction_vs_journal_pct"] / PAPER_CLAIMS["reduction_vs_journal_pct"]),
         ("... with the static sag as small as the bounds allow (1 mm is out of reach: "
-         f"{c['ve_sag_limited']['min_sag_within_bounds_m'] * 1e3:.1f} mm at the thinnest sheets; not in the paper)", "-",
+         f"{c['ve_sag_limited']['min_sag_within_bounds_m'] * 1e3:.1f} mm at the thinnest sheets and lightest tuning mass; "
+         "not in the paper)", "-",
          f"{c['reduction_vs_journal_sag_limited_pct']:.2f} %",
          c["reduction_vs_journal_sag_limited_pct"] / PAPER_CLAIMS["reduction_vs_journal_pct"]),
+        ("... vs the sensitivity-case journal bearing (c = 75 um, mu = 0.0208 Pa s; not in the paper)", "-",
+         f"{c['reduction_vs_journal_sensitivity_pct']:.2f} %",
+         c["reduction_vs_journal_sensitivity_pct"] / PAPER_CLAIMS["reduction_vs_journal_pct"]),
+        ("... journal bearing kept and mounted in that VE support (not in the paper)", "-",
+         f"{c['reduction_journal_ve_vs_journal_pct']:.2f} %",
+         c["reduction_journal_ve_vs_journal_pct"] / PAPER_CLAIMS["reduction_vs_journal_pct"]),
+        ("The 25 °C optimum over the 0-50 °C service band (not in the paper): worst peak / peak at 25 °C, "
+         "didactic; commercial", "-",
+         f"{d['ve']['band_worst_peak_m'] / d['ve']['peak_m']:.3f} at {d['ve']['band_worst_T_K'] - 273.15:.0f} °C; "
+         f"{c['ve']['band_worst_peak_m'] / c['ve']['peak_m']:.3f} at {c['ve']['band_worst_T_K'] - 273.15:.0f} °C",
+         float("nan")),
+        ("... the robust (worst-over-band) Butylic optimum: its worst peak / the 25 °C optimum's, didactic; commercial", "-",
+         f"{d['robust']['Butylic']['worst_peak_m'] / d['ve']['band_worst_peak_m']:.3f}; "
+         f"{c['robust']['Butylic']['worst_peak_m'] / c['ve']['band_worst_peak_m']:.3f}", float("nan")),
+    ] + _stability_rows(d, c) + [
         ("Transmissibility also reduced (Fig. 10): peak, roller bearing -> VE support (the paper gives no number)",
          "reduced",
          f"{d['roller']['transmissibility_peak']:.3g} -> {d['ve']['transmissibility_peak']:.3g} "
