@@ -177,6 +177,29 @@ def test_every_control_updates_the_same_figure_without_error(ui):
     assert "computed in" in ui.summary.value and "ms in the kernel" in ui.summary.value
 
 
+def test_band_readout_is_the_robust_objective_of_the_design_shown(ui):
+    """The 0-50 degC band line equals design.band_worst for the design and material shown, and does
+    not move with the sheet-temperature control (the band does not depend on it)."""
+    from rotorlib.paper import design
+    from rotorlib.units import mm_to_m, m_to_um
+    ui.set("material", "Butylic")
+    ui.set("h1", "7.5")
+    lines = []
+    for T in ("10", "40"):
+        ui.set("T", T)
+        line = ui.summary.value.split("worst peak over the 0–50 °C band")[1].split("</tr>")[0]
+        lines.append(line)
+    assert lines[0] == lines[1]
+    st = ui.state
+    x = (mm_to_m(st["h1_mm"]), mm_to_m(st["h2_mm"]), st["m_kg"])
+    peak, T_K = design.band_worst(ui.case, x, "Butylic", tuple(celsius_to_kelvin(t) for t in widgets.BAND_C))
+    um, degC = widgets.band_peak(st)
+    assert um == pytest.approx(float(m_to_um(np.ravel(peak)[0]))) and f"{um:.3g} µm" in lines[0]
+    assert widgets.BAND_C[0] <= degC <= widgets.BAND_C[1] and f"at {degC:.0f} °C" in lines[0]
+    assert um >= st["peak_um"] * (1 - 1e-9) or not (0 <= st["T_C"] <= 50)   # the band contains T = 40 degC
+    assert ui.last_error is None, ui.last_traceback
+
+
 @pytest.mark.parametrize("name, text, match", [
     ("h1", "31", r"h1 \[mm\] must be in"), ("h1", "0", r"h1 \[mm\] must be in"),
     ("h2", "", r"h2 \[mm\] must be a real number"), ("m", "abc", r"m \[kg\] must be a real number; got 'abc'"),

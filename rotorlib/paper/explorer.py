@@ -49,7 +49,7 @@ from .figures.explorer import ExplorerFigure, live_figure, plot_explorer, plot_t
 MATERIALS = ("Butylic", "Neoprene")  #: Table 4 materials offered by the explorer
 #: where the temperature range comes from (shown next to the T control)
 VALIDITY_SOURCE = "assumed: data/assumptions.csv, row common,vem_validity"
-BAND_C = (0.0, 50.0)  #: degC, the service band of the robust objective (readout line, when wired)
+BAND_C = (0.0, 50.0)  #: degC, the service band of the robust objective (the band readout line)
 CONTROLS = ("h1", "h2", "m", "T", "material")  #: the explorer's controls, in display order
 
 
@@ -322,7 +322,22 @@ def readout_html(state, reference, compute_ms=None, band=None):
     return f"<table style='font-size:90%;line-height:1.35'>{cells}</table>"
 
 
-def explorer(case="didactic", band_peak=None):
+def band_peak(state):
+    """Worst peak [um] of the state's design over the 0-50 degC service band, and where [degC].
+
+    The sheet temperature control does not enter: the band is the robust objective's
+    (:func:`rotorlib.paper.design.band_worst`, about 1 ms), for the state's material.
+
+    Notebook: 12_design_for_service.ipynb
+    """
+    from . import design
+    x = (mm_to_m(state["h1_mm"]), mm_to_m(state["h2_mm"]), state["m_kg"])
+    band_K = tuple(celsius_to_kelvin(t) for t in BAND_C)
+    peak, T = design.band_worst(state["case"], x, state["material"], band_K)
+    return float(m_to_um(np.ravel(peak)[0])), float(kelvin_to_celsius(np.ravel(T)[0]))
+
+
+def explorer(case="didactic", band_peak=band_peak):
     """The live explorer: h1, h2 [mm], m [kg], T [degC] and the sheet material.
 
     Each number has a slider (inside the case's design bounds; T inside the material's validity
@@ -342,9 +357,9 @@ def explorer(case="didactic", band_peak=None):
     Parameters
     ----------
     case : {'didactic', 'commercial'}
-    band_peak : callable, optional
+    band_peak : callable or None, optional
         ``band_peak(state) -> (peak [um], T [degC])``: the worst peak over the 0-50 degC band
-        (robust objective), shown as a readout line when given.
+        (robust objective), shown as a readout line; default :func:`band_peak`; None: no line.
 
     Returns
     -------
