@@ -117,9 +117,9 @@ def test_band_moduli_are_eq5_at_each_temperature():
 @pytest.mark.parametrize("case, material", [("didactic", "Butylic"), ("commercial", "Butylic"),
                                             ("didactic", "Neoprene")])
 def test_band_worst_is_not_missed_against_a_dense_sweep(case, material):
-    """The coarse grid + exact refinement finds the max of a 0.25 K sweep (notebook 12 runs the
-    full check: 128 designs per case and material at 0.1 K)."""
-    v = design.band_validation(case, material, n_designs=24, n_dense=201, seed=3,
+    """The coarse grid + exact refinement finds the max of a dense exact sweep: 128 designs per case
+    and material at 0.1 K (notebook 12 shows a smaller sample, 32 designs at 0.2 K)."""
+    v = design.band_validation(case, material, n_designs=128, n_dense=501, seed=3,
                                extra=[results.optimum(case, material).x])
     assert v["max_rel_miss"] <= 1e-9, v
     assert v["max_rel_miss_coarse"] >= v["max_rel_miss"]
@@ -213,7 +213,7 @@ def test_pareto_front_is_monotone_feasible_and_spans_the_trade_off():
     assert np.all(np.diff(pf.peak_m) <= 0)                    # looser sag, never a higher peak
     assert pf.sag_limit_m[0] == pytest.approx(f.least_sag()[0])
     assert pf.peak_m[-1] == pytest.approx(results.optimum("didactic").fun, rel=1e-12)
-    # an interior point against the full hybrid optimum with the same limit (notebook 12: all points)
+    # an interior point against the full hybrid optimum with the same limit (notebook 13: two interior points per front)
     full = results.optimum("didactic", sag_limit=float(pf.sag_limit_m[3]))
     assert pf.peak_m[3] == pytest.approx(full.fun, rel=2e-3)
     np.testing.assert_allclose(f.batch(pf.X), pf.peak_m, rtol=1e-14)

@@ -293,3 +293,30 @@ def test_bench_general_runs_on_a_small_rotor():
     assert res["tasks"]["response"]["new"]["peak_memory_bytes"] > 0
     text = bench_general.format_general(res)
     assert "unbalance response" in text and "| today / new |" in text
+
+
+@pytest.mark.parametrize("case", ["didactic", "commercial"])
+def test_in_place_peak_equals_the_plain_closed_form(case):
+    """SupportObjective._peak_fast (in place, one shared division) against the plain expression of
+    its docstring, for one design, a population and a (P, nT, nf) band evaluation."""
+    from rotorlib.paper import design, results
+    f = results.objective(case)
+    F = f._fast
+
+    def plain(h1, h2, m, GA):
+        k1, k2 = GA * (1.0 / h1), GA * (1.0 / h2)
+        sp = f.kb - f._kb2 / (f._a0 + k1 - k1 * k1 / (k1 + k2 - f.w2 * m)) - f.solver.k_ref
+        sp = sp[..., None, :]
+        q = F["h0"] - sp * (F["A"] + sp * F["B"]) / (1.0 + sp * (F["t"] + sp * F["d"]))
+        return np.sqrt(np.max(q.real ** 2 + q.imag ** 2, axis=(-2, -1)))
+
+    rng = np.random.default_rng(7)
+    b = f.bounds
+    X = b[:, :1] + (b[:, 1:] - b[:, :1]) * rng.random((3, 5))
+    x = X[:, 0]
+    assert f._peak_fast(*x, f.GA) == pytest.approx(plain(*x, f.GA), rel=1e-12)
+    P = (X[0][:, None], X[1][:, None], X[2][:, None])
+    np.testing.assert_allclose(f._peak_fast(*P, f.GA), plain(*P, f.GA), rtol=1e-12)
+    GA = design.band_objective(case).GA[None]                                  # (1, nT, nf)
+    P3 = (X[0][:, None, None], X[1][:, None, None], X[2][:, None, None])
+    np.testing.assert_allclose(f._peak_fast(*P3, GA), plain(*P3, GA), rtol=1e-12)

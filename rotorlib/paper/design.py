@@ -15,7 +15,8 @@
 * :func:`sheet_strain` -- dynamic shear strain of each sheet under the unbalance load, against a
   stated linear-viscoelastic limit (``STRAIN_LIMIT``).
 
-Notebook: 12_design_for_service.ipynb
+Notebooks: 12_design_for_service.ipynb (sag, band, robust optima, strain), 13_pareto_and_area.ipynb,
+14_bounds_sensitivity.ipynb
 """
 import warnings
 from dataclasses import dataclass, field
@@ -458,7 +459,7 @@ def area_for_sag(case, sag_limit, material_name=None):
     -------
     float [m^2] (ValueError if the bearing alone sags more than the limit)
 
-    Notebook: 12_design_for_service.ipynb
+    Notebook: 13_pareto_and_area.ipynb
     """
     sag_limit = checks.positive("sag_limit", sag_limit, "m")
     f = results.objective(case, material_name)
@@ -497,7 +498,7 @@ class ParetoFront:
     >>> bool(np.all(pf.sag_m <= pf.sag_limit_m)), len(pf.peak_m)
     (True, 2)
 
-    Notebook: 12_design_for_service.ipynb
+    Notebook: 13_pareto_and_area.ipynb
     """
 
     sag_limit_m: np.ndarray
@@ -512,7 +513,7 @@ class ParetoFront:
     extra: dict = field(default_factory=dict)
 
 
-PARETO_DE = dict(popsize=8, maxiter=60, tol=1e-4)   #: reduced global stage per front point (checked in notebook 12)
+PARETO_DE = dict(popsize=8, maxiter=60, tol=1e-4)   #: reduced global stage per front point (checked in notebook 13)
 
 
 def pareto_front(case, material_name=None, n_points=40, area_bounds=None, sag_range=None, seed=results.SEED,
@@ -545,7 +546,7 @@ def pareto_front(case, material_name=None, n_points=40, area_bounds=None, sag_ra
     -------
     ParetoFront
 
-    Notebook: 12_design_for_service.ipynb
+    Notebook: 13_pareto_and_area.ipynb
     """
     import time
     n_points = checks.integer("n_points", n_points, 2, 10 ** 4)
@@ -597,7 +598,7 @@ def front(case, material_name=None, area=False, n_points=40):
     """Cached :func:`pareto_front` of a case (``area=True``: the sheet area as a fourth variable
     with the case's default bounds).
 
-    Notebook: 12_design_for_service.ipynb
+    Notebook: 13_pareto_and_area.ipynb
     """
     return pareto_front(case, material_name, n_points, default_area_bounds(case) if area else None)
 
@@ -613,7 +614,7 @@ def area_for_sag_summary(case="commercial", sag_limit=None, material_name=None):
     optimum with A free inside the case's area bounds (``design``, ``peak_m``, ``sag_m``,
     ``feasible``).
 
-    Notebook: 12_design_for_service.ipynb
+    Notebook: 13_pareto_and_area.ipynb
     """
     limit = results.SAG_LIMIT if sag_limit is None else checks.positive("sag_limit", sag_limit, "m")
     f = results.objective(case, material_name)
@@ -633,7 +634,7 @@ def on_bound(x, bounds, rtol=1e-3):
 
     A variable is on a bound when it is within ``rtol`` of the bound, relative to the bound's span.
 
-    Notebook: 12_design_for_service.ipynb
+    Notebooks: 12_design_for_service.ipynb, 14_bounds_sensitivity.ipynb
     """
     x = np.asarray(x, dtype=float)
     b = np.asarray(bounds, dtype=float)
@@ -642,9 +643,17 @@ def on_bound(x, bounds, rtol=1e-3):
     return ", ".join(out) if out else "-"
 
 
-def bounds_sensitivity(objective, result, seed=results.SEED, label="", penalty=None):
+BOUNDS_TOL = 1e-4   #: DE tolerance of the bounds-sensitivity re-runs (the optima's own: 1e-6)
+
+
+def bounds_sensitivity(objective, result, seed=results.SEED, label="", penalty=None, tol=BOUNDS_TOL):
     """For an optimum on bounds: widen each active bound 2x (upper x2, lower /2), re-run the same
     hybrid optimiser and report how far the optimum and its peak move.
+
+    The re-runs stop the global stage at ``tol`` (default 1e-4, the optima's own runs use 1e-6;
+    Nelder-Mead then polishes as usual): on the didactic table this halves the time and changes
+    the new peaks by at most 1.2e-5 relative and the new designs by at most 1.2 % (measured
+    against ``tol=1e-6``), well below the moves the table reports.
 
     Parameters
     ----------
@@ -656,6 +665,8 @@ def bounds_sensitivity(objective, result, seed=results.SEED, label="", penalty=N
         Name of the optimum, copied into the rows.
     penalty : callable, optional
         The constraint penalty the optimum was found with (e.g. ``objective.sag_penalty(limit)``).
+    tol : float
+        Tolerance of the re-runs' global stage (differential evolution), > 0.
 
     Returns
     -------
@@ -663,7 +674,7 @@ def bounds_sensitivity(objective, result, seed=results.SEED, label="", penalty=N
     ``new_bound`` (SI), ``x_old``, ``x_new``, ``peak_old_m``, ``peak_new_m``, ``peak_change_pct``,
     ``max_move_pct`` (largest change of a variable, % of its old value), ``on_bound_new``.
 
-    Notebook: 12_design_for_service.ipynb
+    Notebook: 14_bounds_sensitivity.ipynb
     """
     b = check_bounds(objective.bounds)
     rows = []
@@ -678,7 +689,7 @@ def bounds_sensitivity(objective, result, seed=results.SEED, label="", penalty=N
             wide[i, 1] = 2.0 * b[i, 1]
         else:
             wide[i, 0] = 0.5 * b[i, 0]
-        r = hybrid_minimize(objective, wide, seed=seed, batch=objective.batch, penalty=penalty)
+        r = hybrid_minimize(objective, wide, seed=seed, batch=objective.batch, penalty=penalty, tol=tol)
         move = np.abs(r.x - result.x) / np.abs(result.x)
         rows.append({"optimum": label, "bound": item, "old_bound": float(b[i, 1 if side == "max" else 0]),
                      "new_bound": float(wide[i, 1 if side == "max" else 0]), "x_old": [float(v) for v in result.x],
@@ -698,7 +709,7 @@ def bounds_table(case):
     -------
     list of dict (rows of :func:`bounds_sensitivity`, ``optimum`` naming the optimum)
 
-    Notebook: 12_design_for_service.ipynb
+    Notebook: 14_bounds_sensitivity.ipynb
     """
     rows = []
     f = results.objective(case)

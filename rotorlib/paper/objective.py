@@ -102,13 +102,32 @@ class SupportObjective:
         (..., nf) of sheet moduli times area [N] broadcasting against h1, h2, m: e.g. (nT, nf)
         for several temperatures at once (:class:`rotorlib.paper.design.BandObjective`).
         """
+        # the formulas of _setup_fast, written in place (fewer temporaries: ~1.4x faster than the
+        # plain expression, which the tests keep as the reference) and with one shared division
         F = self._fast
         GA = self.GA if GA is None else GA
-        k1, k2 = GA * (1.0 / h1), GA * (1.0 / h2)
-        sp = self.kb - self._kb2 / (self._a0 + k1 - k1 * k1 / (k1 + k2 - self.w2 * m)) - self.solver.k_ref
-        sp = sp[..., None, :]                                           # (..., 1, nf)
-        q = F["h0"] - sp * (F["A"] + sp * F["B"]) / (1.0 + sp * (F["t"] + sp * F["d"]))   # (..., o, nf)
-        return np.sqrt(np.max(q.real ** 2 + q.imag ** 2, axis=(-2, -1)))
+        inv1, inv2 = 1.0 / h1, 1.0 / h2
+        k1 = GA * inv1
+        den = GA * (inv1 + inv2)
+        den -= self.w2 * m                                               # k1 + k2 - Omega^2 m
+        t = k1 * k1
+        t /= den
+        np.subtract(k1, t, out=t)
+        t += self._a0                                                    # a0 + k1 - k1^2 / (k1 + k2 - Omega^2 m)
+        sp = self._kb2 / t
+        np.subtract(self.kb - self.solver.k_ref, sp, out=sp)             # s = k_eq - k_ref
+        D = F["d"] * sp
+        D += F["t"]
+        D *= sp
+        D += 1.0                                                         # 1 + s (t + s d)
+        r = (sp / D)[..., None, :]                                       # (..., 1, nf)
+        q = F["B"] * sp[..., None, :]
+        q += F["A"]
+        q *= r
+        np.subtract(F["h0"], q, out=q)                                   # q = h0 - s (A + s B) / (1 + s (t + s d))
+        q2 = q.view(float)
+        q2 *= q2
+        return np.sqrt(np.max(q2[..., 0::2] + q2[..., 1::2], axis=(-2, -1)))
 
     def at(self, temperature_K=None, material=None):
         """The same objective at another sheet temperature [K] and/or material, sharing the

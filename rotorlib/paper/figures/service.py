@@ -1,4 +1,4 @@
-"""Figures of the design for service (issue 9, notebook 12): peak over the temperature band for the
+"""Figures of the design for service (issue 9, notebooks 12-13): peak over the temperature band for the
 nominal and the robust optimum, the price of robustness, the Pareto fronts peak vs static sag and
 the sheet strain. Each function computes what it needs with the defaults of
 :mod:`rotorlib.paper.design` (or takes it as keyword arguments), returns ``(fig, axes)`` and never shows.
@@ -118,7 +118,7 @@ def service_pareto(fronts=None):
     -------
     fig, axes (2,)
 
-    Notebook: 12_design_for_service.ipynb
+    Notebook: 13_pareto_and_area.ipynb
     """
     keys = [("didactic", False), ("commercial", False), ("commercial", True)]
     if fronts is None:
