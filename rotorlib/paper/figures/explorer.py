@@ -111,6 +111,7 @@ class ExplorerFigure:
             x.set_title(title, pad=34 if reference is not None else 22, fontsize=10)
         self.suptitle = fig.suptitle("", fontsize=10)
         self._has_limits, self._background, self._background_key = False, None, None
+        self._backgrounds = {}        # (canvas size, dpi, title, y limits) -> rendered background
         self._limits(state)
         self._title(state)
         fig.tight_layout()            # once: the axes keep these positions for the life of the figure
@@ -138,14 +139,16 @@ class ExplorerFigure:
         return _log_limits(amps, low_floor=floor, pad=1.0), _log_limits(trs, pad=1.0)
 
     def _limits(self, state):
-        """Set the y limits only when the data leave them or leave them mostly empty (log axes, a
-        factor 3 of headroom each side), so that most updates keep the axes -- and their ticks --
-        unchanged. Returns True when a limit changed."""
+        """Set the y limits only when the data leave them or leave them mostly empty, so that most
+        updates keep the axes -- and their ticks -- unchanged. Limits are whole decades (log axes,
+        at least a factor 2 of headroom each side, at most 2 decades), so that the same few pairs
+        recur and their rendered backgrounds can be reused (:meth:`render`). Returns True when a
+        limit changed."""
         changed = False
         for ax, (lo, hi) in zip(self.axes, self._wanted(state)):
             cur = ax.get_ylim() if self._has_limits else None
-            if cur is None or not (cur[0] <= lo and cur[1] >= hi * 1.1 and cur[0] >= lo / 10.0 and cur[1] <= hi * 20.0):
-                ax.set_ylim(lo / 3.0, hi * 3.0)
+            if cur is None or not (cur[0] <= lo and cur[1] >= hi * 1.1 and cur[0] >= lo / 100.0 and cur[1] <= hi * 100.0):
+                ax.set_ylim(10.0 ** np.floor(np.log10(lo / 2.0)), 10.0 ** np.ceil(np.log10(hi * 2.0)))
                 changed = True
         self._has_limits = True
         self.limits_changed = changed
@@ -174,15 +177,20 @@ class ExplorerFigure:
         """Render the figure into its Agg-based canvas's buffer (Agg, webagg, ipympl): the axes,
         ticks, grid and reference curves are drawn in full only when the limits, the title or the
         canvas size changed, and kept as a background; otherwise the background is restored and
-        only :attr:`dynamic` is drawn over it. Returns 'full' or 'blit'. The caller sends the
-        buffer (``canvas.blit()`` on ipympl).
+        only :attr:`dynamic` is drawn over it. Backgrounds are kept per (canvas size, title, y limits),
+        so returning to limits seen before is a blit too. Returns 'full' or 'blit'. The caller sends
+        the buffer (``canvas.blit()`` on ipympl).
         """
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         canvas = self.fig.canvas
         if not isinstance(canvas, FigureCanvasAgg):
             raise TypeError(f"render needs an Agg-based canvas; got {type(canvas).__name__}")
-        key = (canvas.get_width_height(physical=True), self.fig.dpi, self.suptitle.get_text())
+        key = (canvas.get_width_height(physical=True), self.fig.dpi, self.suptitle.get_text(),
+               tuple(tuple(ax.get_ylim()) for ax in self.axes))
         if self._background is None or self._background_key != key:
+            self._background = self._backgrounds.get(key)
+            self._background_key = key if self._background is not None else None
+        if self._background is None:
             hidden = self.dynamic + self.overlay
             for a in hidden:
                 a.set_visible(False)
@@ -190,6 +198,9 @@ class ExplorerFigure:
                 FigureCanvasAgg.draw(canvas)        # into the buffer only (no send on webagg/ipympl)
                 self._background = canvas.copy_from_bbox(self.fig.bbox)
                 self._background_key = key
+                if len(self._backgrounds) >= 24:        # a few MB each at most; keep the recent ones
+                    self._backgrounds.pop(next(iter(self._backgrounds)))
+                self._backgrounds[key] = self._background
             finally:
                 for a in hidden:
                     a.set_visible(True)
