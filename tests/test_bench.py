@@ -95,3 +95,19 @@ def test_bad_input():
         bench.main(["--runs", "0"])
     with pytest.raises(SystemExit):
         bench.main(["--sections", "paper,nonsense"])
+
+
+def test_bench_browser_section_reads_the_latency_file(tmp_path, monkeypatch, capsys):
+    """`python -m rotorlib.bench --sections browser` prints the file `pytest -m browser` wrote, or says
+    it is missing (it starts no browser)."""
+    import json
+    monkeypatch.setenv("ROTORLIB_BENCH_DIR", str(tmp_path))
+    assert bench.main(["--sections", "browser"]) == 0
+    assert "not measured" in capsys.readouterr().out
+    data = {"schema": 1, "target_ms": 100.0, "latency_ms": {"didactic": {"h1": {"median_ms": 80.0, "max_ms": 90.0, "moves": 6},
+                                                                          "T": {"median_ms": 120.0, "max_ms": 130.0, "moves": 6}}}}
+    (tmp_path / "browser-latency.json").write_text(json.dumps(data))
+    assert bench.main(["--sections", "browser", "--json", str(tmp_path / "b.json")]) == 0
+    out = capsys.readouterr().out
+    assert "didactic" in out and " NO" in out and " yes" in out
+    assert json.loads((tmp_path / "b.json").read_text())["browser"]["latency_ms"]["didactic"]["T"]["median_ms"] == 120.0

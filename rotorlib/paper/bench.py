@@ -459,7 +459,7 @@ def format_table(results):
     return "\n".join(lines)
 
 
-SECTIONS = ("paper", "general", "stability", "service")  #: sections of ``python -m rotorlib.bench``, in order
+SECTIONS = ("paper", "general", "stability", "service", "browser")  #: sections of ``python -m rotorlib.bench``, in order
 
 
 def _section_general(runs):
@@ -479,6 +479,17 @@ def _section_service(runs):
     from .bench_service import format_service, run_service
     res = run_service(runs=min(runs, 3))
     return res, format_service(res)
+
+
+def _section_browser():
+    """The in-browser slider latency, read from the file ``pytest -m browser`` writes (no browser is
+    started here): (dict or None, text)."""
+    from . import bench_browser
+    path = bench_browser.find_latency_file()
+    if path is None:
+        return None, (f"not measured: no {bench_browser.FILE_NAME} in $ROTORLIB_BENCH_DIR or the current directory "
+                      "(`pytest -m browser` writes it)")
+    return bench_browser.read_browser_latency(path), bench_browser.format_browser_latency(path)
 
 
 def main(argv=None):
@@ -523,8 +534,10 @@ def main(argv=None):
             res, text = _section_general(min(a.runs, 3))
         elif name == "stability":
             res, text = _section_stability(a.runs)
-        else:
+        elif name == "service":
             res, text = _section_service(a.runs)
+        else:
+            res, text = _section_browser()
         out[name] = res
         print(f"## {name}\n")
         print(text)
