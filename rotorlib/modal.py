@@ -82,7 +82,6 @@ def system_matrices(system, spin, trial_omega=None):
         if not all(s.viscous for _, s in system.supports):
             raise ValueError("trial_omega [rad/s] is needed: some supports depend on frequency "
                              "(use auxiliary_campbell or natural_frequencies_fd)")
-        n = r.n_dof
         M, K, C = r.M.copy(), r.K.astype(complex), spin * r.G
         C = C.astype(complex)
         for node, s in system.supports:

@@ -12,8 +12,8 @@ from matplotlib.patches import Circle, FancyBboxPatch, Polygon, Rectangle
 
 from ...element import shape_functions
 from ...plots.common import plt
-from ...plots.schematics import (C_FRAME, C_MASS, C_NODE, C_SHAFT, C_SHELL, C_VEM, _canvas, _chain, _rotor_line,
-                                 arrow, curved_arrow, dashpot, ground, mass, node, spring, spring_damper)
+from ...plots.schematics import (C_FRAME, C_MASS, C_SHAFT, C_SHELL, C_VEM, _canvas, _chain, _rotor_line,
+                                 arrow, curved_arrow, ground, node, spring)
 
 
 # ====================================================================== Fig. 1
@@ -94,7 +94,7 @@ def fig02_compound_system(ax=None):
         node(ax, (x, 0.0), None, fc="tab:red", r=0.12)
         ax.text(x, 0.5, f"Node {name}", ha="center", fontsize=10, color="tab:red")
         m_lab = "m$_1$" if name == "I" else "m$_2$"
-        _chain(ax, x, -0.14, (f"k$_b$, c$_b$", "m$_{bs}$", f"k(Ω)$_{{{name}1}}$", m_lab, f"k(Ω)$_{{{name}2}}$"),
+        _chain(ax, x, -0.14, ("k$_b$, c$_b$", "m$_{bs}$", f"k(Ω)$_{{{name}1}}$", m_lab, f"k(Ω)$_{{{name}2}}$"),
                dof_labels=dofs)
     ax.text(5.0, -2.0, "added DOFs per direction:\nshell and tuning mass\nof each support\n"
             "(Eq. 6–9: K$_{ad}$, M$_{ad}$)", ha="center", va="center", fontsize=9, color="0.25")
