@@ -143,25 +143,8 @@ def finite(name, value, unit="-"):
         if not math.isfinite(v):
             fail(name, unit, "be finite (no NaN or inf)", _num(v))
         return np.asarray(v)
-    if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
-        _not_real(name, unit, value)
-    try:
-        raw = np.asarray(value)
-    except (TypeError, ValueError):          # ragged nested sequences
-        fail(name, unit, "be a real number or a regular (non-ragged) array of them", f"a {type(value).__name__}",
-             kind=InputTypeError)
-    if raw.dtype.kind == "b" or (raw.dtype.kind in "USVO" and not _numeric_objects(raw)):
-        _not_real(name, unit, value)
-    if raw.dtype.kind == "c":
-        if np.any(raw.imag != 0):
-            fail(name, unit, "be real", describe(value),
-                 note=" (a complex value would lose its imaginary part; use a loss-factor spring "
-                      "or a complex-valued parameter for damping)", kind=InputTypeError)
-        raw = raw.real
-    try:
-        arr = np.asarray(raw, dtype=float)
-    except (TypeError, ValueError, OverflowError):
-        _not_real(name, unit, value)
+    arr = _real_array(name, value, unit, " (a complex value would lose its imaginary part; use a loss-factor "
+                                         "spring or a complex-valued parameter for damping)")
     if not np.isfinite(arr).all():
         if arr.ndim == 0:
             fail(name, unit, "be finite (no NaN or inf)", _num(float(arr)))
@@ -177,21 +160,29 @@ def real_values(name, value, unit="-"):
     with a non-zero imaginary part) but NaN and inf pass through (unit conversions of padded data)."""
     if type(value) in _REAL_SCALARS:
         return np.asarray(float(value) if not isinstance(value, int) or abs(value) < 2 ** 1023 else math.inf)
+    return _real_array(name, value, unit, " (a complex value would lose its imaginary part)")
+
+
+def _real_array(name, value, unit, complex_note):
+    """``value`` (not a plain number) as a float array: text, bool, None, objects, ragged sequences
+    and complex values with a non-zero imaginary part are refused (InputTypeError); NaN and inf pass."""
     if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
         _not_real(name, unit, value)
     try:
         raw = np.asarray(value)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError):          # ragged nested sequences
         fail(name, unit, "be a real number or a regular (non-ragged) array of them", f"a {type(value).__name__}",
              kind=InputTypeError)
     if raw.dtype.kind == "b" or (raw.dtype.kind in "USVO" and not _numeric_objects(raw)):
         _not_real(name, unit, value)
     if raw.dtype.kind == "c":
         if np.any(raw.imag != 0):
-            fail(name, unit, "be real", describe(value), note=" (a complex value would lose its imaginary part)",
-                 kind=InputTypeError)
+            fail(name, unit, "be real", describe(value), note=complex_note, kind=InputTypeError)
         raw = raw.real
-    return np.asarray(raw, dtype=float)
+    try:
+        return np.asarray(raw, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        _not_real(name, unit, value)
 
 
 def _limits(unit, bounds):

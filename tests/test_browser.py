@@ -210,6 +210,15 @@ def _launch(pw, chromium, workdir, name):
                                                  args=CHROMIUM_ARGS, viewport={"width": 1400, "height": 1000})
 
 
+def _open_page(pw, chromium, workdir, failing, name):
+    """(context, page, watch): a page in a fresh Chromium profile, watched for errors and kept for
+    the failure report."""
+    ctx = _launch(pw, chromium, workdir, name)
+    page = ctx.new_page()
+    failing.pages.append((page, name))
+    return ctx, page, PageWatch(page)
+
+
 # ------------------------------------------------------------------------------------ moves
 def _measure(page, root, ev, key, action, what):
     """Latency [ms] from the next `ev` input event (key `key`) to changed canvas pixels."""
@@ -389,10 +398,7 @@ def test_explorer_live_in_jupyterlab(workdir):
                   workdir, "lab.log", "/api/status", port)
     try:
         with sync_playwright() as pw, Diagnose(workdir) as failing:
-            ctx = _launch(pw, chromium, workdir, "lab")
-            page = ctx.new_page()
-            watch = PageWatch(page)
-            failing.pages.append((page, "lab"))
+            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "lab")
             page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK.name}")
             _kernel_ready(page)
             page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
@@ -448,10 +454,7 @@ def test_explorer_as_voila_dashboard(workdir):
                      "--Voila.port_retries=0", NOTEBOOK.name], workdir, "voila.log", None, port)
     try:
         with sync_playwright() as pw, Diagnose(workdir) as failing:
-            ctx = _launch(pw, chromium, workdir, "voila")
-            page = ctx.new_page()
-            watch = PageWatch(page)
-            failing.pages.append((page, "voila"))
+            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "voila")
             page.goto(f"http://127.0.0.1:{port}/", timeout=RUN_ALL_TIMEOUT_MS)
             root = ".rotorlib-explorer-didactic"
             page.wait_for_function(f"() => {{ const c = document.querySelector('{root} .rotorlib-canvas canvas');"
