@@ -705,7 +705,8 @@ def time_redraw(n=10, case="didactic"):
     -------
     dict
         {'blit': median [s], 'full': median [s]} (n updates each: small h1 steps, then jumps
-        between the two ends of the mass range).
+        between the two ends of the mass range with the kept backgrounds dropped, as for limits
+        not seen before).
 
     Notebook: 10_explorer.ipynb
     """
@@ -721,7 +722,10 @@ def time_redraw(n=10, case="didactic"):
     jumps = [explorer_state(b["h1_mm"][0], b["h2_mm"][0], b["m_kg"][k % 2], ref["T_C"], ref["material"], case)
              for k in range(n)]
     times = {"blit": [], "full": []}
-    for st in small + jumps:
+    for k, st in enumerate(small + jumps):
+        if k >= len(small):               # a limit change to limits not seen before: no kept background
+            ef._backgrounds.clear()
+            ef._background = None
         t0 = time.perf_counter()
         ef.update(st)
         mode = ef.render()
