@@ -298,3 +298,22 @@ def test_browser_latency_file_is_read_and_formatted(tmp_path):
     assert "didactic" in text and "42" in text and "NO" in text and "yes" in text
     md = bench_browser.format_browser_latency(tmp_path / bench_browser.FILE_NAME, markdown=True)
     assert md.startswith("| rotor | control |") and md.count("\n|") >= 3
+
+
+def test_material_view_moves_its_curves_in_place_and_records_errors():
+    """Notebook 01's temperature slider: one figure, curves moved in place; a callback exception is
+    kept in .errors (no Output widget swallows it); out-of-range values are refused."""
+    from rotorlib.material import load_table4
+    mats = load_table4()
+    v = widgets.material_view(mats, (-20.0, 80.0))
+    line = v.artists["lines"][0][0]
+    v.set(60.0)
+    assert v.artists["lines"][0][0] is line and v.errors == []
+    m0 = v.artists["materials"][0]
+    np.testing.assert_allclose(line.get_ydata() * 1e6, m0.storage_modulus(2 * np.pi * v.artists["f"], celsius_to_kelvin(60.0)))
+    with pytest.raises(ValueError, match=r"T_C \[degC\] must be in"):
+        v.set(95.0)
+
+    v.artists["lines"] = None                                  # break the callback's data
+    v.set(25.0)
+    assert len(v.errors) == 1 and isinstance(v.errors[0][0], TypeError) and "Internal error" in v.children[1].value

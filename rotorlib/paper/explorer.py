@@ -661,6 +661,55 @@ def _ui_class():
     return _make_ui_class()
 
 
+def material_view(materials, T_range_C, T_C=25.0):
+    """A temperature slider over both Table 4 materials' storage modulus and loss factor, drawn
+    once on an ipympl canvas and moved in place (notebook 01). No ``Output`` widget (see the
+    module docstring); an exception in the callback is kept in ``.errors`` (the notebook's checks
+    assert it is empty) and shown under the slider.
+
+    Parameters
+    ----------
+    materials : dict or sequence of FractionalMaterial
+    T_range_C : (float, float)
+        Slider range [degC], inside every material's validity range.
+    T_C : float
+        Initial temperature [degC].
+
+    Returns
+    -------
+    ipywidgets.VBox with ``.slider``, ``.fig``, ``.artists``, ``.errors`` and ``.set(T_C)``.
+
+    Notebook: 01_viscoelastic_material.ipynb
+    """
+    import ipywidgets as w
+    from ..plots.material import draw_material_at_temperature, update_material_at_temperature
+    lo, hi = (float(v) for v in T_range_C)
+    T_C = checks.in_range("T_C", T_C, "degC", lo, hi, low_open=False, high_open=False)
+    fig, canvas = live_figure(figsize=(9.0, 3.6))
+    axes = fig.subplots(1, 2)
+    artists = draw_material_at_temperature(axes, celsius_to_kelvin(T_C), materials)
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
+    slider = w.FloatSlider(value=T_C, min=lo, max=hi, step=5.0, description="T [°C]", continuous_update=False)
+    message = w.HTML()
+    box = w.VBox([slider, message, canvas])
+    box.slider, box.fig, box.artists, box.errors = slider, fig, artists, []
+
+    def on_change(change):
+        try:
+            update_material_at_temperature(artists, celsius_to_kelvin(change["new"]))
+            canvas.draw_idle()
+        except Exception as e:        # noqa: BLE001 - recorded, shown, and failed by the notebook's checks
+            box.errors.append((e, traceback.format_exc()))
+            message.value = f"<span style='color:#b00'><b>Internal error:</b> {html.escape(repr(e))}</span>"
+    slider.observe(on_change, "value")
+
+    def set_T(value):
+        slider.value = checks.in_range("T_C", value, "degC", lo, hi, low_open=False, high_open=False)
+        return box
+    box.set = set_T
+    return box
+
+
 def time_update(n=20, case="didactic"):
     """Median computation time [s] of one explorer update (no drawing).
 

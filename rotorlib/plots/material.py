@@ -88,16 +88,27 @@ def plot_material_at_temperature(temperature_K, materials=None, frequency_hz=Non
 
     Returns (fig, (ax_modulus, ax_loss)). Notebook: 01_viscoelastic_material.ipynb
     """
+    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.6))
+    draw_material_at_temperature(axes, temperature_K, materials, frequency_hz, band_hz)
+    fig.tight_layout()
+    return fig, tuple(axes)
+
+
+def draw_material_at_temperature(axes, temperature_K, materials=None, frequency_hz=None, band_hz=ROTOR_BAND_HZ):
+    """Draw :func:`plot_material_at_temperature` into two existing axes; returns the artists that
+    :func:`update_material_at_temperature` changes (a live slider moves them in place).
+
+    Notebook: 01_viscoelastic_material.ipynb
+    """
+    a, b = axes
     mats = _materials(materials)
     f = DEFAULT_FREQUENCY_HZ if frequency_hz is None else np.asarray(frequency_hz, dtype=float)
-    w = hz_to_rad_s(f)
-    fig, (a, b) = plt.subplots(1, 2, figsize=(9.0, 3.6))
+    art = {"f": f, "materials": mats, "lines": []}
     for mat, c in zip(mats, ("tab:purple", "tab:green", "tab:brown")):
-        a.loglog(f, mat.storage_modulus(w, temperature_K) / MPA, color=c, label=mat.name)
-        b.semilogx(f, mat.loss_factor(w, temperature_K), color=c, label=mat.name)
-        fp = rad_s_to_hz(mat.peak_loss_reduced_frequency() / mat.shift_factor(temperature_K))
-        if f[0] <= fp <= f[-1]:
-            b.plot(fp, mat.peak_loss_factor(), "o", color=c, mfc="none")
+        g, = a.loglog(f, f * 0 + 1.0, color=c, label=mat.name)
+        eta, = b.semilogx(f, f * 0, color=c, label=mat.name)
+        peak, = b.plot([], [], "o", color=c, mfc="none")
+        art["lines"].append((g, eta, peak))
     for x in (a, b):
         if band_hz is not None:
             x.axvspan(max(band_hz[0], f[0]), band_hz[1], color="0.85", zorder=0)
@@ -105,12 +116,34 @@ def plot_material_at_temperature(temperature_K, materials=None, frequency_hz=Non
         x.set_xlabel("Frequency [Hz]")
     a.set_ylabel("Storage modulus Re G [MPa]")
     b.set_ylabel("Loss factor η [-]")
-    b.set_ylim(0, None)
     a.legend(fontsize=8)
-    fig.suptitle(f"T = {float(kelvin_to_celsius(temperature_K)):.1f} °C ({float(temperature_K):.2f} K);"
-                 " circles: loss-factor peak; grey: rotor band")
-    fig.tight_layout()
-    return fig, (a, b)
+    art["title"] = a.figure.suptitle("")
+    update_material_at_temperature(art, temperature_K)
+    return art
+
+
+def update_material_at_temperature(artists, temperature_K):
+    """Move the curves drawn by :func:`draw_material_at_temperature` to another temperature [K]
+    (artists' data and the y limits; nothing is rebuilt).
+
+    Notebook: 01_viscoelastic_material.ipynb
+    """
+    f, w = artists["f"], hz_to_rad_s(artists["f"])
+    gmin, gmax, emax = np.inf, 0.0, 0.0
+    for mat, (g, eta, peak) in zip(artists["materials"], artists["lines"]):
+        G = mat.storage_modulus(w, temperature_K) / MPA
+        e = mat.loss_factor(w, temperature_K)
+        g.set_ydata(G)
+        eta.set_ydata(e)
+        fp = rad_s_to_hz(mat.peak_loss_reduced_frequency() / mat.shift_factor(temperature_K))
+        peak.set_data(([fp], [mat.peak_loss_factor()]) if f[0] <= fp <= f[-1] else ([], []))
+        gmin, gmax, emax = min(gmin, G.min()), max(gmax, G.max()), max(emax, e.max(), mat.peak_loss_factor())
+    a, b = artists["lines"][0][0].axes, artists["lines"][0][1].axes
+    a.set_ylim(gmin / 1.5, gmax * 1.5)
+    b.set_ylim(0.0, 1.08 * emax)
+    artists["title"].set_text(f"T = {float(kelvin_to_celsius(temperature_K)):.1f} °C ({float(temperature_K):.2f} K);"
+                              " circles: loss-factor peak; grey: rotor band")
+    return artists
 
 
 def plot_nomogram(material, temperatures_K=None, reduced_hz=None, frequency_limits_hz=(1e-1, 1e4)):

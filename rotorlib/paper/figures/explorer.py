@@ -308,14 +308,14 @@ def _live_canvas_class():
     return LiveCanvas
 
 
-def live_figure():
+def live_figure(figsize=FIGSIZE):
     """A matplotlib Figure on an ipympl canvas widget (not registered with pyplot, so it works
     whatever ``%matplotlib`` backend the notebook uses); returns (fig, canvas).
 
     Notebook: 10_explorer.ipynb
     """
     FigureManager = _import_ipympl().FigureManager
-    fig = Figure(figsize=FIGSIZE, dpi=DPI)
+    fig = Figure(figsize=figsize, dpi=DPI)
     canvas = _live_canvas_class()(fig)
     FigureManager(canvas, 0)          # the manager wires the canvas's messages; not put in pyplot's registry
     canvas.header_visible = False
