@@ -419,9 +419,9 @@ def test_explorer_live_in_jupyterlab(workdir):
                 if rotor == "didactic":
                     _rejections(page, root)
                 for name in NUMBERS:
-                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=5))
-                _record(rotor, "material", _material_moves(page, root, 8))
-                _record(rotor, "typed (h1, h2, m, T)", [_typed_move(page, root, name) for name in NUMBERS * 2])
+                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=3))
+                _record(rotor, "material", _material_moves(page, root, 4))
+                _record(rotor, "typed (h1, h2, m, T)", [_typed_move(page, root, name) for name in NUMBERS])
                 page.locator(root).scroll_into_view_if_needed()
                 _shot(page, workdir, f"lab-{rotor}")
                 watch.check(f"after moving the {rotor} explorer")

@@ -177,30 +177,6 @@ def test_every_control_updates_the_same_figure_without_error(ui):
     assert "computed in" in ui.summary.value and "ms in the kernel" in ui.summary.value
 
 
-def test_a_browser_change_draws_first_and_the_text_follows(ui):
-    """A change from the browser (ipywidgets' set_state, as a comm message applies it, inside the
-    kernel's event loop) redraws at once; the readout and the boxes follow TEXT_DELAY_S later,
-    and a newer change replaces a pending text update."""
-    import asyncio
-    ui.set("h1", "8")
-    before, box8 = ui.summary.value, ui.boxes["h1"].value
-    s = ui.sliders["h1"]
-
-    async def moves():
-        s.set_state({"value": 9.0})
-        assert ui.state["h1_mm"] == 9.0                                  # drawn at once
-        np.testing.assert_array_equal(ui.figure.lines["amplitude"].get_ydata(), ui.state["amplitude_um"])
-        assert ui._text_handle is not None                                 # text pending ...
-        assert ui.summary.value == before and ui.boxes["h1"].value == box8, (before, ui.summary.value)
-        s.set_state({"value": 11.0})                                      # replaces the pending one
-        await asyncio.sleep(3 * widgets.TEXT_DELAY_S)
-
-    asyncio.run(moves())
-    assert ui.state["h1_mm"] == 11.0 and ui.boxes["h1"].value == format(11.0, ui.spec["h1"][3])
-    assert ui.summary.value == widgets.readout_html(ui.state, ui.reference, ui.compute_ms, widgets.band_peak(ui.state))
-    assert ui._text_handle is None and ui.last_error is None, ui.last_traceback
-
-
 def test_band_readout_is_the_robust_objective_of_the_design_shown(ui):
     """The 0-50 degC band line equals design.band_worst for the design and material shown, and does
     not move with the sheet-temperature control (the band does not depend on it)."""

@@ -407,8 +407,6 @@ def _make_ui_class():
             self.case, self.band_peak = case, band_peak
             self.state, self.rejection, self.errors = None, None, []
             self.callback_ms = []     # wall time of each completed callback [ms] (kernel side of a move)
-            self._from_browser, self._text_handle = False, None
-            self._typed = {}          # control -> typed value not yet shown by its slider (see _text)
             self.compute_ms, self.last_render = None, None
             self.reference = r = reference_state(case)
             b = design_bounds_display(case)
@@ -468,17 +466,11 @@ def _make_ui_class():
         def _guard(self, fn, name):
             def callback(change):
                 t0 = time.perf_counter()
-                # a change that arrives from the browser is applied while ipywidgets holds its
-                # property lock; one made by Python code (ui.set, a notebook cell) is not
-                owner = change.get("owner") if isinstance(change, dict) else None
-                self._from_browser = bool(getattr(owner, "_property_lock", None))
                 try:
                     fn(name, change)
                     self.callback_ms.append(1e3 * (time.perf_counter() - t0))
                 except Exception as e:        # noqa: BLE001 - recorded, shown, and failed by the tests
                     self._record_error(e, name)
-                finally:
-                    self._from_browser = False
             return callback
 
         def _record_error(self, e, name):
@@ -507,8 +499,8 @@ def _make_ui_class():
         def _on_slider(self, name, change):
             if self._hold:
                 return
-            self._typed.pop(name, None)           # the slider's own value supersedes a typed one
-            self.update()                         # the box follows with the text (update)
+            self._sync_box(name)
+            self.update()
 
         def _on_box(self, name, change):
             if self._hold:
@@ -523,18 +515,23 @@ def _make_ui_class():
             except ValueError as e:
                 self._reject(name, str(e))
                 return
-            # drawn at once; the slider is moved to v (inside its range: no clamping) with the text
-            self._typed[name] = v
+            self._hold = True
+            try:
+                self.sliders[name].value = v      # inside the slider's range: no clamping
+            finally:
+                self._hold = False
             self.update()
 
         def _on_material(self, name, change):
             lo, hi = temperature_range_c(change["new"])
+            self._set_t_source()
             self._hold = True
             try:
                 T = self.T
                 T.min, T.max = min(lo, T.min), max(hi, T.max)
                 T.min, T.max = lo, hi
                 self.spec["T"] = ("degC", (lo, hi)) + self.spec["T"][2:]
+                self._sync_box("T")
             finally:
                 self._hold = False
             self.update()
@@ -548,10 +545,9 @@ def _make_ui_class():
 
         # -- public
         def values(self):
-            """The controls' values as keyword arguments of :func:`explorer_state` (a typed value
-            counts before its slider has followed it)."""
-            v = {n: self._typed.get(n, self.sliders[n].value) for n in ("h1", "h2", "m", "T")}
-            return dict(h1_mm=v["h1"], h2_mm=v["h2"], m_kg=v["m"], T_C=v["T"], material_name=self.material.value)
+            """The controls' values as keyword arguments of :func:`explorer_state`."""
+            return dict(h1_mm=self.h1.value, h2_mm=self.h2.value, m_kg=self.m.value, T_C=self.T.value,
+                        material_name=self.material.value)
 
         def set(self, name, value):
             """Act as a user: type ``value`` into control ``name`` ('h1', 'h2', 'm', 'T') and press
@@ -588,44 +584,12 @@ def _make_ui_class():
                 # store the image as a bare base64 string the browser cannot load -- and the view asks
                 # for a full draw when it initialises.
                 self.canvas.blit()
-            self._text(st)
-            return st
-
-        def _text(self, st):
-            """The readout, the message line and the text boxes for state ``st``. After a change
-            from the browser they follow the plot by :data:`TEXT_DELAY_S` (the kernel's event loop),
-            so that the browser decodes and paints the plot first; a newer change replaces a pending
-            update. Python-made changes (ui.set, tests, cells) update the text at once."""
-            if self._text_handle is not None:
-                self._text_handle.cancel()
-                self._text_handle = None
-            loop = _running_loop() if self._from_browser else None
-            if loop is None:
-                self._apply_text(st)
-                return
-
-            def later():
-                self._text_handle = None
-                try:
-                    self._apply_text(st)
-                except Exception as e:        # noqa: BLE001 - recorded like any callback's
-                    self._record_error(e, "readout")
-            self._text_handle = loop.call_later(TEXT_DELAY_S, later)
-
-        def _apply_text(self, st):
-            self._hold = True
-            try:
-                for name, v in self._typed.items():   # typed values: the sliders follow
-                    self.sliders[name].value = v
-            finally:
-                self._hold = False
-            self._typed.clear()
-            self._set_t_source()
             self.message.value = ""
-            for name in self.boxes:               # the boxes show the sliders' values (a refused text too)
+            for name in self.boxes:               # a box left holding a refused text shows the value again
                 self._sync_box(name)
             band = self.band_peak(st) if self.band_peak is not None else None
             self.summary.value = readout_html(st, self.reference, self.compute_ms, band)
+            return st
 
         def still(self):
             """Display a still of the current figure with a note that the controls need a live
@@ -641,18 +605,6 @@ def _make_ui_class():
             self.still()                                                   # its static stand-in
 
     return ExplorerUI
-
-
-TEXT_DELAY_S = 0.05   #: [s] the readout follows a browser-made change by this much (the plot first)
-
-
-def _running_loop():
-    """The running asyncio event loop (the kernel's, inside a widget callback), or None."""
-    import asyncio
-    try:
-        return asyncio.get_running_loop()
-    except RuntimeError:
-        return None
 
 
 @lru_cache(maxsize=None)
