@@ -406,7 +406,6 @@ def _make_ui_class():
                 raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
             self.case, self.band_peak = case, band_peak
             self.state, self.rejection, self.errors = None, None, []
-            self.callback_ms = []     # wall time of each completed callback [ms] (kernel side of a move)
             self.compute_ms, self.last_render = None, None
             self.reference = r = reference_state(case)
             b = design_bounds_display(case)
@@ -465,10 +464,8 @@ def _make_ui_class():
 
         def _guard(self, fn, name):
             def callback(change):
-                t0 = time.perf_counter()
                 try:
                     fn(name, change)
-                    self.callback_ms.append(1e3 * (time.perf_counter() - t0))
                 except Exception as e:        # noqa: BLE001 - recorded, shown, and failed by the tests
                     self._record_error(e, name)
             return callback
