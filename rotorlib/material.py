@@ -56,6 +56,10 @@ class FractionalMaterial:
         above T0 - phi2, low < high. Default None: any temperature above the WLF singularity.
         The model is defined above T0 - phi2; :meth:`check_service_temperature` refuses
         temperatures outside ``T_valid``.
+    f_valid : tuple of float, optional
+        Frequency range (low, high) [Hz] of the data the fit was made from (a fitted material,
+        notebook 17), 0 < low < high; None: not stated (Table 4). Kept with ``T_valid`` as the
+        material's validity range, shown, not enforced.
 
     Examples
     --------
@@ -80,6 +84,7 @@ class FractionalMaterial:
     phi2: float
     T0: float
     T_valid: tuple = None
+    f_valid: tuple = None
 
     def __post_init__(self):
         if not isinstance(self.name, str):
@@ -99,6 +104,11 @@ class FractionalMaterial:
                 raise ValueError(f"T_valid [K] must be (low, high) with T0 - phi2 = {self.T_min:.2f} K < low < high; "
                                  f"got {self.T_valid!r}")
             object.__setattr__(self, "T_valid", (float(tv[0]), float(tv[1])))
+        if self.f_valid is not None:
+            fv = checks.finite("f_valid", self.f_valid, "Hz")
+            if fv.shape != (2,) or not 0 < fv[0] < fv[1]:
+                raise ValueError(f"f_valid [Hz] must be (low, high) with 0 < low < high; got {self.f_valid!r}")
+            object.__setattr__(self, "f_valid", (float(fv[0]), float(fv[1])))
 
     @property
     def T_min(self):
