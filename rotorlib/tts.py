@@ -20,17 +20,23 @@ MIN_OVERLAP = 3         #: least number of points of each isotherm inside the ot
 
 
 def _cost(d, la, ya, lb, yb):
-    """Mean squared mismatch of curve b moved by d onto curve a (both ways); inf without overlap."""
-    tot, n = 0.0, 0
+    """Mean squared mismatch of curve b moved by d onto curve a (both ways), for an array of shifts d;
+    inf where either overlap has fewer than MIN_OVERLAP points."""
+    d = np.atleast_1d(np.asarray(d, dtype=float))[:, None]
+    tot = np.zeros(d.shape[0])
+    n = np.zeros(d.shape[0])
+    ok = np.ones(d.shape[0], dtype=bool)
     for lx, y, lref, yref, sgn in ((lb, yb, la, ya, 1.0), (la, ya, lb, yb, -1.0)):
-        x = lx + sgn * d
+        x = lx[None, :] + sgn * d                               # (G, n)
         inside = (x >= lref[0]) & (x <= lref[-1])
-        if inside.sum() < MIN_OVERLAP:
-            return np.inf
+        cnt = inside.sum(axis=1)
+        ok &= cnt >= MIN_OVERLAP
         for k in range(y.shape[1]):
-            tot += float(np.sum((y[inside, k] - np.interp(x[inside], lref, yref[:, k])) ** 2))
-        n += int(inside.sum())
-    return tot / n
+            diff = y[None, :, k] - np.interp(x, lref, yref[:, k])
+            tot += np.sum(np.where(inside, diff * diff, 0.0), axis=1)
+        n += cnt
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(ok, tot / np.maximum(n, 1), np.inf)
 
 
 def overlap_shift(log10_f_a, y_a, log10_f_b, y_b):
@@ -63,11 +69,11 @@ def overlap_shift(log10_f_a, y_a, log10_f_b, y_b):
     ia, ib = np.argsort(la), np.argsort(lb)
     la, ya, lb, yb = la[ia], ya[ia], lb[ib], yb[ib]
     grid = np.arange(-MAX_SHIFT, MAX_SHIFT + 1e-9, 0.01)
-    c = np.array([_cost(d, la, ya, lb, yb) for d in grid])
+    c = _cost(grid, la, ya, lb, yb)
     if not np.isfinite(c).any():
         return float("nan"), float("nan")
     d0 = grid[int(np.argmin(c))]
-    r = minimize_scalar(_cost, bounds=(d0 - 0.01, d0 + 0.01), method="bounded", args=(la, ya, lb, yb),
+    r = minimize_scalar(lambda v: float(_cost(v, la, ya, lb, yb)[0]), bounds=(d0 - 0.01, d0 + 0.01), method="bounded",
                         options=dict(xatol=1e-5))
     d, cost = (float(r.x), float(r.fun)) if r.fun <= c.min() else (float(d0), float(c.min()))
     return d, float(np.sqrt(cost / ya.shape[1]))
