@@ -35,6 +35,7 @@ POOR_FIT_RMS = 0.05        #: decades (12 % in modulus): rms_log10 above it is r
 BOUND_TOL = 1e-3           #: a parameter within this fraction of its search span of a bound is "on a bound"
 WLF_SHIFT_TOL = 0.5        #: decades: model-free and fitted shifts (above Tg) further apart than this are reported
 MODELS = ("four", "five")
+GLOBAL_MAXITER = 80       #: generations of the global stage (the least-squares refinement finishes the job)
 
 
 @dataclass
@@ -310,7 +311,7 @@ def fit_fractional_material(frequency_hz, temperature_c=None, storage_pa=None, l
     def sse(theta):
         return float(batch(np.asarray(theta)[:, None])[0])
 
-    glob = hybrid_minimize(sse, B, seed=seed, batch=batch, popsize=12, maxiter=400, tol=1e-6,
+    glob = hybrid_minimize(sse, B, seed=seed, batch=batch, popsize=10, maxiter=GLOBAL_MAXITER, tol=1e-3,
                            local_maxfev=2000)
     ls = least_squares(resid, np.clip(glob.x, B[:, 0], B[:, 1]), bounds=(B[:, 0], B[:, 1]), method="trf",
                        x_scale="jac", xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=2000)
