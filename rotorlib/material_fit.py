@@ -215,8 +215,8 @@ def fit_fractional_material(frequency_hz, temperature_c=None, storage_pa=None, l
     >>> fit = fit_fractional_material(f, T, G.real, G.imag, T_ref_c=m.T0 - 273.15, name="Butylic again")
     >>> fit.rms_log10 < 1e-6, round(fit.material.beta, 3), round(fit.material.phi1, 2)
     (True, 0.424, 9.91)
-    >>> fit.material.T_valid, fit.material.f_valid
-    ((253.15, 353.15), (0.1, 100.0))
+    >>> np.round(fit.material.T_valid, 2).tolist(), fit.material.f_valid
+    ([253.15, 353.15], (0.1, 100.0))
 
     Notebook: 17_your_material.ipynb
     """

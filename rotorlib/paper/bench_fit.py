@@ -56,7 +56,7 @@ def dma_like(material, noise=0.02, seed=0, step=10.0, n_freq=10):
     f = np.logspace(-1, 2, n_freq)
     G = np.concatenate([material.shear_modulus(2 * np.pi * f, T) for T in temps])
     e1, e2 = rng.standard_normal((2, G.size)) * np.log1p(noise)
-    return (np.tile(f, temps.size), np.repeat(temps - 273.15, f.size), G.real * np.exp(e1), G.imag * np.exp(e2))
+    return (np.tile(f, temps.size), np.repeat(np.round(temps - 273.15, 9), f.size), G.real * np.exp(e1), G.imag * np.exp(e2))
 
 
 def round_trip(name="Butylic", noise=0.02, seed=0):

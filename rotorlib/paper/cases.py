@@ -132,6 +132,24 @@ def sheet_material(case):
     return load_table4()[assumption(case, "sheet_material")]
 
 
+def _sheet(case, material):
+    """The sheet material: the case's (None), a Table 4 name, a FractionalMaterial (Table 4 or fitted
+    from DMA data, notebook 17) or a MaterialFit (its material)."""
+    from ..material import FractionalMaterial
+    if material is None:
+        return sheet_material(case)
+    if isinstance(material, str):
+        table = load_table4()
+        if material not in table:
+            raise ValueError(f"material must be a Table 4 name {sorted(table)} or a FractionalMaterial; "
+                             f"got {material!r}")
+        return table[material]
+    material = getattr(material, "material", material)      # a MaterialFit
+    if not isinstance(material, FractionalMaterial):
+        raise ValueError(f"material must be a FractionalMaterial (Table 4 or fitted); got {type(material).__name__}")
+    return material
+
+
 def bearing_spring(case):
     """The bearing k_b (+ i Omega c_b) used alone and inside the supports."""
     c = assumption(case, "bearing_damping")
@@ -141,7 +159,7 @@ def bearing_spring(case):
 def ve_support(case, h1, h2, m, temperature_K=None, material=None):
     """The paper's VE support (Fig. 1) with design (h1 [m], h2 [m], m [kg])."""
     T = temperature() if temperature_K is None else temperature_K
-    mat = sheet_material(case) if material is None else material
+    mat = _sheet(case, material)
     A = assumption(case, "sheet_area")
     return VESupport(bearing_spring(case), assumption(case, "shell_mass"), ShearSheet(mat, A, h1, T), m,
                      ShearSheet(mat, A, h2, T), name="VE support")
@@ -196,7 +214,7 @@ def journal_ve_support(case, h1, h2, m, load, temperature_K=None, material=None,
     Notebook: 11_stability.ipynb
     """
     T = temperature() if temperature_K is None else temperature_K
-    mat = sheet_material(case) if material is None else material
+    mat = _sheet(case, material)
     A = assumption(case, "sheet_area")
     return ChainSupport([JournalSpring(load, **journal_data(case, bearing)), ShearSheet(mat, A, h1, T),
                          ShearSheet(mat, A, h2, T)], [assumption(case, "shell_mass"), m],
@@ -231,8 +249,9 @@ def system(case, kind, design=None, temperature_K=None, material=None):
         (h1 [m], h2 [m], m [kg]) for kinds 've' and 'journal_ve'.
     temperature_K : float, optional
         Sheet temperature [K] (default 298.15 K).
-    material : FractionalMaterial, optional
-        Sheet material (default Butylic rubber).
+    material : FractionalMaterial, MaterialFit or str, optional
+        Sheet material (default Butylic rubber): a Table 4 name, or any FractionalMaterial, e.g.
+        one fitted from DMA data (notebook 17_your_material).
 
     Notebooks: 08_optimization.ipynb, 09_commercial_rotor.ipynb, 11_stability.ipynb
     """
@@ -249,7 +268,7 @@ def system(case, kind, design=None, temperature_K=None, material=None):
         kb = bearing_spring(case)
         sup = [LinearBearing(kb.Kmat[0, 0], cxx=kb.Cmat[0, 0], name="roller bearing")] * len(pos)
     elif kind == "roller_sheet":
-        mat = sheet_material(case) if material is None else material
+        mat = _sheet(case, material)
         sheet = ShearSheet(mat, assumption(case, "sheet_area"), assumption(case, "sleeve_thickness"), T)
         sup = [SleeveBearing(bearing_spring(case), assumption(case, "shell_mass"), sheet)] * len(pos)
     elif kind == "ve":

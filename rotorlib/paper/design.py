@@ -145,6 +145,8 @@ class BandObjective:
         Eq. (5) with the WLF shift of Eq. (2) factored out, (i Omega alpha)^beta = (i Omega)^beta alpha^beta."""
         T = np.atleast_1d(np.asarray(T_K, dtype=float))
         mat = self.material
+        if type(mat) is not FractionalMaterial:     # another model (e.g. the five-parameter PritzMaterial)
+            return np.stack([mat.shear_modulus(self.base.omega, t) for t in T]) * self.base.area
         a = 10.0 ** (mat.beta * (-mat.phi1 * (T - mat.T0) / (T - mat.T0 + mat.phi2)))
         x = self._x0[None, :] * a[:, None]
         return (mat.G0 + mat.G1 * x) / (1.0 + x) * self.base.area

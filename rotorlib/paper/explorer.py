@@ -58,11 +58,51 @@ def _materials():
     return load_table4()
 
 
+_USER_MATERIALS = {}   #: materials added to the menu by :func:`register_material` (e.g. fitted from DMA data)
+
+
+def register_material(mat):
+    """Add a material of your own (e.g. ``fit_fractional_material(...).material``) to the explorer's
+    menu under its name; returns the name. Its validity range limits the T control, and the band
+    readout covers the part of 0-50 degC inside it.
+
+    Examples
+    --------
+    >>> from rotorlib.material import material_example
+    >>> from dataclasses import replace
+    >>> register_material(replace(material_example(), name="my rubber"))
+    'my rubber'
+    >>> "my rubber" in material_names()
+    True
+    >>> del _USER_MATERIALS["my rubber"]          # (keep the doctest's menu entry out of other tests)
+
+    Notebook: 17_your_material.ipynb
+    """
+    from ..material import FractionalMaterial
+    if not isinstance(mat, FractionalMaterial):
+        raise ValueError(f"material must be a FractionalMaterial; got {type(mat).__name__}")
+    if mat.name in MATERIALS:
+        raise ValueError(f"material.name must differ from the Table 4 names {MATERIALS}; got {mat.name!r}")
+    _USER_MATERIALS[mat.name] = mat
+    return mat.name
+
+
+def material_names():
+    """The explorer's menu: the Table 4 materials, then the registered ones.
+
+    Notebook: 17_your_material.ipynb
+    """
+    return list(MATERIALS) + [k for k in _USER_MATERIALS if k not in MATERIALS]
+
+
 def material(name):
-    """The Table 4 material called ``name`` ('Butylic' or 'Neoprene').
+    """The Table 4 material called ``name`` ('Butylic' or 'Neoprene'), or one added by
+    :func:`register_material`.
 
     Notebook: 10_explorer.ipynb
     """
+    if name in _USER_MATERIALS:
+        return _USER_MATERIALS[name]
     mats = _materials()
     if name not in mats:
         raise ValueError(f"material_name must be one of {sorted(mats)}; got {name!r}")
@@ -333,11 +373,18 @@ def band_peak(state):
     from . import design
     x = (mm_to_m(state["h1_mm"]), mm_to_m(state["h2_mm"]), state["m_kg"])
     band_K = tuple(celsius_to_kelvin(t) for t in BAND_C)
+    if state["material"] in _USER_MATERIALS:      # a registered material: the band inside its validity range
+        mat = _USER_MATERIALS[state["material"]]
+        lo, hi = mat.validity_range()
+        band_K = (max(band_K[0], lo), min(band_K[1], hi))
+        F = design.BandObjective(results.objective(state["case"]).at(None, mat), band_K)
+        peak, T = F.worst(np.asarray(x, dtype=float))
+        return float(m_to_um(np.ravel(peak)[0])), float(kelvin_to_celsius(np.ravel(T)[0]))
     peak, T = design.band_worst(state["case"], x, state["material"], band_K)
     return float(m_to_um(np.ravel(peak)[0])), float(kelvin_to_celsius(np.ravel(T)[0]))
 
 
-def explorer(case="didactic", band_peak=band_peak):
+def explorer(case="didactic", band_peak=band_peak, material=None):
     """The live explorer: h1, h2 [mm], m [kg], T [degC] and the sheet material.
 
     Each number has a slider (inside the case's design bounds; T inside the material's validity
@@ -360,6 +407,8 @@ def explorer(case="didactic", band_peak=band_peak):
     band_peak : callable or None, optional
         ``band_peak(state) -> (peak [um], T [degC])``: the worst peak over the 0-50 degC band
         (robust objective), shown as a readout line; default :func:`band_peak`; None: no line.
+    material : FractionalMaterial, optional
+        A material of your own added to the menu (:func:`register_material`), e.g. fitted from DMA data.
 
     Returns
     -------
@@ -371,6 +420,8 @@ def explorer(case="didactic", band_peak=band_peak):
 
     Notebook: 10_explorer.ipynb
     """
+    if material is not None:
+        register_material(material)
     return _ui_class()(case, band_peak=band_peak)
 
 
@@ -432,7 +483,7 @@ def _make_ui_class():
                 rows.append(w.HBox([s, t, w.HTML(f"<span style='font-size:85%;white-space:nowrap'>&nbsp;{vlo:g} … "
                                                  f"{vhi:g} {shown_unit}</span>")]))
             self.h1, self.h2, self.m, self.T = (self.sliders[k] for k in ("h1", "h2", "m", "T"))
-            self.material = w.Dropdown(options=list(MATERIALS), value=r["material"], description="material",
+            self.material = w.Dropdown(options=material_names(), value=r["material"], description="material",
                                        style={"description_width": "60px"}, layout=w.Layout(width="220px"))
             self.material.add_class("rotorlib-material")
             self.material.observe(self._guard(self._on_material, "material"), names="value")
