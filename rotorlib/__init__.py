@@ -3,7 +3,9 @@
 Public API (SI units throughout: m, kg, N, s, rad/s, K); ``rotorlib.__all__`` lists it:
 
 * materials: :class:`Material` and :data:`STEEL` (shafts, discs); :class:`FractionalMaterial`,
-  :func:`load_table4` (viscoelastic sheets, Eq. 1-5)
+  :func:`load_table4` (viscoelastic sheets, Eq. 1-5); your own material from DMA data:
+  :func:`read_dma_csv`, :func:`fit_fractional_material` (:class:`MaterialFit`), the five-parameter
+  :class:`PritzMaterial`
 * rotor model: :class:`ShaftSection`, :class:`Disc`, :class:`Rotor`; :func:`rotor_example`  (Sec. 3)
 * supports: :class:`LinearBearing`, :class:`SleeveBearing`, :class:`VESupport`,
   :class:`JournalBearing`, :class:`LossFactorBearing`, springs :class:`LinearSpring`,
@@ -32,10 +34,13 @@ Examples
 [56.2, 56.8]
 """
 from .hysteretic import LossFactorBearing, LossFactorSpring
+from .dma import read_dma_csv
 from .material import FractionalMaterial, load_table4, material_example
+from .material_fit import MaterialFit, fit_fractional_material
 from .modal import Modes, auxiliary_campbell, campbell, crossings, modal_analysis, natural_frequencies_fd
 from .optimize import OptimizationResult, hybrid_minimize
 from .orbit import Orbit, orbit, orbit_points
+from .pritz import PritzMaterial
 from .response import (LowRankGEP, PrimarySystem, Response, response_direct, response_gep_modal,
                        response_modal_dof, transmissibility)
 from .rotor import Disc, Rotor, ShaftSection
@@ -60,10 +65,12 @@ __all__ = [  # sorted (plain sorted(): upper case first); one name a line
     "LossFactorSpring",
     "LowRankGEP",
     "Material",
+    "MaterialFit",
     "Modes",
     "OptimizationResult",
     "Orbit",
     "PrimarySystem",
+    "PritzMaterial",
     "Response",
     "Rotor",
     "RotorSystem",
@@ -78,6 +85,7 @@ __all__ = [  # sorted (plain sorted(): upper case first); one name a line
     "complex_modes",
     "crossings",
     "energy_balance",
+    "fit_fractional_material",
     "gep_stiffness",
     "hybrid_minimize",
     "load_table4",
@@ -86,6 +94,7 @@ __all__ = [  # sorted (plain sorted(): upper case first); one name a line
     "natural_frequencies_fd",
     "orbit",
     "orbit_points",
+    "read_dma_csv",
     "response_direct",
     "response_gep_modal",
     "response_modal_dof",
