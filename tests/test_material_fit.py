@@ -187,3 +187,35 @@ def test_bad_fit_input():
         fit_fractional_material(f, t, g[:5], 0.1 * g)
     with pytest.raises(ValueError, match="storage_pa"):
         fit_fractional_material(f, t, -g, 0.1 * g)
+
+
+def test_complex_modes_with_a_five_parameter_sheet():
+    """Stability works on the five-parameter model's Laplace continuation: with alpha = beta it gives the
+    four-parameter eigenvalues, and with alpha < beta the argument-principle count is complete."""
+    from rotorlib.units import celsius_to_kelvin, rpm_to_rad_s
+    m4 = rl.material_example("Butylic")
+    shaft = [rl.ShaftSection(length=0.3, outer_diameter=0.04), rl.ShaftSection(length=0.6, outer_diameter=0.06),
+             rl.ShaftSection(length=0.3, outer_diameter=0.04)]
+    rotor = rl.Rotor(shaft, [rl.Disc(position=0.45, outer_diameter=0.25, thickness=0.04)], n_elements=6)
+
+    def modes(m):
+        sheet = rl.ShearSheet(m, area=0.01, thickness=5e-3, temperature=celsius_to_kelvin(25))
+        ve = rl.VESupport(rl.LinearSpring(5e7, cxx=500.0), 1.0, sheet, 5.0, sheet)
+        return rl.complex_modes(rl.RotorSystem(rotor, [(0.1, ve), (1.1, ve)]), spin=rpm_to_rad_s(3000), f_max_hz=200)
+
+    a = modes(m4)
+    b = modes(PritzMaterial(**{**m4.__dict__, "name": "p"}, stress_order=m4.beta))
+    c = modes(PritzMaterial(**{**m4.__dict__, "name": "p"}, stress_order=0.3))
+    assert np.allclose(np.sort_complex(a.eigenvalues), np.sort_complex(b.eigenvalues), rtol=1e-8)
+    assert c.complete and len(c.eigenvalues) == len(a.eigenvalues)
+    assert np.all(c.damping_ratio > 0)
+
+
+def test_bench_fit_section():
+    from rotorlib.paper import bench
+    from rotorlib.paper.bench_fit import format_fit, run_fit
+    assert "fit" in bench.SECTIONS
+    r = run_fit(runs=1)
+    assert r["n_points"] == 210 and r["four_s"] > 0 and r["five_s"] > 0
+    assert r["five_rms_log10"] < r["four_rms_log10"]
+    assert "five-parameter" in format_fit(r)
