@@ -74,6 +74,21 @@ class MaterialFit:
     warnings : list of str
     time_s : float
         Wall time of the fit [s].
+
+    Examples
+    --------
+    >>> from rotorlib.paper.bench_fit import round_trip
+    >>> fit = round_trip("Neoprene", noise=0.01, seed=3)["fit"]
+    >>> fit.model, len(fit.isotherms), sorted(fit.confidence) == sorted(set(fit.parameters) - {"T0"})
+    ('four', 11, True)
+    >>> print(fit.summary().splitlines()[0].split(",")[0])
+    Neoprene (fitted): four-parameter fractional model
+    >>> abs(fit.rms_log10 - np.log10(1.01)) < 5e-4       # the rms residual is the 1 % noise, in decades
+    True
+    >>> min(fit.rms_log10_isotherms.values()) > 0
+    True
+
+    Notebook: 17_your_material.ipynb
     """
 
     material: FractionalMaterial
@@ -90,6 +105,11 @@ class MaterialFit:
     data: dict
     warnings: list = field(default_factory=list)
     time_s: float = 0.0
+
+    @property
+    def rms_log10_isotherms(self):
+        """{isotherm temperature [degC]: rms of its log10 residuals [decades]}."""
+        return {round(float(t), 3): float(r) for t, r in zip(self.isotherms["temperature_c"], self.isotherms["rms_log10"])}
 
     def summary(self):
         """A few lines of text: the parameters with their intervals, the rms, the ranges, the warnings.

@@ -219,3 +219,34 @@ def test_bench_fit_section():
     assert r["n_points"] == 210 and r["four_s"] > 0 and r["five_s"] > 0
     assert r["five_rms_log10"] < r["four_rms_log10"]
     assert "five-parameter" in format_fit(r)
+
+
+def test_explorer_takes_a_fitted_material(real_fits):
+    """The explorer's state, variant objective and band readout work for a registered (fitted) material; the
+    band readout covers the part of 0-50 degC inside the material's validity range."""
+    from rotorlib.paper import design, explorer
+    mat = real_fits[("five", (20.0, 100.0))].material
+    name = explorer.register_material(mat)
+    try:
+        assert name in explorer.material_names()
+        lo, hi = explorer.temperature_range_c(name)
+        assert lo == pytest.approx(mat.T_valid[0] - 273.15) and hi == pytest.approx(mat.T_valid[1] - 273.15)
+        with pytest.raises(ValueError, match="T"):
+            explorer.check_temperature_c(0.0, name)
+        st = explorer.explorer_state(10.0, 10.0, 10.0, 60.0, material_name=name)
+        peak_um, T_c = explorer.band_peak(st)
+        assert lo - 1e-9 <= T_c <= 50.0 and np.isfinite(peak_um)
+        F = design.BandObjective(rl.paper.results.objective("didactic").at(None, mat), (mat.T_valid[0], 323.15))
+        assert peak_um == pytest.approx(F.worst(np.array([0.01, 0.01, 10.0]))[0] * 1e6, rel=1e-12)
+        with pytest.raises(ValueError, match="Table 4 names"):
+            explorer.register_material(rl.material_example("Butylic"))
+    finally:
+        explorer._USER_MATERIALS.pop(name, None)
+
+
+def test_hybrid_minimize_on_the_paper_objective_with_a_fitted_material(real_fits):
+    from rotorlib.paper import results
+    mat = real_fits[("four", (20.0, 100.0))].material
+    F = results.objective("didactic").at(None, mat)
+    r = rl.hybrid_minimize(F, F.bounds, seed=0, batch=F.batch, maxiter=5)
+    assert np.isfinite(r.fun) and r.fun == pytest.approx(F(r.x), rel=1e-12)

@@ -93,6 +93,12 @@ def coverage(n_seeds=20, names=("Butylic", "Neoprene"), noises=(0.01, 0.02, 0.03
     material (noise cycling through ``noises``): {name: {parameter: share}}, and the largest
     modulus error relative to the noise, under ``"max_error_over_noise"``.
 
+    Examples
+    --------
+    >>> c = coverage(n_seeds=1, names=("Butylic",))
+    >>> c["Butylic"]["beta"], c["max_error_over_noise"] < 2.0
+    (1.0, True)
+
     Notebook: 17_your_material.ipynb
     """
     out = {}
@@ -114,6 +120,12 @@ def run_fit(runs=3):
     """Time the fit of the public DMA data set (210 points, tensile, 21 isotherms): four- and
     five-parameter models, median of ``runs`` in this process. Returns a dict (seconds).
 
+    Examples
+    --------
+    >>> r = run_fit(runs=1)
+    >>> r["n_points"], r["five_rms_log10"] < r["four_rms_log10"]
+    (210, True)
+
     Notebook: 17_your_material.ipynb
     """
     df = read_dma_csv(example_path())
@@ -133,6 +145,12 @@ def run_fit(runs=3):
 
 def format_fit(res):
     """Markdown lines for :func:`run_fit`'s result.
+
+    Examples
+    --------
+    >>> r = dict(n_points=210, runs=1, four_s=1.0, five_s=2.0, four_rms_log10=0.19, five_rms_log10=0.08, target_s=5.0)
+    >>> print(format_fit(r).splitlines()[-1])
+    | five-parameter (Pritz) | 2.00 | 0.0800 | 5 |
 
     Notebook: 17_your_material.ipynb
     """

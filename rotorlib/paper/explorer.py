@@ -90,6 +90,9 @@ def register_material(mat):
 def material_names():
     """The explorer's menu: the Table 4 materials, then the registered ones.
 
+    >>> material_names()[:2]
+    ['Butylic', 'Neoprene']
+
     Notebook: 17_your_material.ipynb
     """
     return list(MATERIALS) + [k for k in _USER_MATERIALS if k not in MATERIALS]

@@ -71,6 +71,13 @@ def plot_shift_factors(fit):
     -------
     (fig, ax)
 
+    Examples
+    --------
+    >>> from rotorlib.paper.bench_fit import round_trip
+    >>> fig, ax = plot_shift_factors(round_trip("Butylic", 0.02, 1)["fit"])
+    >>> ax.get_ylabel()
+    'log10 a_T [-]'
+
     Notebook: 17_your_material.ipynb
     """
     s = fit.shift_factors
@@ -148,6 +155,13 @@ def plot_residuals(fit):
     Returns
     -------
     (fig, ax)
+
+    Examples
+    --------
+    >>> from rotorlib.paper.bench_fit import round_trip
+    >>> fig, ax = plot_residuals(round_trip("Butylic", 0.02, 1)["fit"])
+    >>> len(ax.lines[0].get_xdata())
+    110
 
     Notebook: 17_your_material.ipynb
     """
