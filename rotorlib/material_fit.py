@@ -83,7 +83,7 @@ class MaterialFit:
     ('four', 11, True)
     >>> print(fit.summary().splitlines()[0].split(",")[0])
     Neoprene (fitted): four-parameter fractional model
-    >>> abs(fit.rms_log10 - np.log10(1.01)) < 5e-4       # the rms residual is the 1 % noise, in decades
+    >>> bool(abs(fit.rms_log10 - np.log10(1.01)) < 5e-4)       # the rms residual is the 1 % noise, in decades
     True
     >>> min(fit.rms_log10_isotherms.values()) > 0
     True
