@@ -133,18 +133,14 @@ def sheet_material(case):
 
 
 def _sheet(case, material):
-    """The sheet material: the case's (None), a Table 4 name, a FractionalMaterial (Table 4 or fitted
-    from DMA data, notebook 17) or a MaterialFit (its material)."""
+    """The sheet material: the case's (None), a FractionalMaterial (Table 4 or fitted from DMA data,
+    notebook 17) or a MaterialFit (its material)."""
     from ..material import FractionalMaterial
+    from ..material_fit import MaterialFit
     if material is None:
         return sheet_material(case)
-    if isinstance(material, str):
-        table = load_table4()
-        if material not in table:
-            raise ValueError(f"material must be a Table 4 name {sorted(table)} or a FractionalMaterial; "
-                             f"got {material!r}")
-        return table[material]
-    material = getattr(material, "material", material)      # a MaterialFit
+    if isinstance(material, MaterialFit):
+        material = material.material
     if not isinstance(material, FractionalMaterial):
         raise ValueError(f"material must be a FractionalMaterial (Table 4 or fitted); got {type(material).__name__}")
     return material
@@ -249,9 +245,9 @@ def system(case, kind, design=None, temperature_K=None, material=None):
         (h1 [m], h2 [m], m [kg]) for kinds 've' and 'journal_ve'.
     temperature_K : float, optional
         Sheet temperature [K] (default 298.15 K).
-    material : FractionalMaterial, MaterialFit or str, optional
-        Sheet material (default Butylic rubber): a Table 4 name, or any FractionalMaterial, e.g.
-        one fitted from DMA data (notebook 17_your_material).
+    material : FractionalMaterial or MaterialFit, optional
+        Sheet material (default Butylic rubber): a Table 4 material or one fitted from DMA data
+        (notebook 17_your_material).
 
     Notebooks: 08_optimization.ipynb, 09_commercial_rotor.ipynb, 11_stability.ipynb
     """
