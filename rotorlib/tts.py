@@ -73,7 +73,11 @@ def overlap_shift(log10_f_a, y_a, log10_f_b, y_b):
     if not np.isfinite(c).any():
         return float("nan"), float("nan")
     d0 = grid[int(np.argmin(c))]
-    r = minimize_scalar(lambda v: float(_cost(v, la, ya, lb, yb)[0]), bounds=(d0 - 0.01, d0 + 0.01), method="bounded",
+    def refine(v):          # finite everywhere (an edge of the overlap would give inf, and golden search NaN)
+        c1 = float(_cost(v, la, ya, lb, yb)[0])
+        return c1 if np.isfinite(c1) else 1e300
+
+    r = minimize_scalar(refine, bounds=(d0 - 0.01, d0 + 0.01), method="bounded",
                         options=dict(xatol=1e-5))
     d, cost = (float(r.x), float(r.fun)) if r.fun <= c.min() else (float(d0), float(c.min()))
     return d, float(np.sqrt(cost / ya.shape[1]))

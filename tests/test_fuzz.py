@@ -55,6 +55,28 @@ def rotor():
 MAT = rl.material_example("Butylic")
 
 
+PRITZ = rl.PritzMaterial(**{**MAT.__dict__, "name": "p"}, stress_order=0.3)
+
+
+def _dma():
+    """A small DMA-like table from Butylic: 4 frequencies x 3 isotherms (f [Hz], T [degC], E', E'' [Pa])."""
+    f = np.tile([0.1, 1.0, 10.0, 100.0], 3)
+    t = np.repeat([0.0, 20.0, 40.0], 4)
+    G = np.concatenate([MAT.shear_modulus(2 * np.pi * f[:4], tc + 273.15) for tc in (0.0, 20.0, 40.0)])
+    return f, t, 2.8 * G.real, 2.8 * G.imag
+
+
+DMA = _dma()
+
+
+def _dma_summary(df):
+    return df[["frequency_hz", "temperature_k", "storage_pa", "loss_pa", "isotherm"]].to_numpy()
+
+
+def _fit_summary(fit):
+    return fit.rms_log10, fit.parameters, fit.confidence, fit.residuals
+
+
 def sheet(thickness=5e-3):
     return rl.ShearSheet(MAT, 0.01, thickness)
 
@@ -378,6 +400,21 @@ ENTRIES = [
     Entry("FractionalMaterial.reduced_frequency", lambda omega, T: MAT.reduced_frequency(omega, T),
           dict(omega=OMEGA, T=298.15), allow_inf=True),
     Entry("FractionalMaterial.check_service_temperature", lambda T: MAT.check_service_temperature(T), dict(T=300.0)),
+    Entry("PritzMaterial", lambda **kw: rl.PritzMaterial(**kw).shear_modulus(OMEGA, 298.15),
+          dict(name="p", G0=MAT.G0, G1=MAT.G1, b1=MAT.b1, beta=MAT.beta, phi1=MAT.phi1, phi2=MAT.phi2, T0=MAT.T0,
+               stress_order=0.3)),
+    Entry("PritzMaterial.shear_modulus_laplace", lambda s, T: PRITZ.shear_modulus_laplace(s, T),
+          dict(s=np.array([1.0 + 10.0j, -5.0 + 300.0j]), T=298.15)),
+    Entry("read_dma_csv", lambda path, temperature_tolerance: _dma_summary(rl.read_dma_csv(
+          path, temperature_tolerance=temperature_tolerance)),
+          dict(path=str(rl.dma.example_path()), temperature_tolerance=2.0), examples=20),
+    Entry("fit_fractional_material", lambda frequency_hz, temperature_c, storage_pa, loss_pa, poisson, model:
+          _fit_summary(rl.fit_fractional_material(frequency_hz, temperature_c, storage_pa, loss_pa, modulus="tensile",
+                                                  poisson=poisson, model=model)),
+          dict(frequency_hz=DMA[0], temperature_c=DMA[1], storage_pa=DMA[2], loss_pa=DMA[3], poisson=0.4,
+               model="four"), examples=15),
+    Entry("MaterialFit.summary", lambda T_ref_c: rl.fit_fractional_material(*DMA, T_ref_c=T_ref_c).summary(),
+          dict(T_ref_c=10.0), examples=8),
     Entry("load_table4", lambda path: rl.load_table4(path), dict(path=str(DATA_DIR / "table4_vem.csv"))),
     Entry("material_example", lambda name: rl.material_example(name), dict(name="Neoprene")),
     Entry("support_example", lambda kind: rl.support_example(kind), dict(kind="sleeve")),
