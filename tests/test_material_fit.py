@@ -251,3 +251,20 @@ def test_hybrid_minimize_on_the_paper_objective_with_a_fitted_material(real_fits
     F = results.objective("didactic").at(None, mat)
     r = rl.hybrid_minimize(F, F.bounds, seed=0, batch=F.batch, maxiter=5)
     assert np.isfinite(r.fun) and r.fun == pytest.approx(F(r.x), rel=1e-12)
+
+
+def test_explorer_ui_menu_offers_the_fitted_material(real_fits):
+    from rotorlib.paper import explorer
+    mat = real_fits[("four", (20.0, 100.0))].material
+    try:
+        ui = explorer.explorer("didactic", material=mat)
+        ui.canvas.syncing_data_url = False            # as tests/test_widgets.py: an initialised browser view
+        assert mat.name in ui.material.options
+        ui.set("material", mat.name)
+        assert ui.last_error is None, ui.last_traceback
+        assert ui.state["material"] == mat.name
+        assert (ui.T.min, ui.T.max) == explorer.temperature_range_c(mat.name)
+        ui.set("T", "60")
+        assert ui.last_error is None and ui.state["T_C"] == pytest.approx(60.0)
+    finally:
+        explorer._USER_MATERIALS.pop(mat.name, None)

@@ -11,6 +11,13 @@
   210-point public DMA data set (data/README.md), four- and five-parameter, medians of ``runs``
   in this process. Target: <= 5 s for ~200 points.
 
+Measured once (``coverage(200)``: 200 seeds per material, noise 1/2/3 % in turn, 400 fits; a loaded
+2-core machine, 845 s): the share of trials whose 95 % interval holds the true value is
+G0 0.955, G1 0.945, b1 0.945, beta 0.930, phi1 0.975, phi2 0.945 (Butylic) and
+G0 0.925, G1 0.965, b1 0.960, beta 0.945, phi1 0.960, phi2 0.960 (Neoprene); the largest error of
+the fitted G' or G'' over the data's range was 2.08 times the noise's standard deviation (in log10).
+tests/test_material_fit.py repeats the study on 10 seeds per material.
+
 Notebook: 17_your_material.ipynb
 """
 import statistics
