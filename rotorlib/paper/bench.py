@@ -505,7 +505,7 @@ def main(argv=None):
     ``general`` (a 324-DOF rotor that is not the paper's: today's dense paths against the banded
     response and shift-invert modes), ``stability`` (:func:`rotorlib.complex_modes` on the paper
     rotors), ``service`` (the robust objective over 0-50 degC, a robust optimum, a 40-point Pareto
-    front). Every time is a median of ``--runs`` runs in this process; ratios compare routes
+    front), ``fit`` (fitting the fractional model to the 210-point public DMA data set, notebook 17). Every time is a median of ``--runs`` runs in this process; ratios compare routes
     timed in the same run.
 
     Notebook: 07_gep_response.ipynb
