@@ -317,18 +317,66 @@ def _material_moves(page, root, n):
 
 
 def _rejections(page, root):
-    """Typed values a slider would clamp: a visible message, and no redraw."""
+    """Typed values a slider would clamp: no redraw, the box goes back to the value in use, one
+    message line per refused box (all of them still explained after the next refusal), and the
+    plot does not move on the page when a message appears."""
+    canvas = page.locator(f"{root} .rotorlib-canvas canvas")
+    y0 = canvas.bounding_box()["y"]
+    refused = []
     for name, text, expect in (("h1", "25", "h1 [mm] must be in"), ("m", "abc", "must be a real number"),
                                ("T", "-140", "T [degC] must be in")):
         box = page.locator(f"{root} .rotorlib-{name}-box input")
         box.scroll_into_view_if_needed()
+        y0 = canvas.bounding_box()["y"]
+        before = box.input_value()
 
         def act():
             box.fill(text)
             box.press("Enter")
         assert _unchanged(page, root, act), f"{root}: typing {text!r} into {name} redrew the plot"
-        msg = _message(page, root)
-        assert "Not updated" in msg and expect in msg, f"{root}: typing {text!r} into {name} showed {msg!r}"
+        page.wait_for_function("([sel, v]) => document.querySelector(sel).value === v",
+                               arg=[f"{root} .rotorlib-{name}-box input", before], timeout=10_000)
+        refused.append((name, expect))
+        for n, e in refused:
+            line = page.locator(f"{root} .rotorlib-message-{n}")
+            assert line.count() == 1 and "Not updated" in line.inner_text() and e in line.inner_text(), \
+                f"{root}: after typing {text!r} into {name}, the {n} line shows {line.all_inner_texts()!r}"
+        assert canvas.bounding_box()["y"] == y0, f"{root}: the message for {name} moved the plot"
+    return [n for n, _ in refused]
+
+
+def _reopen_after_save(page, workdir):
+    """Save the notebook with its outputs (what JupyterLab's autosave does), shut its kernel down and
+    reload the page: the widget models are gone, so each explorer must show a clean still with its
+    one-line hint -- no "Error displaying widget: model not found", no "Loading widget..."."""
+    saved = workdir / "root" / NOTEBOOK.name
+    page.keyboard.press("Escape")
+    page.keyboard.press("Control+s")
+    t0 = time.monotonic()
+    while "application/vnd.jupyter.widget-view+json" not in saved.read_text():
+        assert time.monotonic() - t0 < 30, "the notebook was not saved with its outputs within 30 s"
+        page.wait_for_timeout(250)
+    page.evaluate("""async () => {
+        const x = document.cookie.match(/_xsrf=([^;]+)/);
+        const headers = x ? {'X-XSRFToken': decodeURIComponent(x[1])} : {};
+        for (const s of await (await fetch('/api/sessions')).json())
+            await fetch('/api/sessions/' + s.id, {method: 'DELETE', headers});
+    }""")
+    page.reload()
+    _kernel_ready(page)
+    stills = page.locator(".rotorlib-explorer-still")
+    stills.first.wait_for(timeout=60_000)
+    page.wait_for_timeout(2000)               # the widget manager has given up on the old models by now
+    assert stills.count() == len(ROTORS), stills.count()
+    for k in range(stills.count()):
+        still = stills.nth(k)
+        still.scroll_into_view_if_needed()
+        assert still.is_visible() and still.locator("img").bounding_box()["height"] > 100
+        hint = still.locator("p").inner_text()
+        assert "sliders need a running kernel" in hint and still.locator("p").bounding_box()["height"] < 30, hint
+    for bad in ("Error displaying widget", "Loading widget", "Model not found"):
+        hits = page.get_by_text(bad)
+        assert not any(hits.nth(k).is_visible() for k in range(hits.count())), f"reopened notebook shows {bad!r}"
 
 
 def _record(rotor, control, values):
@@ -418,6 +466,8 @@ def test_explorer_live_in_jupyterlab(workdir):
                 _settle(page, root)
                 if rotor == "didactic":
                     _rejections(page, root)
+                    page.locator(f"{root} .rotorlib-message").scroll_into_view_if_needed()
+                    _shot(page, workdir, "lab-refused")
                 for name in NUMBERS:
                     _record(rotor, name, _slider_moves(page, root, name, n_pairs=3))
                 _record(rotor, "material", _material_moves(page, root, 4))
@@ -435,44 +485,96 @@ def test_explorer_live_in_jupyterlab(workdir):
             out = page.locator(".jp-OutputArea-output:has-text('callback errors:')")
             out.wait_for(timeout=60_000)
             assert out.inner_text().strip() == "callback errors: 0", out.inner_text()
-            watch.check("at the end")
+            watch.check("after the moves")
+            t_moves = time.monotonic()
+            _reopen_after_save(page, workdir)
+            _shot(page, workdir, "lab-reopened")
+            watch.check("after reopening the saved notebook")
             ctx.close()
         WALL["lab_run_all"] = round(t_run - t_start, 1)
-        WALL["lab_moves"] = round(time.monotonic() - t_run, 1)
+        WALL["lab_moves"] = round(t_moves - t_run, 1)
+        WALL["lab_reopen"] = round(time.monotonic() - t_moves, 1)
     finally:
         _stop(lab)
         _write_latency(chromium)
     assert lab.returncode is not None
 
 
-def test_explorer_as_voila_dashboard(workdir):
-    """`voila notebooks/10_explorer.ipynb`: the explorer without code cells, live."""
+def _session_cpu_s(pgid):
+    """CPU time [s] used so far by the processes of a process group (the server and its kernels)."""
+    tick, total = os.sysconf("SC_CLK_TCK"), 0
+    for stat in pathlib.Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[2]) == pgid:                       # field 5 of /proc/PID/stat: the process group
+            total += int(fields[11]) + int(fields[12])   # utime + stime, in ticks
+    return total / tick
+
+
+def _wait_idle(proc, quiet_s=1.5, timeout_s=120.0):
+    """Wait until the server's process group has used (almost) no CPU for `quiet_s` (voila's
+    preheated kernel has run the dashboard's cells)."""
+    t0, last = time.monotonic(), _session_cpu_s(proc.pid)
+    while time.monotonic() - t0 < timeout_s:
+        time.sleep(quiet_s)
+        now = _session_cpu_s(proc.pid)
+        if now - last < 0.05 * quiet_s:
+            return
+        last = now
+    raise AssertionError(f"the dashboard's server was still busy after {timeout_s:.0f} s")
+
+
+DRAWN_JS = """(root) => { const c = document.querySelector(root + ' .rotorlib-canvas canvas');
+  if (!c || !c.width) return false;
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  for (let i = 3; i < d.length; i += 4 * 97) if (d[i]) return true;
+  return false; }"""
+DASHBOARD_OPEN_S = 5.0        # s, navigation to the explorer drawn, on a machine that is not overloaded
+
+
+def test_dashboard_opens_offline_and_is_live(workdir):
+    """`python -m rotorlib.paper.dashboard`: a page with the explorer, its readout and guidance, no code,
+    no request beyond the local server, drawn within DASHBOARD_OPEN_S of the navigation."""
     sync_playwright, chromium = _browser()
     t_start = time.monotonic()
     port = _free_port()
-    voila = _server([sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
-                     "--Voila.port_retries=0", NOTEBOOK.name], workdir, "voila.log", None, port)
+    voila = _server([sys.executable, "-m", "rotorlib.paper.dashboard", "--no-browser", f"--port={port}",
+                     "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"], workdir, "dashboard.log", None, port)
     try:
+        _wait_idle(voila)
         with sync_playwright() as pw, Diagnose(workdir) as failing:
-            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "voila")
-            page.goto(f"http://127.0.0.1:{port}/", timeout=RUN_ALL_TIMEOUT_MS)
+            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "dashboard")
             root = ".rotorlib-explorer-didactic"
-            page.wait_for_function(f"() => {{ const c = document.querySelector('{root} .rotorlib-canvas canvas');"
-                                   " return c && c.width > 0; }", timeout=RUN_ALL_TIMEOUT_MS)
-            page.wait_for_selector("text=all checks passed", timeout=RUN_ALL_TIMEOUT_MS)
-            assert "widgets.explorer(" not in page.locator("body").inner_text()     # no code cells
-            assert page.locator(".jp-CodeCell .jp-InputArea, .jp-CodeMirrorEditor, .jp-InputArea-editor").count() == 0
-            page.locator(root).scroll_into_view_if_needed()
+            load = os.getloadavg()[0] / (os.cpu_count() or 1)
+            t0 = time.monotonic()
+            page.goto(f"http://127.0.0.1:{port}/", timeout=RUN_ALL_TIMEOUT_MS)
+            page.wait_for_function(DRAWN_JS, arg=root, timeout=RUN_ALL_TIMEOUT_MS, polling=50)
+            opened = time.monotonic() - t0
+            WALL["dashboard_open"] = round(opened, 2)
+            WALL["dashboard_open_load_per_cpu"] = round(load, 2)
+            print(f"dashboard: explorer drawn {opened:.2f} s after the navigation (1-min load {load:.2f} per CPU)")
+            body = page.locator("body").inner_text()
+            assert "explorer(" not in body and page.locator(".jp-CodeCell .jp-InputArea, .jp-CodeMirrorEditor").count() == 0
+            for text in ("Sliders", "Boxes", "peak displacement amplitude", "static sag"):
+                assert text in body, f"the dashboard does not show {text!r}"
+            for text in ("all checks passed", "Executing", "median", "Traceback"):
+                assert text not in body, f"the dashboard shows {text!r}"
+            assert page.locator(".rotorlib-explorer-still").count() == 0      # always live: no still
             _settle(page, root)
-            _record("voila", "h1", _slider_moves(page, root, "h1", n_pairs=2))
-            _record("voila", "material", _material_moves(page, root, 2))
-            _shot(page, workdir, "voila-didactic")
-            watch.check("voila")
-            if watch.external:
-                print("voila: external resources not loaded (offline):", sorted(set(watch.external)))
+            _record("dashboard", "h1", _slider_moves(page, root, "h1", n_pairs=1))
+            _record("dashboard", "material", _material_moves(page, root, 2))
+            _shot(page, workdir, "dashboard")
+            watch.check("dashboard")
+            assert not watch.external, f"the dashboard asked other hosts (offline: failed): {sorted(set(watch.external))}"
             ctx.close()
-        WALL["voila"] = round(time.monotonic() - t_start, 1)
+        WALL["dashboard"] = round(time.monotonic() - t_start, 1)
     finally:
         _stop(voila)
         _write_latency(chromium)
     assert voila.returncode is not None
+    if load <= 1.0:
+        assert opened <= DASHBOARD_OPEN_S, f"the dashboard took {opened:.1f} s to draw the explorer"
+    else:                     # an overloaded machine: the time is recorded and printed, only a stall fails
+        assert opened <= 6 * DASHBOARD_OPEN_S, f"the dashboard took {opened:.1f} s (load {load:.2f} per CPU)"

@@ -374,8 +374,22 @@ def explorer(case="didactic", band_peak=band_peak):
     return _ui_class()(case, band_peak=band_peak)
 
 
+#: the message area: one fixed line per number control, so a message never moves what is below
+_MESSAGE_STYLE = "color:#b00;font-size:85%;line-height:1.35;height:5.4em;overflow:hidden"
+#: where the live canvas renders, the still is hidden; where it cannot (a notebook reopened after
+#: JupyterLab saved its outputs: no widget model any more), the dead widget view -- "Loading widget..."
+#: or "Error displaying widget: model not found" -- is hidden and the still shows instead
+_WIDGET_VIEW = ".jp-OutputArea-child:has(> .jp-OutputArea-output[data-mime-type='application/vnd.jupyter.widget-view+json'])"
 _STILL_CSS = ("<style>.jp-OutputArea:has(.jupyter-matplotlib) .rotorlib-explorer-still, "
-              ".output_area:has(.jupyter-matplotlib) .rotorlib-explorer-still {display: none}</style>")
+              ".output_area:has(.jupyter-matplotlib) .rotorlib-explorer-still {display: none} "
+              f".jp-OutputArea:has(.rotorlib-explorer-still):not(:has(.jupyter-matplotlib)) "
+              f"{_WIDGET_VIEW}:not(:has(.widget-box)) {{display: none}}</style>")
+#: shown in the message area while no typed value is refused
+TYPING_HINT = ("Type a value into a box and press Enter; a value outside its range is refused here, one line "
+               "per box, and the box goes back to the value in use.")
+#: the one-line hint above the still
+STILL_HINT = ("Still image of the {case} explorer; its sliders need a running kernel: in JupyterLab, Run ▸ Run All "
+              "Cells, or python -m rotorlib.paper.dashboard.")
 
 
 def still_html(fig, note):
@@ -390,7 +404,7 @@ def still_html(fig, note):
     buf = io.BytesIO()
     fig.savefig(buf, format="png")
     data = base64.b64encode(buf.getvalue()).decode("ascii")
-    return (f"{_STILL_CSS}<div class='rotorlib-explorer-still'><p><i>{html.escape(note)}</i></p>"
+    return (f"{_STILL_CSS}<div class='rotorlib-explorer-still'><p style='margin:0 0 4px 0'><i>{html.escape(note)}</i></p>"
             f"<img src='data:image/png;base64,{data}' style='max-width:100%'/></div>")
 
 
@@ -405,7 +419,7 @@ def _make_ui_class():
             if case not in cases.CASES:
                 raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
             self.case, self.band_peak = case, band_peak
-            self.state, self.rejection, self.errors = None, None, []
+            self.state, self.rejection, self.errors, self.rejections = None, None, [], {}
             self.compute_ms, self.last_render = None, None
             self.reference = r = reference_state(case)
             b = design_bounds_display(case)
@@ -437,7 +451,7 @@ def _make_ui_class():
             self.material.add_class("rotorlib-material")
             self.material.observe(self._guard(self._on_material, "material"), names="value")
             self.t_source = w.HTML(layout=w.Layout(width="360px"))
-            self.message = w.HTML()
+            self.message = w.HTML(f"<div style='{_MESSAGE_STYLE}'></div>")
             self.message.add_class("rotorlib-message")
             self.summary = w.HTML()
             self.summary.add_class("rotorlib-readout")
@@ -472,19 +486,40 @@ def _make_ui_class():
 
         def _record_error(self, e, name):
             self.errors.append((e, traceback.format_exc()))
-            self.message.value = (f"<span style='color:#b00'><b>Internal error</b> in the {name} callback: "
-                                  f"{html.escape(type(e).__name__)}: {html.escape(str(e))} "
-                                  "(recorded in ui.last_error)</span>")
+            self.message.value = (f"<div style='{_MESSAGE_STYLE};overflow-y:auto'><b>Internal error</b> in the "
+                                  f"{name} callback: {html.escape(type(e).__name__)}: {html.escape(str(e))} "
+                                  "(recorded in ui.last_error)</div>")
 
         def _reject(self, name, message):
+            """Refuse a typed value: the box goes back to the value in use (the slider's, which the
+            plot shows) and the control's own line of the message area explains why."""
             self.rejection = message
-            cur = self.state[{"h1": "h1_mm", "h2": "h2_mm", "m": "m_kg", "T": "T_C"}[name]] if self.state else None
-            unit = self.spec[name][0]
-            shown_unit = "°C" if unit == "degC" else unit
-            kept = (f" The plot still shows {name} = {format(cur, self.spec[name][3])} {shown_unit}."
-                    if cur is not None else "")
-            self.message.value = (f"<span style='color:#b00'><b>Not updated:</b> {html.escape(message)}."
-                                  f"{html.escape(kept)}</span>")
+            self.rejections[name] = message
+            if name in self.boxes:
+                self._sync_box(name)
+            self._show_messages()
+
+        def _show_messages(self):
+            """One line per control holding a refused value, in control order (or the typing hint when
+            there is none), in an area of fixed height: a message never moves the plot. Each line
+            is the refusal without the range's source (shown beside the T control); the full text
+            is its tooltip and stays in ``rejections``."""
+            lines = []
+            if not self.rejections:
+                lines.append(f"<div style='color:#666'>{html.escape(TYPING_HINT)}</div>")
+            for name in self.boxes:
+                msg = self.rejections.get(name)
+                if msg is None:
+                    continue
+                unit = self.spec[name][0]
+                shown_unit = "°C" if unit == "degC" else unit
+                cur = format(self.sliders[name].value, self.spec[name][3])
+                text = (f"Not updated: {msg.replace(f' ({VALIDITY_SOURCE})', '')} — the box is back at {cur} "
+                        f"{shown_unit}, the value in use.")
+                lines.append(f"<div class='rotorlib-message-{name}' title='{html.escape(msg, quote=True)}' "
+                             f"style='white-space:nowrap;overflow:hidden;text-overflow:ellipsis'>"
+                             f"{html.escape(text)}</div>")
+            self.message.value = (f"<div style='{_MESSAGE_STYLE}'>" + "".join(lines) + "</div>")
 
         def _set_t_source(self):
             lo, hi = temperature_range_c(self.material.value)
@@ -496,6 +531,7 @@ def _make_ui_class():
         def _on_slider(self, name, change):
             if self._hold:
                 return
+            self.rejections.pop(name, None)
             self._sync_box(name)
             self.update()
 
@@ -512,6 +548,7 @@ def _make_ui_class():
             except ValueError as e:
                 self._reject(name, str(e))
                 return
+            self.rejections.pop(name, None)
             self._hold = True
             try:
                 self.sliders[name].value = v      # inside the slider's range: no clamping
@@ -520,6 +557,7 @@ def _make_ui_class():
             self.update()
 
         def _on_material(self, name, change):
+            self.rejections.pop("T", None)        # the T range changed with the material
             lo, hi = temperature_range_c(change["new"])
             self._set_t_source()
             self._hold = True
@@ -566,7 +604,8 @@ def _make_ui_class():
             try:
                 v = check_inputs(**self.values(), case=self.case)
             except ValueError as e:   # unreachable from the widgets (they stay inside the ranges)
-                self._reject("T", str(e))
+                self.rejection = str(e)
+                self.message.value = f"<div style='{_MESSAGE_STYLE}'>Not updated: {html.escape(str(e))}</div>"
                 return None
             t0 = time.perf_counter()
             st = explorer_state(*v, self.material.value, self.case)
@@ -581,9 +620,9 @@ def _make_ui_class():
                 # store the image as a bare base64 string the browser cannot load -- and the view asks
                 # for a full draw when it initialises.
                 self.canvas.blit()
-            self.message.value = ""
-            for name in self.boxes:               # a box left holding a refused text shows the value again
+            for name in self.boxes:               # every box shows the value in use
                 self._sync_box(name)
+            self._show_messages()
             band = self.band_peak(st) if self.band_peak is not None else None
             self.summary.value = readout_html(st, self.reference, self.compute_ms, band)
             return st
@@ -592,14 +631,15 @@ def _make_ui_class():
             """Display a still of the current figure with a note that the controls need a live
             kernel (shown by static renderings such as nbconvert HTML; hidden by CSS where the live
             canvas renders)."""
-            note = (f"A still of the {self.case} explorer's default state. This is a static rendering: the "
-                    "sliders and text boxes need a live kernel (open the notebook in JupyterLab, or run "
-                    "voila notebooks/10_explorer.ipynb from the repository root).")
-            display(HTML(still_html(self.fig, note)))
+            display(HTML(still_html(self.fig, STILL_HINT.format(case=self.case))))
 
         def _ipython_display_(self, **kwargs):
-            display(w.VBox._repr_mimebundle_(self, **kwargs), raw=True)   # the live widget
-            self.still()                                                   # its static stand-in
+            self.display_live(**kwargs)   # the live widget
+            self.still()                  # its static stand-in
+
+        def display_live(self, **kwargs):
+            """Display the live widget alone, without the still (the dashboard: always live)."""
+            display(w.VBox._repr_mimebundle_(self, **kwargs), raw=True)
 
     return ExplorerUI
 
