@@ -31,6 +31,8 @@ import urllib.request
 
 import pytest
 
+from rotorlib.paper import bench_browser
+
 pytestmark = pytest.mark.browser
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -391,8 +393,9 @@ def _write_latency(chromium):
     except (OSError, subprocess.SubprocessError):
         browser = "chromium"
     data = {"schema": 1, "target_ms": 100.0, "browser": browser, "jupyterlab": f"JupyterLab {lab_version}",
-            "machine": f"{platform.machine()}, {os.cpu_count()} CPUs, {platform.system()} {platform.release()}",
-            "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "wall_s": WALL,
+            "machine": bench_browser.this_machine(), "host": platform.node(),
+            "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+            "load_per_cpu": round(os.getloadavg()[0] / (os.cpu_count() or 1), 2), "wall_s": WALL,
             "latency_ms": {rotor: {c: {"median_ms": round(statistics.median(v), 1), "max_ms": round(max(v), 1),
                                        "moves": len(v)} for c, v in controls.items()}
                            for rotor, controls in LATENCY.items()}}

@@ -8,6 +8,8 @@ belong to `python -m rotorlib.bench` and notebook 10)."""
 import doctest
 import io
 import json
+import os
+import pathlib
 
 import numpy as np
 import pytest
@@ -212,11 +214,42 @@ def test_typed_invalid_values_show_a_message_and_do_not_redraw(ui, name, text, m
     slider = ui.sliders[name].value
     assert ui.set(name, text) is shown                       # no new state ...
     assert ui.rejection is not None and __import__("re").search(match, ui.rejection), ui.rejection
-    assert "Not updated" in ui.message.value and "still shows" in ui.message.value
+    assert "Not updated" in ui.message.value and f"rotorlib-message-{name}" in ui.message.value
+    assert ui.boxes[name].value == format(slider, ui.spec[name][3])   # the box is back at the value in use ...
     assert ui.sliders[name].value == slider                   # ... no clamped slider value ...
     np.testing.assert_array_equal(ui.figure.lines["amplitude"].get_ydata(), ydata)   # ... no redraw
     assert ui.last_error is None
-    ui.set(name, ui.boxes[name].value if ui.boxes[name].value != text else format(slider, ".3f"))
+    ui.set(name, format(slider, ".3f"))
+    assert name not in ui.rejections                          # an accepted value clears that box's message
+
+
+def test_each_refused_box_keeps_its_own_message_in_an_area_of_fixed_height(ui):
+    """Three refusals: three lines, each naming its control, each box back at the value in use; the
+    area's height is the same with none, one or three messages (the plot below never moves); an
+    accepted value clears only its own box's line, a material change the T line."""
+    ui.set("material", "Butylic")
+    ui.set("T", "25")
+    style = widgets._MESSAGE_STYLE
+    assert style in ui.message.value and "height:5.4em" in style and "overflow:hidden" in style
+    assert widgets.TYPING_HINT in ui.message.value and not ui.rejections
+    in_use = {n: b.value for n, b in ui.boxes.items()}
+    for name, text in (("h1", "999"), ("m", "abc"), ("T", "-140")):
+        ui.set(name, text)
+        assert style in ui.message.value
+    assert sorted(ui.rejections) == ["T", "h1", "m"] and {n: b.value for n, b in ui.boxes.items()} == in_use
+    for name in ("h1", "m", "T"):
+        assert ui.message.value.count(f"rotorlib-message-{name}'") == 1
+    assert widgets.TYPING_HINT not in ui.message.value
+    assert widgets.VALIDITY_SOURCE in ui.rejections["T"]                       # the full text is kept ...
+    line_T = ui.message.value.split("rotorlib-message-T")[1].split("</div>")[0]
+    assert "the box is back at 25 °C" in line_T and line_T.count(widgets.VALIDITY_SOURCE) == 1   # ... as the tooltip only
+    ui.set("h1", in_use["h1"])
+    assert sorted(ui.rejections) == ["T", "m"] and "rotorlib-message-h1" not in ui.message.value
+    ui.set("material", "Neoprene")
+    assert sorted(ui.rejections) == ["m"]
+    ui.set("material", "Butylic")
+    ui.sliders["m"].value = ui.sliders["m"].max
+    assert not ui.rejections and widgets.TYPING_HINT in ui.message.value and ui.last_error is None
 
 
 def test_a_callback_exception_is_recorded_not_swallowed(monkeypatch):
@@ -244,13 +277,19 @@ def test_display_offers_the_widget_and_a_still_for_static_renderings():
     html = widgets.still_html(ui.fig, "the sliders need a live kernel")
     assert "data:image/png;base64," in html and "need a live kernel" in html
     assert ".jupyter-matplotlib" in html and "display: none" in html      # hidden where the canvas renders
+    # where no canvas renders (a reopened notebook: no widget model), the dead widget view is hidden
+    assert "application/vnd.jupyter.widget-view+json" in html and ":not(:has(.widget-box))" in html
     from IPython.core.interactiveshell import InteractiveShell
     shell = InteractiveShell.instance()
     published = []
     shell.display_pub.publish = lambda data, *a, **k: published.append(data)
     ui._ipython_display_()
     assert "application/vnd.jupyter.widget-view+json" in published[0]
-    assert "need a live kernel" in published[1]["text/html"]
+    assert widgets.STILL_HINT.format(case="didactic") in published[1]["text/html"].replace("&#x27;", "'")
+    assert "\n" not in widgets.STILL_HINT and len(widgets.STILL_HINT) < 160       # one line
+    published.clear()
+    ui.display_live()                                                        # the dashboard: the widget alone
+    assert len(published) == 1 and "application/vnd.jupyter.widget-view+json" in published[0]
 
 
 def test_timings_are_measured():
@@ -273,7 +312,73 @@ def test_browser_latency_file_is_read_and_formatted(tmp_path):
     text = bench_browser.format_browser_latency(tmp_path)
     assert "didactic" in text and "42" in text and "NO" in text and "yes" in text
     md = bench_browser.format_browser_latency(tmp_path / bench_browser.FILE_NAME, markdown=True)
-    assert md.startswith("| rotor | control |") and md.count("\n|") >= 3
+    assert md.startswith("Measured by tests/test_browser.py at an unrecorded time") and md.count("\n|") >= 3
+    assert "1 of 2 medians over the 100 ms target" in md
+
+
+def test_a_latency_table_says_where_and_when_it_was_measured(tmp_path):
+    """A file from another machine is never presented as measured here; one written here (same
+    machine description and host) is; its age is the time since its creation."""
+    import datetime
+    import platform
+    base = {"schema": 1, "target_ms": 100.0, "latency_ms": {"didactic": {"h1": {"median_ms": 150.0, "moves": 6}}}}
+    now = datetime.datetime(2026, 12, 20, 12, 0, 0, tzinfo=datetime.timezone.utc)
+    other = dict(base, machine="x86_64, 2 CPUs, Linux 1.0-elsewhere", host="elsewhere", created="2026-12-15T12:00:00+0000")
+    p = bench_browser.provenance(other, now=now)
+    assert p["same_machine"] is False and p["age_h"] == 120.0 and p["over_target"] == 1
+    text = bench_browser.provenance_text(other, now=now)
+    assert "5.0 days before this reading" in text and "not known to be this machine" in text and "elsewhere" in text
+    here = dict(base, machine=bench_browser.this_machine(), host=platform.node(), created="2026-12-20T11:30:00+0000")
+    assert bench_browser.provenance(here, now=now)["same_machine"] is True
+    assert "(30 min before this reading)" in bench_browser.provenance_text(here, now=now)
+    assert bench_browser.provenance(dict(here, host=None), now=now)["same_machine"] is False   # no host: not known
+
+
+def test_the_latency_file_is_generated_not_committed():
+    import subprocess
+    root = pathlib.Path(__file__).resolve().parents[1]
+    assert bench_browser.FILE_NAME in (root / ".gitignore").read_text().split()
+    try:
+        tracked = subprocess.run(["git", "ls-files", bench_browser.FILE_NAME], cwd=root, capture_output=True,
+                                 text=True, timeout=30).stdout
+    except (OSError, subprocess.SubprocessError):
+        pytest.skip("git is not available")
+    assert tracked.strip() == ""
+
+
+# ------------------------------------------------------------------------ the dashboard
+def test_dashboard_command_and_notebook():
+    """`python -m rotorlib.paper.dashboard`: voila on dashboard/explorer.ipynb with the offline template
+    and a preheated kernel; the notebook is guidance and one cell showing the live explorer alone."""
+    from rotorlib.paper import dashboard
+    args = dashboard.voila_arguments(["--no-browser", "--port=9999"])
+    assert args[0] == str(dashboard.NOTEBOOK) and "--template=rotorlib" in args and "--preheat_kernel=True" in args
+    assert args[-2:] == ["--no-browser", "--port=9999"]
+    with pytest.raises(ValueError, match="extra must be a sequence of str"):
+        dashboard.voila_arguments([9999])
+    env = dashboard.voila_environment({})
+    assert (pathlib.Path(env["JUPYTER_PATH"].split(os.pathsep)[0]) / "voila" / "templates" / "rotorlib" / "index.html.j2").is_file()
+    nb = json.loads(dashboard.NOTEBOOK.read_text())
+    code = [c for c in nb["cells"] if c["cell_type"] == "code"]
+    assert len(code) == 1 and "display_live()" in "".join(code[0]["source"]) and not code[0]["outputs"]
+    assert all("id" in c for c in nb["cells"]) and "widgets" not in nb["metadata"]
+    guide = "".join(nb["cells"][0]["source"])
+    assert guide.startswith("# ") and "Sliders" in guide and "10_explorer" in guide
+
+
+def test_dashboard_template_removes_every_cdn_link_of_voilas_lab_template():
+    """The template's replace filters must match voila's installed lab template text exactly (else
+    they silently remove nothing): every external stylesheet link of that block is one of them."""
+    import re
+    import voila.paths
+    from rotorlib.paper import dashboard
+    ours = (dashboard.JUPYTER_DIR / "voila" / "templates" / "rotorlib" / "index.html.j2").read_text()
+    removed = re.findall(r"replace\('(<link [^']+>)', ''\)", ours)
+    paths = voila.paths.collect_template_paths(["voila", "nbconvert"], "lab")
+    candidates = [pathlib.Path(p) / "index.html.j2" for p in paths]
+    lab = next(c for c in candidates if c.is_file() and "fontawesome" in c.read_text())
+    links = re.findall(r"<link [^>]*https?://[^>]*>", lab.read_text())
+    assert links and sorted(links) == sorted(removed), (links, removed)
 
 
 def test_material_view_moves_its_curves_in_place_and_records_errors():
