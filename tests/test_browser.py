@@ -322,7 +322,7 @@ def _rejections(page, root):
     """Typed values a slider would clamp: no redraw, the box goes back to the value in use, one
     message line per refused box (all of them still explained after the next refusal), and the
     plot does not move on the page when a message appears."""
-    canvas = page.locator(f"{root} .rotorlib-canvas canvas")
+    canvas = page.locator(f"{root} .rotorlib-canvas canvas").first
     y0 = canvas.bounding_box()["y"]
     refused = []
     for name, text, expect in (("h1", "25", "h1 [mm] must be in"), ("m", "abc", "must be a real number"),

@@ -378,8 +378,10 @@ def explorer(case="didactic", band_peak=band_peak):
 _MESSAGE_STYLE = "color:#b00;font-size:85%;line-height:1.35;height:5.4em;overflow:hidden"
 #: where the live canvas renders, the still is hidden; where it cannot (a notebook reopened after
 #: JupyterLab saved its outputs: no widget model any more), the dead widget view -- "Loading widget..."
-#: or "Error displaying widget: model not found" -- is hidden and the still shows instead
-_WIDGET_VIEW = ".jp-OutputArea-child:has(> .jp-OutputArea-output[data-mime-type='application/vnd.jupyter.widget-view+json'])"
+#: or "Error displaying widget: model not found", an output marked jupyter-widgets (JupyterLab 4.7) or
+#: by the widget mime type -- is hidden and the still shows instead
+_WIDGET_VIEW = (".jp-OutputArea-child:has(> .jp-OutputArea-output.jupyter-widgets, "
+                "> .jp-OutputArea-output[data-mime-type='application/vnd.jupyter.widget-view+json'])")
 _STILL_CSS = ("<style>.jp-OutputArea:has(.jupyter-matplotlib) .rotorlib-explorer-still, "
               ".output_area:has(.jupyter-matplotlib) .rotorlib-explorer-still {display: none} "
               f".jp-OutputArea:has(.rotorlib-explorer-still):not(:has(.jupyter-matplotlib)) "
@@ -388,8 +390,8 @@ _STILL_CSS = ("<style>.jp-OutputArea:has(.jupyter-matplotlib) .rotorlib-explorer
 TYPING_HINT = ("Type a value into a box and press Enter; a value outside its range is refused here, one line "
                "per box, and the box goes back to the value in use.")
 #: the one-line hint above the still
-STILL_HINT = ("Still image of the {case} explorer; its sliders need a running kernel: in JupyterLab, Run ▸ Run All "
-              "Cells, or python -m rotorlib.paper.dashboard.")
+STILL_HINT = ("Still image of the {case} explorer: its sliders need a running kernel (Run ▸ Run All Cells, or "
+              "python -m rotorlib.paper.dashboard).")
 
 
 def still_html(fig, note):
