@@ -1,16 +1,23 @@
-"""Notebook 10's explorer as a person meets it: JupyterLab (and voila) in headless Chromium.
+"""Notebook 10's explorer as a person meets it: JupyterLab and the voila dashboard in headless Chromium.
 
 Playwright drives Debian's ``chromium`` (no browser download): the test starts JupyterLab on
 127.0.0.1 on a free port, opens a copy of notebooks/10_explorer.ipynb, runs all cells, moves
 every control of both rotors' explorers several times (arrow and page keys on the sliders,
 Enter in the text boxes, the material menu), and asserts that the plot's pixels changed after
-every move, that rejected values (out of range, not a number) show a message and leave the plot
-unchanged, and that no widget error, page error or console error appeared. Each move's latency
+every move, that refused values (out of range, not a number) leave the plot unchanged, put their
+box back at the value in use and keep one message line per box without moving the plot, and that
+no widget error, page error or console error appeared; then it saves the notebook with its
+outputs (as JupyterLab's autosave does), shuts the kernel down, reloads, and asserts a clean still
+with a one-line hint per explorer and no "Error displaying widget". Each move's latency
 is measured in the page, from the input event to the first animation frame whose canvas pixels
-differ (``requestAnimationFrame`` polling of the ipympl canvas). Then voila serves the same
-notebook and one control is moved there. The medians go to ``browser-latency.json`` in
-``$ROTORLIB_BENCH_DIR`` (default: the current directory); the latency goal is judged from that
-file (``python -m rotorlib.bench`` prints it), not asserted here.
+differ (``requestAnimationFrame`` polling of the ipympl canvas). Then the teaching dashboard
+(``python -m rotorlib.paper.dashboard``, voila) is opened: the time from the navigation to the
+explorer drawn is asserted (``DASHBOARD_OPEN_S``; on an overloaded machine only a stall fails, and
+the time and the load are recorded), the page must ask nothing of any other host (the test machine
+is offline), show no code, and be live (one slider and the menu moved). The medians go to
+``browser-latency.json`` in ``$ROTORLIB_BENCH_DIR`` (default: the current directory), a generated
+file, never committed; the latency goal is judged from that file (``python -m rotorlib.bench``
+prints it), not asserted here.
 
 Without chromium (or playwright) the test skips with one line -- except in CI (``CI=true``),
 where that fails. Every server the test starts is stopped by its process group.
@@ -160,10 +167,10 @@ def _server(cmd, workdir, log_name, ready_path, port):
 class PageWatch:
     """Collect page errors, console errors and failed requests of a page.
 
-    A resource the page asks of another host (the machine is offline: voila's template asks a
-    CDN for MathJax) fails with a console error that says nothing about the explorer; such
-    requests are listed in ``external`` and their console lines are not counted as errors. Any
-    failed request to the local server, and every other console error, is."""
+    A failed request to another host (the test machine is offline) is listed in ``external`` and
+    its console line is not counted here: JupyterLab may ask for news or extensions, which says
+    nothing about the explorer; the dashboard test asserts that ``external`` stays empty. Any
+    failed request to the local server, and every other console error, is an error."""
 
     def __init__(self, page):
         self.errors, self.external, self._failed_local = [], [], []

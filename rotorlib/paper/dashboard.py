@@ -77,8 +77,20 @@ def voila_environment(env=None):
 
 
 def main(argv=None):
-    """Serve the dashboard with voila (blocks until stopped); ``argv`` are extra voila arguments
-    (default ``sys.argv[1:]``)."""
+    """Serve the dashboard with voila (blocks until stopped, Ctrl+C).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Extra voila arguments (default ``sys.argv[1:]``), appended to :func:`voila_arguments`.
+
+    Examples
+    --------
+    >>> main(["--no-browser", "--port=8866"])   # doctest: +SKIP
+    [Voila] Voilà is running at: http://localhost:8866/
+
+    Notebook: 10_explorer.ipynb
+    """
     if not NOTEBOOK.is_file():
         raise SystemExit(f"the dashboard notebook {NOTEBOOK} is missing: run this from a checkout of the repository")
     os.environ.update(voila_environment())

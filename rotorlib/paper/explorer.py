@@ -342,8 +342,10 @@ def explorer(case="didactic", band_peak=band_peak):
 
     Each number has a slider (inside the case's design bounds; T inside the material's validity
     range, whose source is shown) and a text box beside it: a typed value outside the range or
-    not a number is rejected with a message under the controls, and nothing is redrawn. A
-    slider updates on release (``continuous_update=False``), a text box on Enter or leaving it.
+    not a number is refused -- nothing is redrawn, the box goes back to the value in use (so boxes
+    and plot always agree), and a line under the controls, one per refused box, says why; that
+    message area has a fixed height, so the plot never moves. A slider updates on release
+    (``continuous_update=False``), a text box on Enter or leaving it.
 
     The plot is one matplotlib figure on an ipympl canvas, kept for the life of the UI: an
     update sets the artists' data (and the axis limits, when the curves leave them), renders
@@ -351,8 +353,10 @@ def explorer(case="didactic", band_peak=band_peak):
     (:meth:`ExplorerFigure.render`) -- and sends the changed pixels (``canvas.blit()``; going
     through ``draw_idle`` would add a browser round trip and a full redraw per move). The
     paper-style optimum is drawn for reference. Displayed, the UI also emits a still of its
-    figure with a note that the controls need a live kernel: static renderings (nbconvert HTML)
-    show it, JupyterLab and voila hide it by CSS once the live canvas renders.
+    figure with a one-line hint that the controls need a live kernel: static renderings (nbconvert
+    HTML) and a notebook reopened after JupyterLab saved its outputs show it (and CSS hides the dead
+    widget view there); JupyterLab and voila hide the still once the live canvas renders.
+    :meth:`display_live` shows the widget alone (the dashboard, ``rotorlib.paper.dashboard``).
 
     Parameters
     ----------
@@ -365,7 +369,8 @@ def explorer(case="didactic", band_peak=band_peak):
     -------
     ExplorerUI (an ipywidgets.VBox)
         ``.state`` the last state shown; ``.rejection`` the message of the last rejected input
-        (None after an accepted one); ``.last_error`` the last exception raised inside a callback
+        (None after an accepted one); ``.rejections`` {control: message} of the boxes whose last
+        typed value was refused (cleared when that control takes a value); ``.last_error`` the last exception raised inside a callback
         (never cleared: any one is a bug) with ``.last_traceback``; ``.errors`` all of them;
         ``.set(name, value)`` acts as a user typing ``value`` into a control.
 
@@ -630,9 +635,9 @@ def _make_ui_class():
             return st
 
         def still(self):
-            """Display a still of the current figure with a note that the controls need a live
-            kernel (shown by static renderings such as nbconvert HTML; hidden by CSS where the live
-            canvas renders)."""
+            """Display a still of the current figure with a one-line hint that the controls need a
+            live kernel (:data:`STILL_HINT`; shown by static renderings and reopened notebooks, hidden
+            by CSS where the live canvas renders)."""
             display(HTML(still_html(self.fig, STILL_HINT.format(case=self.case))))
 
         def _ipython_display_(self, **kwargs):
