@@ -499,6 +499,10 @@ def test_explorer_live_in_jupyterlab(workdir):
             t_moves = time.monotonic()
             _reopen_after_save(page, workdir)
             _shot(page, workdir, "lab-reopened")
+            # jupyterlab-manager logs each saved widget view whose model is gone ("widget model not
+            # found") to the console; what the reader sees instead -- the still, no error text -- is
+            # what _reopen_after_save asserts
+            watch.errors = [e for e in watch.errors if "widget model not found" not in e]
             watch.check("after reopening the saved notebook")
             ctx.close()
         WALL["lab_run_all"] = round(t_run - t_start, 1)
@@ -586,5 +590,8 @@ def test_dashboard_opens_offline_and_is_live(workdir):
     assert voila.returncode is not None
     if load <= 1.0:
         assert opened <= DASHBOARD_OPEN_S, f"the dashboard took {opened:.1f} s to draw the explorer"
-    else:                     # an overloaded machine: the time is recorded and printed, only a stall fails
-        assert opened <= 6 * DASHBOARD_OPEN_S, f"the dashboard took {opened:.1f} s (load {load:.2f} per CPU)"
+    else:
+        # an overloaded machine: the page's work is CPU-bound, so its time grows with the load per CPU;
+        # the time and the load are recorded and printed, and only more than twice that share fails
+        assert opened <= 2 * load * DASHBOARD_OPEN_S, \
+            f"the dashboard took {opened:.1f} s to draw the explorer (1-min load {load:.2f} per CPU)"
