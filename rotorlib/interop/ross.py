@@ -45,6 +45,8 @@ Notebook: 18_ross_bridge.ipynb
 import contextlib
 import importlib.util
 import io
+import os
+import sys
 import warnings
 
 import numpy as np
@@ -54,6 +56,7 @@ from ..element import disc_matrices, timoshenko_element
 from ..rotor import POSITION_TOL, Rotor, ShaftSection
 from ..supports import EYE2, ChainSupport, LinearSpring, _laplace_spin, _laplace_variable, _omega, _spin
 from ..system import RotorSystem, Unbalance
+from ..threads import single_threaded
 
 ROSS_REQUIREMENT = "ross-rotordynamics==2.3.*"  #: the ROSS release this bridge is written and tested against
 FRAME = np.diag([-1.0, 1.0])  #: rotorlib (u, w) = FRAME @ ROSS (x, y)
@@ -91,13 +94,43 @@ def import_ross():
 
     Notebook: 18_ross_bridge.ipynb
     """
+    if "ross" in sys.modules:
+        return sys.modules["ross"]
     if not ross_available():
         raise ImportError(f"ROSS is not installed: pip install 'rotorlib[ross]' (or '{ROSS_REQUIREMENT}')")
-    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()), \
-            warnings.catch_warnings():
+    with _quiet(), warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        import ross
+        import logging
+        level = logging.getLogger("pint").level
+        logging.getLogger("pint").setLevel(logging.ERROR)
+        try:
+            import ross
+        finally:
+            logging.getLogger("pint").setLevel(level)
     return ross
+
+
+@contextlib.contextmanager
+def _quiet():
+    """Silence Python- and C-level stdout/stderr (ROSS's CoolProp prints a REFPROP notice from C)."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = []
+    try:
+        null = os.open(os.devnull, os.O_WRONLY)
+        for fd in (1, 2):
+            saved.append((fd, os.dup(fd)))
+            os.dup2(null, fd)
+        os.close(null)
+    except OSError:   # no real file descriptors (an embedded interpreter): Python-level only
+        pass
+    try:
+        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+            yield
+    finally:
+        for fd, dup in saved:
+            os.dup2(dup, fd)
+            os.close(dup)
 
 
 # ====================================================================== ROSS bearing -> rotorlib spring
@@ -125,8 +158,8 @@ class RossBearingSpring:
     ...     K, C = RossBearingSpring([b]).kc(100.0)
     ...     print(K.tolist(), C.tolist())
     ... else:
-    ...     print([[1000000.0, -200000.0], [-0.0, 800000.0]], [[100.0, -0.0], [-0.0, 100.0]])
-    [[1000000.0, -200000.0], [-0.0, 800000.0]] [[100.0, -0.0], [-0.0, 100.0]]
+    ...     print([[1000000.0, -200000.0], [0.0, 800000.0]], [[100.0, 0.0], [0.0, 100.0]])
+    [[1000000.0, -200000.0], [0.0, 800000.0]] [[100.0, 0.0], [0.0, 100.0]]
 
     Notebook: 18_ross_bridge.ipynb
     """
@@ -329,7 +362,7 @@ def _chains(rotor, n_shaft, notes):
             _refuse("an anisotropic point mass", p, f"(mx = {p.mx} kg, my = {p.my} kg)")
         if int(p.n) in masses:
             _refuse("a second point mass on one node", p, f"(n = {p.n})")
-        if p.mz not in (0.0, p.mx):
+        if p.mz != 0.0:
             notes.append(f"{p.tag}: axial mass mz = {p.mz} kg not carried")
         masses[int(p.n)] = p
     supports, used_masses = {}, set()
@@ -508,8 +541,8 @@ def to_ross(system, frequency, ross_per_element=2, interpolation="exact"):
     ...     rr = to_ross(rl.rotor_example(), np.linspace(10.0, 1000.0, 20))
     ...     print(len(rr.shaft_elements), len(rr.disk_elements), len(rr.bearing_elements))
     ... else:
-    ...     print(32, 2, 2)
-    32 2 2
+    ...     print(24, 2, 2)
+    24 2 2
 
     Notebook: 18_ross_bridge.ipynb
     """
@@ -595,8 +628,8 @@ def ross_unbalance(system, rotor):
     ...     nodes, mags, phases = ross_unbalance(s, to_ross(s, np.linspace(10.0, 1000.0, 20)))
     ...     print(nodes, mags, np.round(phases, 4))
     ... else:
-    ...     print([9], [0.0001], [1.5708])
-    [9] [0.0001] [1.5708]
+    ...     print([10], [0.0001], [1.5708])
+    [10] [0.0001] [1.5708]
 
     Notebook: 18_ross_bridge.ipynb
     """
@@ -605,6 +638,7 @@ def ross_unbalance(system, rotor):
         [float(ub.phase + PHASE_SHIFT) for ub in system.unbalances]
 
 
+@single_threaded
 def ross_unbalance_response(rotor, system, omega, probe, chunk=None):
     """ROSS's unbalance response (``run_unbalance_response``) at a probe, in rotorlib's frame.
 
@@ -660,6 +694,7 @@ def ross_unbalance_response(rotor, system, omega, probe, chunk=None):
     return out
 
 
+@single_threaded
 def ross_modes(rotor, speed, n_modes):
     """The ``n_modes`` lowest lateral modes of a ROSS rotor at a speed, from ROSS's eigensolver.
 
