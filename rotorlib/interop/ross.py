@@ -58,6 +58,10 @@ from ..supports import EYE2, ChainSupport, LinearSpring, _laplace_spin, _laplace
 from ..system import RotorSystem, Unbalance
 from ..threads import single_threaded
 
+__all__ = ["FRAME", "PHASE_SHIFT", "ROSS_REQUIREMENT", "RossBearingSpring", "RossRotor", "from_ross", "import_ross",
+           "refine_ross", "ross_available", "ross_modes", "ross_node", "ross_unbalance", "ross_unbalance_response",
+           "to_ross"]
+
 ROSS_REQUIREMENT = "ross-rotordynamics==2.3.*"  #: the ROSS release this bridge is written and tested against
 FRAME = np.diag([-1.0, 1.0])  #: rotorlib (u, w) = FRAME @ ROSS (x, y)
 PHASE_SHIFT = np.pi / 2       #: ROSS unbalance phase = rotorlib phase + PHASE_SHIFT [rad]
