@@ -111,6 +111,20 @@ def test_round_trip_keeps_the_ve_chain(rs):
     assert np.max(np.abs(q1 - q0)) <= 1e-3 * np.max(np.abs(q0))
 
 
+@needs_ross
+def test_ross_round_trip_is_exact(rs):
+    """from_ross then to_ross with the same elements gives ROSS's own refined rotor back (frame map applied twice)."""
+    r0 = rs.rotor_example()
+    b = r0.bearing_elements
+    r1 = rs.Rotor(r0.shaft_elements, r0.disk_elements,
+                  [rs.BearingElement(x.n, kxx=1e6, kyy=8e5, kxy=3e5, kyx=-2e5, cxx=50.0, cyy=80.0, cxy=10.0, cyx=-5.0)
+                   for x in b])                                     # cross-coupled: a sign error would show
+    back = bridge.to_ross(bridge.from_ross(r1, 1), np.linspace(10.0, 1000.0, 8), ross_per_element=2)
+    for speed in (0.0, 300.0):
+        a = bridge.ross_modes(bridge.refine_ross(r1, 2), speed, 8)
+        assert np.allclose(bridge.ross_modes(back, speed, 8), a, rtol=1e-9)
+
+
 # ---------------------------------------------------------------------- bad input
 @needs_ross
 def test_unrepresentable_elements_are_named(rs):
