@@ -532,7 +532,8 @@ def to_ross(system, frequency, ross_per_element=2, interpolation="exact"):
         ROSS elements per rotorlib element, even, in [2, 40] (default 2).
     interpolation : {'exact', 'ross'}
         'exact' (default): interpolating cubic splines through the tables; 'ross': ROSS's own
-        smoothing fit (module docstring).
+        smoothing fit (module docstring). The exact splines live in the element objects: a rotor
+        written with ROSS's ``save`` and loaded again is back on ROSS's fit.
 
     Returns
     -------
