@@ -43,6 +43,7 @@ from the load line by the attitude angle phi in the direction of spin.
 
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 from dataclasses import dataclass
@@ -51,7 +52,7 @@ import numpy as np
 
 from . import checks
 
-__all__ = ["ShortBearingState", "short_bearing"]
+__all__ = ["ShortBearingState", "ocvirk_force", "short_bearing", "static_journal_position"]
 
 _PI2 = math.pi**2
 
@@ -315,3 +316,127 @@ def short_bearing(load, spin, diameter, length, clearance, viscosity) -> ShortBe
     return ShortBearingState(
         eccentricity_ratio=e, attitude_angle=phi, sommerfeld=ss, K=K, C=C
     )
+
+
+# ====================================================================== nonlinear film force
+OCVIRK_POINTS = 96  #: Gauss-Legendre points over the pressurised half of the film
+
+
+def ocvirk_force(q, qdot, spin, diameter, length, clearance, viscosity, n_points=OCVIRK_POINTS):
+    """Nonlinear short-bearing (Ocvirk, pi-film) force of the oil film on the journal [N].
+
+    Short-bearing Reynolds equation (the circumferential pressure flow dropped), surface speed
+    R Omega, journal centre at q = (x, z) from the bearing centre moving at qdot; theta measured
+    on the bearing from +z toward +x (the spin direction), outward normal n = (sin theta, cos theta):
+
+        h = c - q . n,   d/dy (h^3 dp/dy) = 12 mu g,   g = (Omega / 2) dh/dtheta + dh/dt,
+        p = 6 mu g (y^2 - L^2 / 4) / h^3  (p >= 0 where g < 0; the rest cavitates: Guembel's pi-film),
+        F = -int int p n R dtheta dy = R mu L^3 int_{g<0} g n / h^3 dtheta.
+
+    g = A sin(theta) + B cos(theta), A = Omega z / 2 - xdot, B = -Omega x / 2 - zdot, is a pure
+    sinusoid, so the pressurised arc is exactly half the circle; it is integrated by Gauss-Legendre.
+    Linearised about the static equilibrium, this force gives :func:`short_bearing`'s K and C
+    (the film force on the shaft for a small perturbation is -K dq - C d(qdot); tests/test_ocvirk.py).
+
+    Parameters
+    ----------
+    q : array_like (..., 2)
+        Journal centre (x, z) relative to the bearing centre [m], |q| < clearance.
+    qdot : array_like (..., 2)
+        Its velocity [m/s].
+    spin : float
+        Journal spin Omega [rad/s], >= 0 (turning +z toward +x).
+    diameter, length, clearance : float
+        Journal diameter D, bearing length L, radial clearance c [m], > 0.
+    viscosity : float
+        Oil viscosity mu [Pa s], > 0.
+    n_points : int
+        Quadrature points, 8..4096 (default 96; the error is below 1e-9 relative for eccentricity
+        ratios up to 0.9).
+
+    Returns
+    -------
+    ndarray (..., 2)
+        Film force on the journal (x, z) [N].
+
+    Examples
+    --------
+    >>> st = short_bearing(load=525.0, spin=157.08, diameter=0.1, length=0.03, clearance=1e-4, viscosity=0.1)
+    >>> e, phi = st.eccentricity_ratio * 1e-4, st.attitude_angle
+    >>> q0 = np.array([-e * np.sin(phi), -e * np.cos(phi)])      # static journal position (x, z), m
+    >>> f = ocvirk_force(q0, np.zeros(2), 157.08, 0.1, 0.03, 1e-4, 0.1)
+    >>> [round(float(v), 6) for v in f]                           # N: carries the 525 N load, upward
+    [0.0, 525.0]
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    D = _check_scalar(diameter, "diameter", "m")
+    L = _check_scalar(length, "length", "m")
+    c = _check_scalar(clearance, "clearance", "m", " (radial clearance)")
+    mu = _check_scalar(viscosity, "viscosity", "Pa s")
+    spin = checks.nonnegative_scalar("spin", spin, "rad/s")
+    n_points = checks.integer("n_points", n_points, 8, 4096)
+    q = np.asarray(checks.finite("q", q, "m"), dtype=float)
+    qd = np.asarray(checks.finite("qdot", qdot, "m/s"), dtype=float)
+    if q.shape[-1:] != (2,) or qd.shape != q.shape:
+        raise ValueError(f"q [m] and qdot [m/s] must have the same shape (..., 2); got {q.shape} and {qd.shape}")
+    ecc = np.hypot(q[..., 0], q[..., 1])
+    if np.any(ecc >= c):
+        checks.fail("q", "m", f"lie inside the clearance circle, |q| < clearance = {c!r} m (eccentricity ratio < 1)",
+                    repr(float(np.max(ecc))), note=" (the journal would touch the bearing)")
+    return _ocvirk(q, qd, spin, 0.5 * D, L, c, mu, n_points)
+
+
+@functools.lru_cache(maxsize=8)
+def _gauss(n):
+    x, w = np.polynomial.legendre.leggauss(n)
+    return 0.5 * math.pi * (1.0 + x), 0.5 * math.pi * w
+
+
+def _ocvirk(q, qd, spin, R, L, c, mu, n_points):
+    """ocvirk_force without checks (the time integrator's inner loop)."""
+    x, z = q[..., 0, None], q[..., 1, None]
+    A = 0.5 * spin * z - qd[..., 0, None]
+    B = -0.5 * spin * x - qd[..., 1, None]
+    psi = np.arctan2(B, A)
+    xi, w = _gauss(n_points)
+    th = math.pi - psi + xi                        # the arc where g = rho sin(theta + psi) < 0
+    s, co = np.sin(th), np.cos(th)
+    h = c - x * s - z * co
+    g = A * s + B * co
+    f = (R * mu * L ** 3) * g / h ** 3 * w
+    return np.stack([np.sum(f * s, axis=-1), np.sum(f * co, axis=-1)], axis=-1)
+
+
+def static_journal_position(load, spin, diameter, length, clearance, viscosity):
+    """Static equilibrium of the journal centre (x, z) [m] under a load W along -z (short bearing).
+
+    x = -eps c sin(phi), z = -eps c cos(phi) with eps and phi of :func:`short_bearing`.
+
+    Parameters
+    ----------
+    load : float
+        [N], > 0.
+    spin : float
+        [rad/s], > 0.
+    diameter, length, clearance : float
+        [m], > 0.
+    viscosity : float
+        [Pa s], > 0.
+
+    Returns
+    -------
+    ndarray (2,) [m]
+
+    Examples
+    --------
+    >>> p = static_journal_position(525.0, 157.08, 0.1, 0.03, 1e-4, 0.1)
+    >>> bool(p[0] < 0 and p[1] < 0)                 # below the centre, shifted against +x by the attitude
+    True
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    st = short_bearing(load=load, spin=spin, diameter=diameter, length=length, clearance=clearance,
+                       viscosity=viscosity)
+    e = st.eccentricity_ratio * clearance
+    return np.array([-e * math.sin(st.attitude_angle), -e * math.cos(st.attitude_angle)])
