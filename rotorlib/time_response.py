@@ -1,0 +1,751 @@
+"""The rotor in time: run-up, run-down and constant-speed runs of any RotorSystem.
+
+Equations (composed DOF-addition system of Eq. (6)-(9), q on the rotor and support-mass DOFs):
+
+    M q'' + (C(Omega) + Omega G) q' + (K(Omega) + Omega' K_a) q = F_u(t) + f_sheets + f_film,
+
+* Omega(t) G q' -- the gyroscopic term at the instantaneous spin (G skew, per unit spin);
+* Omega'(t) K_a q -- the angular-acceleration term. The kinetic energy holds
+  Omega int rho I_p psi' theta dy, whose Lagrange derivative for psi is
+  d/dt (Omega rho I_p theta) = Omega rho I_p theta' + Omega' rho I_p theta: K_a is the psi-row part
+  of G (the entries G[psi, theta] = +I_p, the theta-rows dropped);
+* the unbalance m e at phase phi, theta(t) = int Omega dt:
+  F_u = m e (Omega^2 sin(theta + phi) - Omega' cos(theta + phi)),
+  F_w = m e (Omega^2 cos(theta + phi) + Omega' sin(theta + phi)) (minus the mass times the
+  acceleration of the eccentric point e (sin, cos)(theta + phi)); at constant speed it is the
+  phasor of :meth:`RotorSystem.unbalance_force`;
+* springs of the chains: a :class:`LinearSpring` as K, C; a :class:`LossFactorSpring`
+  K (1 + i eta) -- a model defined for harmonic motion only, its time-domain counterpart is not
+  causal -- as the equivalent viscous damper C = eta K / max(Omega, OMEGA_HYSTERETIC) at the
+  instantaneous spin (exact for the synchronous steady state, the response the model is used for;
+  free vibrations at other frequencies get the damping of the spin frequency); a
+  :class:`ShearSheet` through its passive generalised-Maxwell realisation
+  (:mod:`rotorlib.realization`): k0 in parallel with branches k_j, each with an internal variable,
+  tau_j z_j' = d - z_j; a :class:`JournalSpring` with K(Omega), C(Omega) at the instantaneous spin
+  (``journal="linear"``), or with the nonlinear Ocvirk film force about the static journal position
+  at the first spin (``journal="nonlinear"``, :func:`rotorlib.journal.ocvirk_force`), mounted
+  directly or inside a chain.
+
+Integrator: the 3-stage Radau IIA collocation method (order 5, L-stable: the stiff internal
+variables and the unresolved shaft modes are damped, the resolved ones are not), fixed step,
+simplified Newton iterations with a frozen, factorised iteration matrix (refreshed when the spin has
+moved or the iteration slows). The step is the largest that divides every output interval and keeps
+the method's amplitude-and-phase error per period at ``f_max_hz`` below ``rtol``.
+
+Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg as sla
+from scipy.interpolate import PchipInterpolator
+
+from . import checks
+from .hysteretic import LossFactorSpring
+from .journal import _ocvirk, short_bearing, static_journal_position
+from .realization import DEFAULT_BAND_HZ, realize_sheet
+from .supports import JournalSpring, LinearSpring, ShearSheet
+from .system import RotorSystem
+from .threads import single_threaded
+
+DEBUG = False
+MAX_STEPS = 2_000_000        #: largest number of integration steps of one run
+OMEGA_HYSTERETIC = 2 * np.pi  #: rad/s, floor of the spin in a loss-factor spring's equivalent damping
+JOURNAL_TABLE = 512           #: speeds of the journal-coefficient table of a linear run
+NEWTON_MAX = 7                #: simplified-Newton iterations before the iteration matrix is refreshed
+NEWTON_TOL = 1e-9             #: relative Newton increment that ends the iteration
+STALL_TOL = 1e-7              #: Newton increments below this (relative) that stop shrinking: rounding level
+REFRESH_SPIN = 2e-3            #: spin change (relative to the top spin) that refreshes the iteration matrix
+SLOW_ITERATIONS = 3           #: Newton iterations from which the iteration matrix is refreshed at the next step
+
+# ---------------------------------------------------------------- Radau IIA, 3 stages
+_S6 = np.sqrt(6.0)
+RADAU_C = np.array([(4 - _S6) / 10, (4 + _S6) / 10, 1.0])
+RADAU_A = np.array([[(88 - 7 * _S6) / 360, (296 - 169 * _S6) / 1800, (-2 + 3 * _S6) / 225],
+                    [(296 + 169 * _S6) / 1800, (88 + 7 * _S6) / 360, (-2 - 3 * _S6) / 225],
+                    [(16 - _S6) / 36, (16 + _S6) / 36, 1 / 9]])
+_AINV = np.linalg.inv(RADAU_A)
+_lam, _T = np.linalg.eig(_AINV)
+_o = [int(np.argmin(np.abs(_lam.imag)))] + [int(i) for i in np.argsort(-_lam.imag) if abs(_lam[i].imag) > 1e-9][:1]
+_o.append([i for i in range(3) if i not in _o][0])
+RADAU_LAM, RADAU_T = _lam[_o], _T[:, _o]
+RADAU_T[:, 2] = np.conj(RADAU_T[:, 1])
+RADAU_TI = np.linalg.inv(RADAU_T)
+RADAU_T0 = RADAU_T[:, :1].real.copy()
+
+
+def radau_stability(z):
+    """Stability function R(z) = 1 + z b^T (I - z A)^-1 1 of the 3-stage Radau IIA method [-].
+
+    Examples
+    --------
+    >>> abs(radau_stability(0.3j) - np.exp(0.3j)) < 1e-7       # order 5: error ~ z^6 / 7200
+    True
+
+    Notebook: 15_run_up.ipynb
+    """
+    z = complex(z)
+    return complex(1 + z * RADAU_A[2] @ np.linalg.solve(np.eye(3) - z * RADAU_A, np.ones(3)))
+
+
+def step_for_accuracy(rtol, f_max_hz):
+    """Largest step [s] whose amplitude-and-phase error per period at f_max_hz is <= rtol.
+
+    The error of one step on y' = i w y is |R(i w h) - e^{i w h}|; a period takes 2 pi / (w h)
+    steps.
+
+    Parameters
+    ----------
+    rtol : float
+        Relative error per period [-], in [1e-12, 1e-2].
+    f_max_hz : float
+        Highest frequency resolved [Hz], > 0.
+
+    Examples
+    --------
+    >>> h = step_for_accuracy(1e-6, 100.0)
+    >>> round(h * 1e3, 3)                            # ms
+    0.403
+
+    Notebook: 15_run_up.ipynb
+    """
+    rtol = checks.in_range("rtol", rtol, "-", 1e-12, 1e-2, low_open=False, high_open=False)
+    f = checks.positive_scalar("f_max_hz", f_max_hz, "Hz")
+    w = 2 * np.pi * f
+
+    def err(y):
+        return abs(radau_stability(1j * y) - np.exp(1j * y)) * 2 * np.pi / y
+
+    lo, hi = 1e-4, 2.0
+    for _ in range(60):
+        mid = np.sqrt(lo * hi)
+        lo, hi = (mid, hi) if err(mid) <= rtol else (lo, mid)
+    return lo / w
+
+
+# ---------------------------------------------------------------- result
+@dataclass
+class TimeResponse:
+    """A time response: outputs at the times asked for.
+
+    Attributes
+    ----------
+    t : ndarray (nt,)
+        Output times [s].
+    spin : ndarray (nt,)
+        Spin Omega [rad/s] at t.
+    theta : ndarray (nt,)
+        Unbalance phase angle int_{t0}^{t} Omega dt [rad].
+    q : ndarray (nt, 2)
+        Displacements u, w at the probe [m].
+    probe : float or None
+        Probe position [m].
+    y : ndarray (nt, n_state)
+        Every state at every output: composed displacements q_c [m] (N), velocities [m/s] (N),
+        internal sheet variables [m] (``n_internal``).
+    n_steps : int
+        Integration steps taken; ``step`` [s] the step; ``n_factor`` the factorisations.
+
+    Notebook: 15_run_up.ipynb
+    """
+
+    t: np.ndarray
+    spin: np.ndarray
+    theta: np.ndarray
+    q: np.ndarray
+    probe: object
+    y: np.ndarray
+    n_steps: int
+    step: float
+    n_factor: int
+    model: object = field(repr=False, default=None)
+
+    @property
+    def n_dof(self):
+        """Composed DOFs N (rotor and support masses)."""
+        return self.model.N
+
+    @property
+    def displacement(self):
+        """Every composed DOF's displacement, (nt, N) [m]."""
+        return self.y[:, :self.model.N]
+
+    @property
+    def velocity(self):
+        """Every composed DOF's velocity, (nt, N) [m/s]."""
+        return self.y[:, self.model.N:2 * self.model.N]
+
+    def state(self, i):
+        """(displacements [m] (N,), velocities [m/s] (N,), internal variables [m]) at output i."""
+        i = checks.integer("i", i, -len(self.t), len(self.t) - 1, count=False)
+        N = self.model.N
+        return self.y[i, :N], self.y[i, N:2 * N], self.y[i, 2 * N:]
+
+    @property
+    def amplitude(self):
+        """|q| = sqrt(u^2 + w^2) at the probe, (nt,) [m]."""
+        return np.hypot(self.q[:, 0], self.q[:, 1])
+
+    def energy(self):
+        """Energy balance of the run [J], cumulative from t[0] (trapezoid over the outputs).
+
+        Returns dict: ``stored`` (kinetic + strain energy of the springs, shaft and sheets, minus its
+        value at t[0]), ``unbalance`` (work of the unbalance forces), ``drive`` (work of the
+        angular-acceleration term -Omega' K_a q and of the non-symmetric part of the stiffness, the
+        circulatory journal forces), ``dissipated`` (viscous dampers and sheet branches). The balance
+        is unbalance + drive = dissipated + stored; gyroscopic forces do no work.
+        Needs outputs fine enough for the trapezoid rule; not for ``journal="nonlinear"``.
+        """
+        return self.model.energy(self)
+
+
+# ---------------------------------------------------------------- the model
+def _incidence(N, a, b):
+    """2 x N matrix P with P q = q[a] - q[b] (b None: the frame)."""
+    P = np.zeros((2, N))
+    P[[0, 1], a] = 1.0
+    if b is not None:
+        P[[0, 1], b] = -1.0
+    return P
+
+
+class _Model:
+    """The first-order system y' = f(t, y), y = (q, v, z), of a RotorSystem in time."""
+
+    def __init__(self, system, journal, band_hz, spin_range):
+        self.system = system
+        self.journal = journal
+        N = self.N = system.n_composed
+        n = system.n
+        M = np.zeros((N, N))
+        M[:n, :n] = system.rotor.M
+        G = np.zeros((N, N))
+        G[:n, :n] = system.rotor.G
+        Ka = np.zeros((N, N))
+        Ka[3:n:4, :n] = system.rotor.G[3::4]                 # psi rows of G: Omega' rho I_p theta
+        K = np.zeros((N, N))
+        K[:n, :n] = system.rotor.K
+        C = np.zeros((N, N))
+        hyst, journals, Pz, gz, tz = [], [], [], [], []
+        for (node, sup), idof in zip(system.supports, system.internal_dofs):
+            chain = [np.array([4 * node, 4 * node + 1])] + [idof[j] for j in range(sup.n_internal)]
+            for j, sp in enumerate(sup.springs):
+                P = _incidence(N, chain[j], chain[j + 1] if j + 1 < len(chain) else None)
+                if isinstance(sp, LinearSpring):
+                    K += P.T @ sp.Kmat @ P
+                    C += P.T @ sp.Cmat @ P
+                elif isinstance(sp, LossFactorSpring):
+                    K += P.T @ sp.Kstorage @ P
+                    hyst.append(P.T @ (sp.eta * sp.Kstorage) @ P)
+                elif isinstance(sp, ShearSheet):
+                    k0, kb, tau, _ = realize_sheet(sp, band_hz)
+                    K += P.T @ P * (k0 + kb.sum())
+                    for kk, tt in zip(kb, tau):
+                        Pz.append(P)
+                        gz.append([kk, kk])
+                        tz.append([tt, tt])
+                elif isinstance(sp, JournalSpring):
+                    journals.append((sp, P))
+                else:
+                    raise TypeError(f"support {sup.name!r}: springs[{j}] ({type(sp).__name__}) has no time-domain "
+                                    "model; time_response handles LinearSpring, LossFactorSpring, ShearSheet and "
+                                    "JournalSpring")
+            for j, m_ in enumerate(sup.masses):
+                M[idof[j], idof[j]] += m_
+        self.M, self.G, self.Ka, self.K0, self.C0 = M, G, Ka, K, C
+        self.Hyst = sum(hyst) if hyst else None
+        nz = self.nz = 2 * len(Pz)
+        self.Pz = np.vstack(Pz) if Pz else np.zeros((0, N))           # (nz, N)
+        self.gz = np.concatenate(gz) if gz else np.zeros(0)            # N/m
+        self.tz = np.concatenate(tz) if tz else np.zeros(0)            # s
+        self.n_state = 2 * N + nz
+        Minv = np.linalg.inv(M)
+        self.Minv = Minv
+        self.MK0, self.MC0, self.MG, self.MKa = Minv @ K, Minv @ C, Minv @ G, Minv @ Ka
+        self.MBz = Minv @ (self.Pz.T * self.gz)                        # (N, nz)
+        self.MHyst = None if self.Hyst is None else Minv @ self.Hyst
+        self.journals = journals
+        if journals:
+            self.Pj = np.vstack([P for _, P in journals])              # (2J, N)
+            self.MPj = Minv @ self.Pj.T                                # (N, 2J)
+        # unbalance DOFs
+        self.ub = [(4 * system.rotor.node_at(u.position), u.magnitude, u.phase) for u in system.unbalances]
+        self.Mub = np.array([[Minv[:, d], Minv[:, d + 1]] for d, _, _ in self.ub]).reshape(-1, N) if self.ub else None
+        self.ub_me = np.array([me for _, me, _ in self.ub])
+        self.ub_phase = np.array([ph for _, _, ph in self.ub])
+        self._journal_setup(spin_range)
+
+    # ------------------------------------------------------------ journals
+    def _journal_setup(self, spin_range):
+        if not self.journals:
+            return
+        lo, hi = spin_range
+        if lo <= 0:
+            raise ValueError(f"spin [rad/s] must stay > 0 with a journal bearing (it has no film at zero speed); "
+                             f"the run's spin reaches {lo!r} rad/s")
+        if self.journal == "linear":
+            if hi - lo < 1e-9 * hi:
+                self.jgrid = None
+                self.jK = np.array([sp.kc(lo)[0] for sp, _ in self.journals])
+                self.jC = np.array([sp.kc(lo)[1] for sp, _ in self.journals])
+            else:
+                grid = np.linspace(lo, hi, JOURNAL_TABLE)
+                self.jgrid = grid
+                st = [sp.state(grid) for sp, _ in self.journals]
+                self.jKt = np.stack([s.K for s in st], axis=1)         # (ng, J, 2, 2)
+                self.jCt = np.stack([s.C for s in st], axis=1)
+        else:
+            self.e0 = np.array([static_journal_position(spin=lo, **sp.params) for sp, _ in self.journals])
+            self.jload = np.array([[0.0, sp.params["load"]] for sp, _ in self.journals])
+            self.jgeo = [(0.5 * sp.params["diameter"], sp.params["length"], sp.params["clearance"],
+                          sp.params["viscosity"]) for sp, _ in self.journals]
+
+    def journal_kc(self, spin):
+        """Linear film K, C (J, 2, 2) at spin (scalar) or (ns, J, 2, 2) at an array of spins."""
+        spin = np.asarray(spin, dtype=float)
+        if self.jgrid is None:
+            K, C = self.jK, self.jC
+            if spin.ndim:
+                return np.broadcast_to(K, spin.shape + K.shape), np.broadcast_to(C, spin.shape + C.shape)
+            return K, C
+        g = self.jgrid
+        x = np.clip((spin - g[0]) / (g[1] - g[0]), 0, len(g) - 1 - 1e-12)
+        i = np.floor(x).astype(int)
+        f = (x - i)[..., None, None, None]
+        return (self.jKt[i] * (1 - f) + self.jKt[i + 1] * f, self.jCt[i] * (1 - f) + self.jCt[i + 1] * f)
+
+    def film_force(self, d, dd, spin):
+        """Nonlinear film force deviation (..., J, 2) [N] on the inner DOFs for relative motion d, dd (..., J, 2)."""
+        out = np.empty(np.shape(d))
+        for j, (R, L, c, mu) in enumerate(self.jgeo):
+            x = self.e0[j] + d[..., j, :]
+            if np.any(np.hypot(x[..., 0], x[..., 1]) >= c):
+                raise ValueError(f"time_response: journal bearing {j} reached its clearance c = {c!r} m "
+                                 "(eccentricity ratio >= 1: the journal touches the bearing; the film model "
+                                 "ends there)")
+            out[..., j, :] = _ocvirk(x, dd[..., j, :], spin if np.ndim(spin) == 0 else spin[..., None],
+                                     R, L, c, mu, 96) - self.jload[j]
+        return out
+
+    def film_kc(self, d, dd, spin):
+        """Tangent K, C (J, 2, 2) of the nonlinear film at relative motion d, dd (J, 2) [N/m, N s/m]."""
+        K = np.zeros((len(self.journals), 2, 2))
+        C = np.zeros_like(K)
+        c = np.array([g[2] for g in self.jgeo])
+        for k in range(2):
+            hx = 1e-6 * c[:, None] * np.eye(2)[k]
+            K[:, :, k] = -(self.film_force(d + hx, dd, spin) - self.film_force(d - hx, dd, spin)) / (2 * hx[:, k:k + 1])
+            hv = 1e-6 * c[:, None] * max(float(spin), 1.0) * np.eye(2)[k]
+            C[:, :, k] = -(self.film_force(d, dd + hv, spin) - self.film_force(d, dd - hv, spin)) / (2 * hv[:, k:k + 1])
+        return K, C
+
+    # ------------------------------------------------------------ right-hand side
+    def unbalance(self, spin, dspin, theta):
+        """Unbalance force contributions M^-1 F_u (..., N) at spin, spin rate and angle arrays."""
+        if self.Mub is None:
+            return np.zeros(np.shape(spin) + (self.N,))
+        a = np.asarray(theta)[..., None] + self.ub_phase
+        s, c = np.sin(a), np.cos(a)
+        w2 = np.asarray(spin)[..., None] ** 2
+        dw = np.asarray(dspin)[..., None]
+        fu = self.ub_me * (w2 * s - dw * c)
+        fw = self.ub_me * (w2 * c + dw * s)
+        f = np.stack([fu, fw], axis=-1).reshape(fu.shape[:-1] + (-1,))
+        return f @ self.Mub
+
+    def rhs(self, Y, spin, dspin, forcing):
+        """f for stacked states Y (s, n) at stage spins (s,), spin rates (s,) and M^-1 F_u (s, N)."""
+        N = self.N
+        if not hasattr(self, "A0T"):
+            self.A0T = np.ascontiguousarray(self._constant_matrix().T)
+            self.MGT, self.MKaT = self.MG.T.copy(), self.MKa.T.copy()
+        out = Y @ self.A0T
+        q, v = Y[:, :N], Y[:, N:2 * N]
+        acc = out[:, N:2 * N]
+        acc += forcing
+        acc -= (spin[:, None] * v) @ self.MGT
+        if np.any(dspin):
+            acc -= (dspin[:, None] * q) @ self.MKaT
+        if self.MHyst is not None:
+            acc -= (v @ self.MHyst.T) / np.maximum(spin, OMEGA_HYSTERETIC)[:, None]
+        if self.journals:
+            J = len(self.journals)
+            d = (q @ self.Pj.T).reshape(-1, J, 2)
+            dd = (v @ self.Pj.T).reshape(-1, J, 2)
+            if self.journal == "linear":
+                Kj, Cj = self.journal_kc(spin)
+                f = -np.einsum("sjab,sjb->sja", Kj, d) - np.einsum("sjab,sjb->sja", Cj, dd)
+            else:
+                f = self.film_force(d, dd, spin)
+            acc += f.reshape(len(spin), -1) @ self.MPj.T
+        return out
+
+    def _constant_matrix(self):
+        """The first-order matrix without the spin, spin-rate, hysteretic and journal terms."""
+        save = self.journals, self.MHyst
+        self.journals, self.MHyst = [], None
+        try:
+            return self.jacobian(0.0, 0.0)
+        finally:
+            self.journals, self.MHyst = save
+
+    def jacobian(self, spin, dspin, y=None):
+        """Linear(ised) first-order matrix at one spin (state y for the nonlinear film)."""
+        N, nz = self.N, self.nz
+        J = np.zeros((self.n_state, self.n_state))
+        J[:N, N:2 * N] = np.eye(N)
+        MK, MC = self.blocks(spin, dspin, y)
+        J[N:2 * N, :N] = -MK
+        J[N:2 * N, N:2 * N] = -MC
+        if nz:
+            J[N:2 * N, 2 * N:] = self.MBz
+            J[2 * N:, :N] = self.Pz / self.tz[:, None]
+            J[2 * N:, 2 * N:] = -np.diag(1.0 / self.tz)
+        return J
+
+    def blocks(self, spin, dspin, y=None):
+        """M^-1 K_eff, M^-1 C_eff (N, N) of the linear(ised) system at one spin (sheet branches apart)."""
+        N = self.N
+        MK = self.MK0 + dspin * self.MKa
+        MC = self.MC0 + spin * self.MG
+        if self.MHyst is not None:
+            MC = MC + self.MHyst / max(spin, OMEGA_HYSTERETIC)
+        if self.journals:
+            nj = len(self.journals)
+            if self.journal == "linear":
+                Kj, Cj = self.journal_kc(spin)
+            else:
+                d = (y[:N] @ self.Pj.T).reshape(nj, 2)
+                dd = (y[N:2 * N] @ self.Pj.T).reshape(nj, 2)
+                Kj, Cj = self.film_kc(d, dd, spin)
+            Kb = sla.block_diag(*Kj)
+            Cb = sla.block_diag(*Cj)
+            MK = MK + self.MPj @ Kb @ self.Pj
+            MC = MC + self.MPj @ Cb @ self.Pj
+        return MK, MC
+
+    def steady_state(self, spin):
+        """State at t0 on the steady synchronous response at constant spin (theta = 0), (n_state,)."""
+        if spin == 0 or self.Mub is None:
+            return np.zeros(self.n_state)
+        save = self.journal
+        if self.journals and self.journal == "nonlinear":       # linearised about the static position
+            self.journal = "linear"
+            self.jgrid, self.jK, self.jC = None, *[np.array(a) for a in zip(*[sp.kc(spin) for sp, _ in self.journals])]
+        J = self.jacobian(spin, 0.0)
+        self.journal = save
+        b = np.zeros(self.n_state, dtype=complex)
+        F = self.system.unbalance_force(np.array([spin]))[0]          # phasor on the rotor DOFs
+        Fc = np.zeros(self.N, dtype=complex)
+        Fc[:self.system.n] = F
+        b[self.N:2 * self.N] = self.Minv @ Fc
+        Y = np.linalg.solve(1j * spin * np.eye(self.n_state) - J, b)
+        return Y.real
+
+    # ------------------------------------------------------------ energy
+    def energy(self, r):
+        if self.journals and self.journal == "nonlinear":
+            raise ValueError("energy() is for linear runs; journal='nonlinear' is not supported")
+        N = self.N
+        q, v, z = r.y[:, :N], r.y[:, N:2 * N], r.y[:, 2 * N:]
+        K = self.K0.copy()
+        Ks = 0.5 * (K + K.T)
+        ds = q @ self.Pz.T - z if self.nz else np.zeros((len(r.t), 0))
+        stored = 0.5 * (np.einsum("ti,ij,tj->t", v, self.M, v) + np.einsum("ti,ij,tj->t", q, Ks, q)
+                        - np.einsum("tk,k,tk->t", q @ self.Pz.T, self.gz, q @ self.Pz.T)
+                        + np.einsum("tk,k,tk->t", ds, self.gz, ds))
+        # (K0 holds k0 + sum k_j on each sheet; the branch energy is 1/2 k_j (d - z_j)^2, so the
+        #  1/2 k_j d^2 counted in K0 is replaced)
+        spin = r.spin
+        dspin = self._spin_d(r.t)
+        Fu = self.unbalance(spin, dspin, r.theta) @ self.M.T             # M M^-1 F
+        p_unb = np.einsum("ti,ti->t", Fu, v)
+        Cs = 0.5 * (self.C0 + self.C0.T)
+        p_dis = np.einsum("ti,ij,tj->t", v, Cs, v) + (np.einsum("tk,k,tk->t", ds, self.gz / self.tz, ds)
+                                                      if self.nz else 0.0)
+        p_drv = -dspin * np.einsum("ti,ij,tj->t", v, self.Ka, q)
+        if self.Hyst is not None:
+            p_dis = p_dis + np.einsum("ti,ij,tj->t", v, self.Hyst, v) / np.maximum(spin, OMEGA_HYSTERETIC)
+        if self.journals:
+            nj = len(self.journals)
+            Kj, Cj = self.journal_kc(spin)
+            d = (q @ self.Pj.T).reshape(-1, nj, 2)
+            dd = (v @ self.Pj.T).reshape(-1, nj, 2)
+            Ksym = 0.5 * (Kj + np.swapaxes(Kj, -1, -2))
+            Kskew = Kj - Ksym
+            Csym = 0.5 * (Cj + np.swapaxes(Cj, -1, -2))
+            p_drv = p_drv - np.einsum("tja,tjab,tjb->t", dd, Kskew, d)
+            p_dis = p_dis + np.einsum("tja,tjab,tjb->t", dd, Csym, dd)
+            # the film's symmetric stiffness changes with speed: its stored energy 1/2 d K_sym d is
+            # counted, and d/dt of it is not all power of the displacement when K depends on time
+            stored = stored + 0.5 * np.einsum("tja,tjab,tjb->t", d, Ksym, d)
+            dK = np.gradient(Ksym, r.t, axis=0)
+            p_drv = p_drv + 0.5 * np.einsum("tja,tjab,tjb->t", d, dK, d)
+
+        def cum(p):
+            return np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(r.t))])
+
+        return dict(stored=stored - stored[0], unbalance=cum(p_unb), drive=cum(p_drv), dissipated=cum(p_dis))
+
+
+# ---------------------------------------------------------------- spin schedules
+def _spin_schedule(t, spin):
+    """(Omega(t) interpolant) from an array at t or a callable; checks the values."""
+    if callable(spin):
+        n = max(len(t), 2000)
+        ts = np.linspace(t[0], t[-1], n) if len(t) < n else t
+        try:
+            vals = np.asarray(spin(ts), dtype=float)
+        except (TypeError, ValueError):      # a scalar-only callable
+            vals = None
+        if vals is None or vals.shape != ts.shape:
+            vals = np.array([float(spin(float(x))) for x in ts])
+    else:
+        ts = t
+        vals = checks.finite("spin", spin, "rad/s")
+        if vals.ndim == 0:
+            vals = np.full(len(t), float(vals))
+        if vals.shape != t.shape:
+            raise ValueError(f"spin [rad/s] must be a callable Omega(t), a single speed or an array of t's length "
+                             f"{len(t)}; got shape {vals.shape}")
+    if not np.all(np.isfinite(vals)):
+        raise ValueError("spin [rad/s] must be finite at every time; got NaN or inf")
+    if np.any(vals < 0) or np.any(vals > checks.MAX_SPEED):
+        raise ValueError(f"spin [rad/s] must be in [0, {checks.MAX_SPEED:g}] rad/s at every time; got values in "
+                         f"[{float(np.min(vals))!r}, {float(np.max(vals))!r}]")
+    if np.all(vals == vals[0]):
+        c = float(vals[0])
+        return (lambda x: np.full(np.shape(x), c), lambda x: np.zeros(np.shape(x)),
+                lambda x: c * (np.asarray(x) - t[0]), (c, c))
+    p = PchipInterpolator(ts, vals)
+    dp = p.derivative()
+    ip = p.antiderivative()
+    i0 = float(ip(t[0]))
+    return p, dp, (lambda x: ip(x) - i0), (float(np.min(vals)), float(np.max(vals)))
+
+
+def _check_times(t):
+    t = checks.finite("t", t, "s")
+    if t.ndim != 1 or len(t) < 2:
+        raise ValueError(f"t [s] must be a 1-D array of at least 2 output times; got shape {t.shape}")
+    if not np.all(np.diff(t) > 0):
+        i = int(np.flatnonzero(np.diff(t) <= 0)[0])
+        raise ValueError(f"t [s] must be strictly increasing; got t[{i}] = {t[i]!r} >= t[{i + 1}] = {t[i + 1]!r}")
+    return t
+
+
+# ---------------------------------------------------------------- public API
+@single_threaded
+def time_response(system, t, spin, probe, *, q0="steady", journal="linear", rtol=1e-6, f_max_hz=None,
+                  band_hz=DEFAULT_BAND_HZ):
+    """Integrate a RotorSystem in time: run-up, run-down or constant speed, with unbalance.
+
+    Parameters
+    ----------
+    system : RotorSystem
+        Any rotor on any supports (linear, loss-factor, fractional sheets, journal bearings).
+    t : array_like (nt,)
+        Output times [s], strictly increasing, at least 2.
+    spin : array_like (nt,), float or callable
+        Spin Omega [rad/s] >= 0 at t (interpolated monotonically, PCHIP), a constant, or Omega(t).
+    probe : float
+        Output position [m] on the shaft (a node; give it in the system's ``probes=``).
+    q0 : {'steady', 'rest'} or array_like
+        'steady' (default): the exact steady synchronous state of the (realised) system at spin[0],
+        internal variables included; 'rest': zero; an array of the composed DOFs (N,) (velocities
+        zero, sheet branches relaxed) or of the whole state (n_state,).
+    journal : {'linear', 'nonlinear'}
+        Journal bearings by their coefficients at the instantaneous spin, or by the nonlinear Ocvirk
+        film force about the static journal position at the first spin.
+    rtol : float
+        Amplitude-and-phase error per period at ``f_max_hz`` [-], in [1e-12, 1e-2] (sets the step).
+    f_max_hz : float, optional
+        Highest frequency to resolve [Hz] (default max(1.25 x the top spin in Hz, 100 Hz)).
+    band_hz : (float, float)
+        Band of the sheets' rational realisation [Hz] (default 0.5 Hz - 5 kHz).
+
+    Returns
+    -------
+    TimeResponse
+
+    Raises
+    ------
+    ValueError
+        t not increasing, spin negative or NaN, a probe off the shaft or without a node, q0 of the
+        wrong shape, a run needing more than ``MAX_STEPS`` steps, a journal touching its bearing.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotorlib import rotor_example, response_direct
+    >>> s = rotor_example()
+    >>> t = np.linspace(0.0, 0.05, 51)
+    >>> r = time_response(s, t, 300.0, 0.6)                        # 300 rad/s, from the steady state
+    >>> ss = response_direct(s, [300.0], probe=0.6).q[0]            # phasor (u, w), m
+    >>> bool(np.allclose(r.q[:, 1], (ss[1] * np.exp(1j * r.theta)).real, rtol=0, atol=1e-4 * abs(ss[1])))
+    True
+
+    Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
+    """
+    checks.instance("system", system, RotorSystem)
+    t = _check_times(t)
+    if journal not in ("linear", "nonlinear"):
+        raise ValueError(f"journal must be 'linear' or 'nonlinear'; got {journal!r}")
+    pdofs = system.probe_dofs(checks.real_scalar("probe", probe, "m"))
+    sp, dsp, th, rng = _spin_schedule(t, spin)
+    model = _Model(system, journal, band_hz, rng)
+    model._spin_d = dsp
+    e_ref = sum(u.magnitude for u in system.unbalances) / max(system.rotor.mass, 1e-9)   # m
+    model.q_floor = max(e_ref, 1e-9)
+    model.v_floor = model.q_floor * max(rng[1], 1.0)
+    f_ref = max(1.25 * rng[1] / (2 * np.pi), 100.0) if f_max_hz is None else \
+        checks.positive_scalar("f_max_hz", f_max_hz, "Hz")
+    hmax = step_for_accuracy(rtol, f_ref)
+    nsub = np.ceil(np.diff(t) / hmax * (1 - 1e-12)).astype(np.int64)
+    if nsub.sum() > MAX_STEPS:
+        raise ValueError(f"time_response: the run needs {int(nsub.sum())} steps of <= {hmax:.3g} s (rtol {rtol:g} at "
+                         f"{f_ref:.4g} Hz); at most MAX_STEPS = {MAX_STEPS} steps are allowed: shorten t, raise rtol "
+                         "or lower f_max_hz")
+    n_state = model.n_state
+    if isinstance(q0, str):
+        if q0 == "steady":
+            y = model.steady_state(float(sp(t[0])))
+        elif q0 == "rest":
+            y = np.zeros(n_state)
+        else:
+            raise ValueError(f"q0 must be 'steady', 'rest' or an array; got {q0!r}")
+    else:
+        a = checks.finite("q0", q0, "m")
+        if a.shape == (n_state,):
+            y = a.astype(float).copy()
+        elif a.shape == (model.N,):
+            y = np.zeros(n_state)
+            y[:model.N] = a
+            if model.nz:
+                y[2 * model.N:] = model.Pz @ a
+        else:
+            raise ValueError(f"q0 [m] must be 'steady', 'rest', the composed displacements (shape ({model.N},)) or "
+                             f"the whole state (shape ({n_state},)); got shape {a.shape}")
+    Y, nfac = _integrate(model, t, nsub, y, sp, dsp, th)
+    spin_t = np.asarray(sp(t), dtype=float)
+    return TimeResponse(t=t, spin=spin_t, theta=np.asarray(th(t), dtype=float), q=Y[:, pdofs],
+                        probe=float(probe), y=Y, n_steps=int(nsub.sum()), step=float(np.max(np.diff(t) / nsub)),
+                        n_factor=nfac, model=model)
+
+
+def _scale(model, y):
+    """Block scales for the Newton test: the state's own size, floored by the run's reference sizes."""
+    N = model.N
+    s = np.abs(y)
+    return np.array([max(float(s[:N].max()), model.q_floor), max(float(s[N:2 * N].max()), model.v_floor)])
+
+
+def _scaled_max(model, dZ, sc):
+    N = model.N
+    a = np.abs(dZ)
+    return max(float(a[:, :N].max()) / sc[0], float(a[:, N:2 * N].max()) / sc[1],
+               float(a[:, 2 * N:].max()) / sc[0] if model.nz else 0.0)
+
+
+class _Iteration:
+    """The simplified-Newton matrices of one step size and one linearisation, condensed.
+
+    For each eigenvalue lambda of A^-1 (one real, one of a complex pair), mu = lambda / h, the
+    transformed stage system (mu I - J) (dq, dv, dz) = (r1, r2, r3) is solved by eliminating
+    dq = (r1 + dv) / mu and dz = (r3 + P dq / tau) / (mu + 1 / tau) (the sheet branches are diagonal):
+    [mu I + M^-1 C + M^-1 K / mu - M^-1 B diag(1 / (mu tau (mu + 1 / tau))) P] dv = rhs, an N x N
+    system (N composed DOFs) whatever the number of sheet branches.
+    """
+
+    def __init__(self, model, h, MK, MC):
+        self.model, self.h = model, h
+        N = model.N
+        self.parts = []
+        for lam in (RADAU_LAM[0].real, RADAU_LAM[1]):
+            mu = lam / h
+            S = mu * np.eye(N) + MC + MK / mu
+            if model.nz:
+                d1 = 1.0 / (mu + 1.0 / model.tz)
+                d2 = d1 / (mu * model.tz)
+                S = S - model.MBz @ (d2[:, None] * model.Pz)
+            else:
+                d1 = d2 = None
+            self.parts.append((mu, np.linalg.inv(S), d1, d2))   # N x N: a product is cheaper than a solve
+        self.MK = MK
+
+    def solve(self, k, r):
+        m = self.model
+        N = m.N
+        mu, lu, d1, d2 = self.parts[k]
+        r1, r2, r3 = r[:N], r[N:2 * N], r[2 * N:]
+        rhs = r2 - self.MK @ r1 / mu
+        if m.nz:
+            rhs = rhs + m.MBz @ (d1 * r3 + d2 * (m.Pz @ r1))
+        dv = lu @ rhs
+        dq = (r1 + dv) / mu
+        out = np.empty(m.n_state, dtype=rhs.dtype)
+        out[:N], out[N:2 * N] = dq, dv
+        if m.nz:
+            out[2 * N:] = d1 * (r3 + (m.Pz @ dq) / m.tz)
+        return out
+
+
+def _integrate(model, t, nsub, y, sp, dsp, th):
+    """Fixed-step Radau IIA over every output interval; returns (outputs (nt, n), factorisations)."""
+    n = model.n_state
+    out = np.empty((len(t), n))
+    out[0] = y
+    it_m = None
+    slow = False
+    nfac = 0
+    Z = np.zeros((3, n))
+    tol = NEWTON_TOL
+    spin_top = max(float(np.max(sp(t))), 1.0)
+    for i in range(len(t) - 1):
+        h = (t[i + 1] - t[i]) / nsub[i]
+        m = int(nsub[i])
+        ts_all = t[i] + (np.arange(m)[:, None] + RADAU_C) * h                 # stage times (m, 3)
+        om_all = np.asarray(sp(ts_all), float)
+        dom_all = np.asarray(dsp(ts_all), float)
+        f_all = model.unbalance(om_all, dom_all, np.asarray(th(ts_all), float))
+        for k in range(m):
+            t0 = t[i] + k * h
+            om, dom, forcing = om_all[k], dom_all[k], f_all[k]
+            sc0 = _scale(model, y)
+            for attempt in range(3):
+                if (it_m is None or abs(h - it_m.h) > 1e-9 * h or attempt > 0 or slow
+                        or abs(float(om[1]) - it_m.spin) > REFRESH_SPIN * spin_top):
+                    it_m = _Iteration(model, h, *model.blocks(float(om[1]), float(dom[1]), y + Z[1]))
+                    it_m.spin = float(om[1])
+                    nfac += 1
+                    slow = False
+                Z[:] = 0.0
+                ok = False
+                prev = None
+                for it in range(NEWTON_MAX):
+                    F = model.rhs(y[None, :] + Z, om, dom, forcing)
+                    W = RADAU_TI @ (F - (_AINV @ Z) / h)
+                    d0 = it_m.solve(0, W[0].real)
+                    d1 = it_m.solve(1, W[1])
+                    dZ = RADAU_T0 * d0 + 2.0 * (RADAU_T[:, 1:2] * d1).real
+                    Z += dZ
+                    nrm = _scaled_max(model, dZ, np.maximum(sc0, _scale(model, Z[2])))
+                    if DEBUG:
+                        print(it, nrm)
+                    rho = nrm / prev if prev else 1.0
+                    if nrm < tol or (rho < 0.5 and rho / (1 - rho) * nrm < tol):   # Hairer's estimate
+                        ok = True
+                        break
+                    if prev is not None and nrm > 0.5 * prev and it > 1:
+                        ok = nrm < STALL_TOL            # stalled at the rounding level: converged
+                        break
+                    prev = nrm
+                slow = it >= SLOW_ITERATIONS    # the frozen matrix lags: refresh it at the next step
+                if ok:
+                    break
+            else:
+                raise ValueError(f"time_response: the implicit step did not converge at t = {float(t0)!r} s (the "
+                                 "journal film may be near contact); lower rtol or check the system")
+            y = y + Z[2]
+        out[i + 1] = y
+    return out, nfac
