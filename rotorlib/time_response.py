@@ -299,6 +299,7 @@ class _Model:
             self.jload = np.array([[0.0, sp.params["load"]] for sp, _ in self.journals])
             self.jgeo = [(0.5 * sp.params["diameter"], sp.params["length"], sp.params["clearance"],
                           sp.params["viscosity"]) for sp, _ in self.journals]
+            self.jR, self.jL, self.jc, self.jmu = (np.array([g[k] for g in self.jgeo])[:, None] for k in range(4))
 
     def journal_kc(self, spin):
         """Linear film K, C (J, 2, 2) at spin (scalar) or (ns, J, 2, 2) at an array of spins."""
@@ -316,16 +317,14 @@ class _Model:
 
     def film_force(self, d, dd, spin):
         """Nonlinear film force deviation (..., J, 2) [N] on the inner DOFs for relative motion d, dd (..., J, 2)."""
-        out = np.empty(np.shape(d))
-        for j, (R, L, c, mu) in enumerate(self.jgeo):
-            x = self.e0[j] + d[..., j, :]
-            if np.any(np.hypot(x[..., 0], x[..., 1]) >= c):
-                raise ValueError(f"time_response: journal bearing {j} reached its clearance c = {c!r} m "
-                                 "(eccentricity ratio >= 1: the journal touches the bearing; the film model "
-                                 "ends there)")
-            out[..., j, :] = _ocvirk(x, dd[..., j, :], spin if np.ndim(spin) == 0 else spin[..., None],
-                                     R, L, c, mu, 96) - self.jload[j]
-        return out
+        x = self.e0 + d
+        if np.any(np.hypot(x[..., 0], x[..., 1]) >= self.jc[:, 0]):
+            j = int(np.flatnonzero(np.any(np.hypot(x[..., 0], x[..., 1]) >= self.jc[:, 0], axis=tuple(range(x.ndim - 2))))[0])
+            raise ValueError(f"time_response: journal bearing {j} reached its clearance c = {float(self.jc[j, 0])!r} m "
+                             "(eccentricity ratio >= 1: the journal touches the bearing; the film model ends there)")
+        sp = np.asarray(spin, dtype=float)
+        sp = sp if sp.ndim == 0 else sp[..., None, None]
+        return _ocvirk(x, dd, sp, self.jR, self.jL, self.jc, self.jmu, 96) - self.jload
 
     def film_kc(self, d, dd, spin):
         """Tangent K, C (J, 2, 2) of the nonlinear film at relative motion d, dd (J, 2) [N/m, N s/m]."""
@@ -626,6 +625,8 @@ def time_response(system, t, spin, probe, *, q0="steady", journal="linear", rtol
         else:
             raise ValueError(f"q0 [m] must be 'steady', 'rest', the composed displacements (shape ({model.N},)) or "
                              f"the whole state (shape ({n_state},)); got shape {a.shape}")
+    model.q_floor = max(model.q_floor, float(np.max(np.abs(y[:model.N]))))
+    model.v_floor = max(model.v_floor, model.q_floor * max(rng[1], 1.0))
     Y, nfac = _integrate(model, t, nsub, y, sp, dsp, th)
     spin_t = np.asarray(sp(t), dtype=float)
     return TimeResponse(t=t, spin=spin_t, theta=np.asarray(th(t), dtype=float), q=Y[:, pdofs],
