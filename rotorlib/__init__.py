@@ -44,6 +44,7 @@ from .stability import ComplexModes, complex_modes, energy_balance
 from .supports import (ChainSupport, JournalBearing, JournalSpring, LinearBearing, LinearSpring,
                        ShearSheet, SleeveBearing, VESupport, gep_stiffness, support_example)
 from .system import RotorSystem, Unbalance, rotor_example
+from .time_response import TimeResponse, time_response
 
 __version__ = "0.1.0"
 
@@ -71,6 +72,7 @@ __all__ = [  # sorted (plain sorted(): upper case first); one name a line
     "ShaftSection",
     "ShearSheet",
     "SleeveBearing",
+    "TimeResponse",
     "Unbalance",
     "VESupport",
     "auxiliary_campbell",
@@ -91,5 +93,6 @@ __all__ = [  # sorted (plain sorted(): upper case first); one name a line
     "response_modal_dof",
     "rotor_example",
     "support_example",
+    "time_response",
     "transmissibility",
 ]

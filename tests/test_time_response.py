@@ -1,0 +1,167 @@
+"""time_response against what it did not compute: response_direct's steady state, the classical
+single-degree-of-freedom run-up (Lewis 1932), the energy balance, and bad input."""
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import rotorlib as rl
+from rotorlib import response_direct, time_response
+from rotorlib.paper import cases, results
+from rotorlib.units import rpm_to_rad_s
+
+DIDACTIC_VE = (0.02, 0.02, 15.09)   #: m, m, kg: the didactic VE optimum (README Results), rounded
+
+
+def _steady_error(s, spin, probe, q0, t, skip=0.0):
+    r = time_response(s, t, spin, probe, q0=q0)
+    ss = response_direct(s, [spin], probe=probe).q[0]
+    ref = (ss[None, :] * np.exp(1j * r.theta)[:, None]).real
+    keep = r.t >= skip
+    return np.abs(r.q[keep] - ref[keep]).max() / np.abs(ss).max()
+
+
+@pytest.mark.parametrize("case, kind, rpm", [("didactic", "ve", 3600.0), ("didactic", "roller", 3000.0),
+                                             ("commercial", "journal", 3000.0)])
+def test_constant_speed_from_the_steady_state_is_the_steady_state(case, kind, rpm):
+    design = DIDACTIC_VE if kind == "ve" else None
+    s = cases.system(case, kind, design=design)
+    err = _steady_error(s, rpm_to_rad_s(rpm), cases.probe(case), "steady", np.linspace(0, 0.1, 101))
+    assert err < 1e-3
+
+
+def test_from_rest_the_transient_decays_to_the_steady_state():
+    """A Jeffcott-like rotor on damped bearings (first modes zeta ~ 0.05) at 2500 rpm: after 0.5 s the
+    response started from rest is response_direct's to <= 1e-3."""
+    s = _jeffcott(k=1e6, c=5e3)
+    err = _steady_error(s, rpm_to_rad_s(2500.0), 0.3, "rest", np.linspace(0, 0.6, 601), skip=0.5)
+    assert err < 1e-3
+    early = _steady_error(s, rpm_to_rad_s(2500.0), 0.3, "rest", np.linspace(0, 0.05, 51))
+    assert early > 0.1                       # the start really is a transient
+
+
+def _jeffcott(k=2e6, c=1e4):
+    """A central disc on a thin shaft, soft damped bearings: one forward mode dominates at the disc."""
+    rotor = rl.Rotor([rl.ShaftSection(length=0.6, outer_diameter=0.02)],
+                     [rl.Disc(position=0.3, outer_diameter=0.15, thickness=0.02)], n_elements=4)
+    b = rl.LinearBearing(kxx=k, cxx=c)
+    return rl.RotorSystem(rotor, [(0.0, b), (0.6, b)], [rl.Unbalance(0.3, 1e-4)], probes=[0.3])
+
+
+def _sdof_runup(zeta, eta, r0, r1):
+    """Classical SDOF run-up, non-dimensional: z'' + 2 zeta z' + z = (W^2 - i eta) e^{i th}, W = r0 + eta tau,
+    from its steady state at W = r0. Returns (peak |z|, W at the peak)."""
+    def f(tau, y):
+        z = y[0] + 1j * y[1]
+        v = y[2] + 1j * y[3]
+        W = r0 + eta * tau
+        th = r0 * tau + 0.5 * eta * tau ** 2
+        a = (W ** 2 - 1j * eta) * np.exp(1j * th) - 2 * zeta * v - z
+        return [v.real, v.imag, a.real, a.imag]
+    z0 = r0 ** 2 / (1 - r0 ** 2 + 2j * zeta * r0)
+    v0 = 1j * r0 * z0
+    T = (r1 - r0) / eta
+    sol = solve_ivp(f, (0, T), [z0.real, z0.imag, v0.real, v0.imag], method="DOP853", rtol=1e-10, atol=1e-12,
+                    dense_output=True, max_step=0.2)
+    tau = np.linspace(0, T, 20001)
+    y = sol.sol(tau)
+    amp = np.hypot(y[0], y[1])
+    i = int(np.argmax(amp))
+    return amp[i], r0 + eta * tau[i]
+
+
+def test_sdof_reference_reproduces_lewis_asymptote():
+    """The undamped peak A_max / e -> 1.47 / sqrt(eta) (Lewis 1932) as eta -> 0."""
+    a, _ = _sdof_runup(0.0, 1e-3, 0.5, 1.6)
+    assert a * np.sqrt(1e-3) == pytest.approx(1.47, rel=0.02)
+    a2, _ = _sdof_runup(0.0, 1e-2, 0.5, 2.0)
+    assert abs(a2 * 0.1 - 1.47) > abs(a * np.sqrt(1e-3) - 1.47)    # the approach is from above
+
+
+def test_runup_through_a_critical_matches_the_sdof_theory():
+    """Peak ratio A_max / A_ss,max and the speed of the peak, rotor against the SDOF with the rotor's
+    own omega_n and zeta (complex_modes), eta = alpha / omega_n^2 = 4e-3, to a few percent."""
+    s = _jeffcott()
+    cm = rl.complex_modes(s, 300.0, f_max_hz=100.0)
+    fw = [i for i, w in enumerate(cm.whirl) if w == "forward"][0]
+    wn, zeta = abs(cm.eigenvalues[fw]), float(cm.damping_ratio[fw])
+    eta = 4e-3
+    alpha = eta * wn ** 2
+    r0, r1 = 0.6, 1.5
+    T = (r1 - r0) * wn / alpha
+    t = np.linspace(0, T, 2001)
+    r = time_response(s, t, r0 * wn + alpha * t, 0.3)
+    ws = np.linspace(0.8, 1.2, 801) * wn
+    ss = response_direct(s, ws, probe=0.3).amplitude.max(axis=1)
+    ratio_rotor = r.amplitude.max() / ss.max()
+    peak_rotor = r.spin[np.argmax(r.amplitude)] / ws[np.argmax(ss)]
+    a, wpk = _sdof_runup(zeta, eta, r0, r1)
+    rr = np.linspace(0.8, 1.2, 8001)
+    ass = rr ** 2 / np.abs(1 - rr ** 2 + 2j * zeta * rr)
+    ratio_sdof = a / ass.max()
+    peak_sdof = wpk / rr[np.argmax(ass)]
+    assert ratio_rotor == pytest.approx(ratio_sdof, rel=0.03)
+    assert ratio_rotor < 0.9                              # a real attenuation: the test can fail
+    assert peak_rotor - 1 == pytest.approx(peak_sdof - 1, rel=0.05)     # the delay of the peak
+
+
+def test_energy_balance():
+    """Work of the unbalance (+ the drive's work through the angular-acceleration term) equals the
+    dissipated energy plus the change of stored energy, didactic VE optimum, 1000 -> 2500 rpm in 0.1 s."""
+    s = cases.system("didactic", "ve", design=DIDACTIC_VE)
+    t = np.linspace(0, 0.1, 2001)
+    r = time_response(s, t, rpm_to_rad_s(1000 + 15000 * t), 0.4)
+    e = r.energy()
+    lhs = e["unbalance"] + e["drive"]
+    rhs = e["dissipated"] + e["stored"]
+    scale = np.abs(e["unbalance"]).max()
+    assert np.abs(lhs - rhs).max() < 1e-3 * scale
+    assert e["dissipated"][-1] > 0.5 * scale                   # the sheets do dissipate
+
+
+def test_callable_spin_equals_array_spin():
+    s = rl.rotor_example()
+    t = np.linspace(0, 0.1, 101)
+    a = time_response(s, t, 100 + 2000 * t, 0.6)
+    b = time_response(s, t, lambda x: 100 + 2000 * x, 0.6)
+    np.testing.assert_allclose(a.q, b.q, rtol=0, atol=1e-9 * np.abs(a.q).max())
+    np.testing.assert_allclose(a.theta, 100 * t + 1000 * t ** 2, rtol=1e-12)
+    q, v, z = a.state(-1)
+    assert q.shape == (s.n_composed,) and v.shape == (s.n_composed,) and z.shape == (0,)
+
+
+def test_loss_factor_support_reproduces_its_steady_state():
+    """A hysteretic bearing in time: the equivalent viscous damper eta k / Omega at the spin gives
+    the synchronous steady state exactly."""
+    s0 = rl.rotor_example()
+    b = rl.LossFactorBearing(kxx=5e7, eta=0.1)
+    s = rl.RotorSystem(s0.rotor, [(0.1, b), (1.1, b)], s0.unbalances, probes=[0.6])
+    err = _steady_error(s, 400.0, 0.6, "steady", np.linspace(0, 0.05, 51))
+    assert err < 1e-3
+
+
+def test_bad_input():
+    s = rl.rotor_example()
+    t = np.linspace(0, 0.01, 11)
+    with pytest.raises(ValueError, match="t \\[s\\] must be strictly increasing"):
+        time_response(s, t[::-1], 100.0, 0.6)
+    with pytest.raises(ValueError, match="spin \\[rad/s\\]"):
+        time_response(s, t, np.full(11, np.nan), 0.6)
+    with pytest.raises(ValueError, match="spin \\[rad/s\\]"):
+        time_response(s, t, -np.ones(11), 0.6)
+    with pytest.raises(ValueError, match="spin \\[rad/s\\]"):
+        time_response(s, t, np.ones(5), 0.6)
+    with pytest.raises(ValueError, match="probe"):
+        time_response(s, t, 100.0, 5.0)
+    with pytest.raises(ValueError, match="q0"):
+        time_response(s, t, 100.0, 0.6, q0=np.zeros(7))
+    with pytest.raises(ValueError, match="q0"):
+        time_response(s, t, 100.0, 0.6, q0="moving")
+    with pytest.raises(ValueError, match="MAX_STEPS"):
+        time_response(s, np.array([0.0, 1e4]), 100.0, 0.6)
+    with pytest.raises(ValueError, match="journal"):
+        time_response(s, t, 100.0, 0.6, journal="cubic")
+    with pytest.raises(ValueError, match="rtol"):
+        time_response(s, t, 100.0, 0.6, rtol=0.5)
+    sj = cases.system("commercial", "journal")
+    with pytest.raises(ValueError, match="journal bearing"):
+        time_response(sj, t, 0.0, 0.86)
