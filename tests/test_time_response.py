@@ -6,7 +6,7 @@ from scipy.integrate import solve_ivp
 
 import rotorlib as rl
 from rotorlib import response_direct, time_response
-from rotorlib.paper import cases, results
+from rotorlib.paper import cases
 from rotorlib.units import rpm_to_rad_s
 
 DIDACTIC_VE = (0.02, 0.02, 15.09)   #: m, m, kg: the didactic VE optimum (README Results), rounded
