@@ -459,7 +459,7 @@ def format_table(results):
     return "\n".join(lines)
 
 
-SECTIONS = ("paper", "general", "stability", "service", "browser")  #: sections of ``python -m rotorlib.bench``, in order
+SECTIONS = ("paper", "general", "stability", "service", "time", "browser")  #: sections of ``python -m rotorlib.bench``, in order
 
 
 def _section_general(runs):
@@ -479,6 +479,12 @@ def _section_service(runs):
     from .bench_service import format_service, run_service
     res = run_service(runs=min(runs, 3))
     return res, format_service(res)
+
+
+def _section_time(runs):
+    from .bench_time import format_time, run_time
+    res = run_time(runs=min(runs, 3))
+    return res, format_time(res)
 
 
 def _section_browser():
@@ -536,6 +542,8 @@ def main(argv=None):
             res, text = _section_stability(a.runs)
         elif name == "service":
             res, text = _section_service(a.runs)
+        elif name == "time":
+            res, text = _section_time(a.runs)
         else:
             res, text = _section_browser()
         out[name] = res

@@ -121,7 +121,17 @@ def summary():
     c["rotor_mass_kg"] = float(cases.rotor("commercial").mass)
     d["rotor_mass_kg"] = float(cases.rotor("didactic").mass)
     _service_summary(out)
+    _time_summary(out)
     return _round(out)
+
+
+def _time_summary(out):
+    """The rotor in time (notebooks 15, 16): run-up peaks and the nonlinear oil-whip threshold, from
+    the cached runs of :mod:`rotorlib.paper.time_cases` (tests/test_time_cases.py checks the cache)."""
+    from . import time_cases
+    t = time_cases.summary()
+    out["didactic"]["runup"] = t["didactic"]["runup"]
+    out["commercial"]["whip"] = t["commercial"]["whip"]
 
 
 def _service_summary(out):
@@ -304,6 +314,26 @@ def _stability_rows(d, c):
     return rows
 
 
+def _time_rows(d, c):
+    """claims.md rows on the rotor in time (notebooks 15, 16), from summary.json."""
+    if "runup" not in d or "whip" not in c:
+        return []
+    w = c["whip"]
+    rows = [("Oil whip (Sec. 6: journal bearing unstable 'above 10 000 rpm'): threshold of the nonlinear "
+             "(Ocvirk) film in time, commercial rotor, calibrated bearing (not in the paper)", "10000 rpm",
+             f"{w['nonlinear_onset_rpm']:.0f} rpm (linear onset, complex modes: {w['linear_onset_rpm']:.0f} rpm)",
+             w["nonlinear_onset_rpm"] / 10000.0),
+            ("... the linear onset itself, complex modes", "10000 rpm", f"{w['linear_onset_rpm']:.0f} rpm",
+             w["linear_onset_rpm"] / 10000.0)]
+    for kind, lab in (("roller", "roller bearing"), ("ve", "VE optimum")):
+        ru = d["runup"][kind]
+        txt = "; ".join(f"{a} rad/s^2: {v['peak_m'] / v['steady_peak_m']:.3f} at {v['peak_rpm']:.0f} rpm"
+                        for a, v in ru.items())
+        rows.append((f"Run-up through the first critical, {lab}, 300-6000 rpm: peak / steady-state peak "
+                     "(not in the paper)", "-", txt, float("nan")))
+    return rows
+
+
 def claims_markdown(s, t=None):
     """claims.md: each claim of the paper, our value and the ratio ours / paper (only where the
     paper gives a number). ``t``: :func:`timings` (optional)."""
@@ -337,7 +367,7 @@ def claims_markdown(s, t=None):
         ("... the robust (worst-over-band) Butylic optimum: its worst peak / the 25 °C optimum's, didactic; commercial", "-",
          f"{d['robust']['Butylic']['worst_peak_m'] / d['ve']['band_worst_peak_m']:.3f}; "
          f"{c['robust']['Butylic']['worst_peak_m'] / c['ve']['band_worst_peak_m']:.3f}", float("nan")),
-    ] + _stability_rows(d, c) + [
+    ] + _stability_rows(d, c) + _time_rows(d, c) + [
         ("Transmissibility also reduced (Fig. 10): peak, roller bearing -> VE support (the paper gives no number)",
          "reduced",
          f"{d['roller']['transmissibility_peak']:.3g} -> {d['ve']['transmissibility_peak']:.3g} "

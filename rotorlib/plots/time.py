@@ -1,0 +1,149 @@
+"""Plot helpers for the rotor in time: run-up envelopes, waterfalls, orbit animations.
+
+Each returns matplotlib objects and never shows; units at the edge (rpm, um, Hz).
+
+Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
+"""
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib import animation
+
+from ..units import m_to_um, rad_s_to_rpm
+from .common import FIGSIZE
+
+
+def plot_runup(runs, steady=None, ax=None, title=None):
+    """Amplitude at the probe [um, log] against spin [rpm] for runs, with steady-state curves.
+
+    Parameters
+    ----------
+    runs : sequence of (label, spin [rad/s] (nt,), amplitude [m] (nt,))
+    steady : sequence of (label, spin [rad/s], amplitude [m]), optional
+        Drawn dashed.
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    (fig, ax)
+
+    Examples
+    --------
+    >>> fig, ax = plot_runup([("run", np.linspace(0, 600, 50), np.full(50, 1e-5))])
+    >>> ax.get_xlabel()
+    'Spin [rpm]'
+
+    Notebook: 15_run_up.ipynb
+    """
+    if ax is None:
+        fig, ax = plt.subplots(figsize=FIGSIZE)
+    else:
+        fig = ax.figure
+    for lab, w, a in runs:
+        ax.plot(rad_s_to_rpm(np.asarray(w)), m_to_um(np.asarray(a)), lw=0.8, label=lab)
+    for lab, w, a in steady or ():
+        ax.plot(rad_s_to_rpm(np.asarray(w)), m_to_um(np.asarray(a)), "k--", lw=1.0, label=lab)
+    ax.set_yscale("log")
+    ax.set_xlabel("Spin [rpm]")
+    ax.set_ylabel("Amplitude at the probe [µm]")
+    if title:
+        ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig, ax
+
+
+def plot_waterfall(spins, freqs, amp, ax=None, title=None, whip_hz=None, floor=1e-3):
+    """Waterfall as an image: frequency [Hz] against spin [rpm], colour = log10 amplitude [um],
+    with the 1x line (forward whirl at the spin frequency) and an optional whip frequency line.
+
+    Returns (fig, ax).
+
+    Examples
+    --------
+    >>> s = np.linspace(100, 1000, 5); f = np.linspace(-200, 200, 41)
+    >>> fig, ax = plot_waterfall(s, f, np.full((5, 41), 1e-6))
+    >>> ax.get_ylabel()
+    'Whirl frequency [Hz] (< 0: backward)'
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    if ax is None:
+        fig, ax = plt.subplots(figsize=FIGSIZE)
+    else:
+        fig = ax.figure
+    rpm = rad_s_to_rpm(np.asarray(spins))
+    a = np.log10(np.maximum(m_to_um(np.asarray(amp)), floor))
+    im = ax.pcolormesh(rpm, freqs, a.T, shading="nearest", cmap="viridis")
+    fig.colorbar(im, ax=ax, label="log10 amplitude [µm]")
+    ax.plot(rpm, rpm / 60.0, "w--", lw=0.8, label="1x")
+    if whip_hz is not None:
+        ax.axhline(whip_hz, color="r", ls=":", lw=1.0, label=f"unstable mode {whip_hz:.1f} Hz")
+    ax.set_xlabel("Spin [rpm]")
+    ax.set_ylabel("Whirl frequency [Hz] (< 0: backward)")
+    ax.legend(fontsize=8, loc="lower right")
+    if title:
+        ax.set_title(title)
+    return fig, ax
+
+
+def orbit_animation(t, spin, q_probe, y_nodes, w_nodes, frames=80, trail_s=0.05, dpi=60, interval=80):
+    """Animation of a run: the orbit at the probe (with a trailing trace) and the deflected shaft.
+
+    Parameters
+    ----------
+    t : (nt,) [s]; spin : (nt,) [rad/s]
+    q_probe : (nt, 2) u, w at the probe [m]
+    y_nodes : (nn,) node positions [m]; w_nodes : (nt, nn) vertical deflection of every node [m]
+    frames : int, <= 200 (JavaScript animations embed every frame)
+    trail_s : float, the orbit trace's length [s]
+
+    Returns
+    -------
+    (fig, axes, anim)
+        anim is a matplotlib FuncAnimation; ``anim.to_jshtml()`` gives a self-contained HTML player.
+
+    Examples
+    --------
+    >>> t = np.linspace(0, 0.1, 101)
+    >>> q = np.c_[np.sin(60 * t), np.cos(60 * t)] * 1e-5
+    >>> fig, ax, anim = orbit_animation(t, 60 + 0 * t, q, np.linspace(0, 1, 5), np.outer(q[:, 1], np.ones(5)), frames=5)
+    >>> len(ax)
+    2
+
+    Notebook: 15_run_up.ipynb
+    """
+    frames = int(min(max(frames, 2), 200))
+    idx = np.linspace(0, len(t) - 1, frames).round().astype(int)
+    fig, (ao, ash) = plt.subplots(1, 2, figsize=(8.0, 3.4), dpi=dpi, gridspec_kw=dict(width_ratios=[1, 1.6]))
+    um = m_to_um(np.asarray(q_probe))
+    lim = 1.1 * np.abs(um).max()
+    ao.set_xlim(-lim, lim)
+    ao.set_ylim(-lim, lim)
+    ao.set_aspect("equal")
+    ao.set_xlabel("u [µm]")
+    ao.set_ylabel("w [µm]")
+    trace, = ao.plot([], [], lw=0.8)
+    dot, = ao.plot([], [], "o", ms=4)
+    wn = m_to_um(np.asarray(w_nodes))
+    wl = 1.1 * np.abs(wn).max()
+    ash.set_xlim(float(y_nodes[0]), float(y_nodes[-1]))
+    ash.set_ylim(-wl, wl)
+    ash.set_xlabel("Axial position [m]")
+    ash.set_ylabel("w [µm]")
+    shaft, = ash.plot(y_nodes, wn[0], "-o", ms=2, lw=1.2)
+    label = ash.text(0.02, 0.92, "", transform=ash.transAxes, fontsize=8)
+    ntrail = max(int(round(trail_s / (t[1] - t[0]))), 2)
+    fig.tight_layout()
+
+    def draw(k):
+        i = idx[k]
+        a = max(0, i - ntrail)
+        trace.set_data(um[a:i + 1, 0], um[a:i + 1, 1])
+        dot.set_data(um[i:i + 1, 0], um[i:i + 1, 1])
+        shaft.set_ydata(wn[i])
+        label.set_text(f"t = {t[i]:.3f} s, {rad_s_to_rpm(spin[i]):.0f} rpm")
+        return trace, dot, shaft, label
+
+    anim = animation.FuncAnimation(fig, draw, frames=frames, interval=interval, blit=False)
+    draw(0)
+    return fig, (ao, ash), anim

@@ -1,0 +1,75 @@
+"""Spectra of time signals: the waterfall (spectrum against speed) of a run-up.
+
+Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
+"""
+import numpy as np
+
+from . import checks
+
+
+def waterfall(t, spin, x, window_s, n_windows=40):
+    """Amplitude spectra of a signal in windows along a run: the waterfall of a run-up.
+
+    Each window (Hann, ``window_s`` long, ``n_windows`` centres spread over the run) gives the
+    single-sided amplitude spectrum of the complex whirl signal x (e.g. w + i u: forward whirl at
+    positive, backward at negative frequency) at the window's mean spin.
+
+    Parameters
+    ----------
+    t : array_like (nt,)
+        Equally spaced times [s].
+    spin : array_like (nt,)
+        Spin [rad/s] at t.
+    x : array_like (nt,)
+        Signal [m], real or complex.
+    window_s : float
+        Window length [s], > 0, at most the run's length.
+    n_windows : int
+        Number of windows, 1..1000.
+
+    Returns
+    -------
+    spins : ndarray (n_windows,)
+        Mean spin of each window [rad/s].
+    freqs : ndarray (nf,)
+        Frequencies [Hz] (negative: backward whirl for a complex signal).
+    amp : ndarray (n_windows, nf)
+        Amplitude [m] (a sinusoid of amplitude A filling the window gives A).
+
+    Examples
+    --------
+    >>> t = np.arange(0, 2.0, 1e-3)
+    >>> s, f, a = waterfall(t, 100.0 * t, 3e-6 * np.exp(2j * np.pi * 50.0 * t), 0.5, n_windows=3)
+    >>> round(float(f[np.argmax(a[1])]), 1), round(float(a[1].max()) * 1e6, 2)     # Hz, um
+    (50.0, 3.0)
+
+    Notebook: 15_run_up.ipynb
+    """
+    t = checks.finite("t", t, "s")
+    spin = checks.finite("spin", spin, "rad/s")
+    x = np.asarray(checks.finite_complex("x", x, "m"))
+    if t.ndim != 1 or spin.shape != t.shape or x.shape != t.shape or len(t) < 4:
+        raise ValueError(f"t [s], spin [rad/s] and x [m] must be 1-D of the same length >= 4; got {t.shape}, "
+                         f"{spin.shape}, {x.shape}")
+    dt = np.diff(t)
+    if not np.allclose(dt, dt[0], rtol=1e-6, atol=0):
+        raise ValueError("t [s] must be equally spaced")
+    dt = float(dt[0])
+    window_s = checks.positive_scalar("window_s", window_s, "s")
+    m = int(round(window_s / dt))
+    if not 4 <= m <= len(t):
+        raise ValueError(f"window_s [s] must be between 4 samples and the run's length {t[-1] - t[0]:g} s; got {window_s!r}")
+    n_windows = checks.integer("n_windows", n_windows, 1, 1000)
+    starts = np.linspace(0, len(t) - m, n_windows).round().astype(int)
+    win = np.hanning(m)
+    freqs = np.fft.fftshift(np.fft.fftfreq(m, dt))
+    amp = np.empty((n_windows, m))
+    spins = np.empty(n_windows)
+    for k, a in enumerate(starts):
+        seg = x[a:a + m] * win
+        amp[k] = np.abs(np.fft.fftshift(np.fft.fft(seg))) / win.sum()
+        spins[k] = spin[a:a + m].mean()
+    if not np.iscomplexobj(x):
+        keep = freqs >= 0
+        freqs, amp = freqs[keep], 2 * amp[:, keep]
+    return spins, freqs, amp
