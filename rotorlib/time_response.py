@@ -104,7 +104,7 @@ def step_for_accuracy(rtol, f_max_hz):
     Examples
     --------
     >>> h = step_for_accuracy(1e-6, 100.0)
-    >>> round(h * 1e3, 3)                            # ms
+    >>> round(float(h) * 1e3, 3)                     # ms
     0.411
 
     Notebook: 15_run_up.ipynb
@@ -120,7 +120,7 @@ def step_for_accuracy(rtol, f_max_hz):
     for _ in range(60):
         mid = np.sqrt(lo * hi)
         lo, hi = (mid, hi) if err(mid) <= rtol else (lo, mid)
-    return lo / w
+    return float(lo / w)
 
 
 # ---------------------------------------------------------------- result
