@@ -165,3 +165,18 @@ def test_bad_input():
     sj = cases.system("commercial", "journal")
     with pytest.raises(ValueError, match="journal bearing"):
         time_response(sj, t, 0.0, 0.86)
+
+
+@pytest.mark.parametrize("kind", ["journal", "journal_ve"])
+def test_nonlinear_film_at_small_amplitude_is_the_linear_steady_state(kind):
+    """The nonlinear Ocvirk film, mounted directly or inside the VE chain: at the unbalance response's
+    few micrometres (a few % of the 150 um clearance) the run stays on the linear steady state to 1e-3."""
+    design = (2e-3, 2.93e-2, 200.0) if kind == "journal_ve" else None     # the commercial optimum, rounded
+    s = cases.system("commercial", kind, design=design)
+    w = rpm_to_rad_s(3000.0)
+    t = np.linspace(0, 0.05, 51)
+    r = time_response(s, t, w, 0.86, journal="nonlinear")
+    ss = response_direct(s, [w], probe=0.86).q[0]
+    ref = (ss[None, :] * np.exp(1j * r.theta)[:, None]).real
+    err = np.abs(r.q - ref).max() / np.abs(ss).max()
+    assert 1e-6 < err < 1e-3            # close, and not identical: the film really is nonlinear
