@@ -16,7 +16,9 @@ summary.json read the file.
 
 Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
 """
+import os
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 
@@ -28,7 +30,7 @@ from ..time_response import time_response
 from ..units import rad_s_to_rpm, rpm_to_rad_s
 from . import cases, results
 
-CACHE = DATA_DIR / "time_runs.npz"       #: the cached runs
+CACHE = Path(os.environ.get("ROTORLIB_TIME_CACHE", DATA_DIR / "time_runs.npz"))   #: the cached runs (env override)
 ALPHAS = (100.0, 300.0, 1000.0)           #: rad/s^2, the didactic run-up accelerations
 DIDACTIC_RPM = (300.0, 6000.0)            #: rpm, the didactic run-up range
 DIDACTIC_KINDS = ("roller", "ve")         #: supports run up
