@@ -42,7 +42,7 @@ from scipy.interpolate import PchipInterpolator
 
 from . import checks
 from .hysteretic import LossFactorSpring
-from .journal import _ocvirk, short_bearing, static_journal_position
+from .journal import _ocvirk, static_journal_position
 from .realization import DEFAULT_BAND_HZ, realize_sheet
 from .supports import JournalSpring, LinearSpring, ShearSheet
 from .system import RotorSystem

@@ -116,9 +116,19 @@ def whip_run(spin, T, amplitude=WHIP_AMPLITUDE, journal="nonlinear", rtol=1e-5):
 
 
 def growth_rate(t, q):
-    """Growth rate [1/s] and frequency [Hz] of a decaying or growing whirl q (nt, 2): a straight-line
-    fit of log |q| at the orbit's successive maxima, and the mean spacing of those maxima."""
-    a = np.hypot(q[:, 0], q[:, 1])
+    """Growth rate [1/s] and frequency [Hz] of a decaying or growing whirl q (nt, 2) [m]: a straight-line
+    fit of log w at the successive maxima of the vertical displacement w (each located to a fraction of
+    the output step by a parabola through three samples), and the inverse of their mean spacing.
+
+    Examples
+    --------
+    >>> t = np.linspace(0, 1, 1001)
+    >>> q = np.c_[np.zeros_like(t), np.exp(0.5 * t) * np.cos(2 * np.pi * 20 * t)]
+    >>> [round(v, 3) for v in growth_rate(t, q)]        # 1/s, Hz
+    [0.5, 20.0]
+
+    Notebook: 16_oil_whip.ipynb
+    """
     u = q[:, 1]
     i = np.flatnonzero((u[1:-1] > u[:-2]) & (u[1:-1] >= u[2:])) + 1        # maxima of w
     i = i[u[i] > 0]
