@@ -30,7 +30,10 @@ from ..time_response import time_response
 from ..units import rad_s_to_rpm, rpm_to_rad_s
 from . import cases, results
 
-CACHE = Path(os.environ.get("ROTORLIB_TIME_CACHE", DATA_DIR / "time_runs.npz"))   #: the cached runs (env override)
+_CHECKOUT = Path(__file__).resolve().parents[2] / "data"      # a checkout's data/, beside this package
+_DIR = _CHECKOUT if (_CHECKOUT / "table4_vem.csv").is_file() else DATA_DIR
+CACHE = Path(os.environ.get("ROTORLIB_TIME_CACHE") or _DIR / "time_runs.npz")
+#: the cached runs: $ROTORLIB_TIME_CACHE, else data/time_runs.npz of the checkout this module is in, else rotorlib.data's
 ALPHAS = (100.0, 300.0, 1000.0)           #: rad/s^2, the didactic run-up accelerations
 DIDACTIC_RPM = (300.0, 6000.0)            #: rpm, the didactic run-up range
 DIDACTIC_KINDS = ("roller", "ve")         #: supports run up
