@@ -190,6 +190,27 @@ def nonlinear_onset_rpm(lo_factor=0.97, hi_factor=1.03, T=WHIP_RUN_S, linear_ons
     return float(b - fb * (b - a) / (fb - fa)), ev
 
 
+SEEDED_RPM = (9000.0, 12000.0)            #: rpm, the seeded journal-bearing run-up
+SEEDED_S = 3.0                            #: s, its duration
+SEED_AMPLITUDE = 1e-6                     #: m, the whirl added along the least damped mode at the start
+
+
+def seeded_journal_runup():
+    """Run-up of the commercial rotor (with its unbalance) on the linear(ised) journal bearings,
+    SEEDED_RPM in SEEDED_S, from the steady state plus a SEED_AMPLITUDE whirl along the least damped
+    mode: the unstable mode needs a seed, and a run through the onset gives it little of its own.
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    s = case_system("commercial", "journal")
+    w0, w1 = rpm_to_rad_s(np.asarray(SEEDED_RPM))
+    t = np.linspace(0.0, SEEDED_S, int(round(SEEDED_S / DT_OUT)) + 1)
+    spin = w0 + (w1 - w0) / SEEDED_S * t
+    y = time_response(s, t[:2], spin[:2], cases.probe("commercial")).y[0]         # the steady state at w0
+    y[:2 * s.n_composed] += whip_start(w0, SEED_AMPLITUDE)
+    return time_response(s, t, spin, cases.probe("commercial"), q0=y)
+
+
 # ------------------------------------------------------------------ the cache
 def build_cache(path=None, verbose=True):
     """Compute every cached run and write them to ``path`` (default data/time_runs.npz)."""
@@ -219,6 +240,9 @@ def build_cache(path=None, verbose=True):
         out[key + "/q"] = r.q.astype(np.float32)
         if verbose:
             print(key, f"{time.time() - t0:.1f} s", flush=True)
+    r = seeded_journal_runup()
+    out["commercial/journal/seeded/q"] = r.q.astype(np.float32)
+    out["commercial/journal/seeded/spin"] = r.spin.astype(np.float32)
     from .stability_maps import onset_rpm
     lin = onset_rpm("commercial", "journal")
     for f in WHIP_FACTORS:
