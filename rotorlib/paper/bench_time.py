@@ -91,8 +91,11 @@ def format_time(res):
         lines.append(f"| {lab} | {v['seconds']:.2f} s | {v['steps']} (h = {v['step_s'] * 1e3:.3g} ms) | "
                      f"{v['n_state']} | {res['targets_s'][k]:g} s |")
     h = res["didactic_ve_runup_half"]
-    lines += ["", f"Run length: half the run-up ({h['steps']} steps) {h['seconds']:.2f} s, the whole "
-              f"{res['didactic_ve_runup_3s']['seconds']:.2f} s (fixed step: linear in the length).",
+    w = res["didactic_ve_runup_3s"]
+    lines += ["", f"Run length: the first half of the run-up {h['steps']} steps in {h['seconds']:.2f} s "
+              f"({h['seconds'] / h['steps'] * 1e3:.2f} ms a step; its lower top speed allows a longer step), the whole "
+              f"{w['steps']} steps in {w['seconds']:.2f} s ({w['seconds'] / w['steps'] * 1e3:.2f} ms a step): the cost is "
+              "the number of steps times a cost per step that does not depend on the length.",
               "", "| elements (roller-bearing didactic rotor, 0.2 s) | state size | time | per step |", "|---|---|---|---|"]
     for ne, v in res["elements"].items():
         lines.append(f"| {ne} | {v['n_state']} | {v['seconds']:.3f} s | {v['per_step_s'] * 1e6:.0f} us |")
