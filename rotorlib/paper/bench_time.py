@@ -41,6 +41,12 @@ def _median(fun, runs):
 
 
 def _baseline():
+    from ..threads import single_threaded
+    with single_threaded():
+        return _baseline_run()
+
+
+def _baseline_run():
     a = np.random.default_rng(0).standard_normal((200, 200))
     t0 = time.perf_counter()
     for _ in range(20):
@@ -99,6 +105,6 @@ def format_time(res):
               "", "| elements (roller-bearing didactic rotor, 0.2 s) | state size | time | per step |", "|---|---|---|---|"]
     for ne, v in res["elements"].items():
         lines.append(f"| {ne} | {v['n_state']} | {v['seconds']:.3f} s | {v['per_step_s'] * 1e6:.0f} us |")
-    lines += ["", f"Baseline (20 dense 200 x 200 solves): {b * 1e3:.1f} ms -- a quiet reference machine takes a few ms; "
-              "scale the times above by the ratio."]
+    lines += ["", f"Baseline (20 dense 200 x 200 solves, one BLAS thread): {b * 1e3:.1f} ms -- compare it between runs and "
+              "machines: a larger baseline means a slower or busier machine."]
     return "\n".join(lines)
