@@ -459,7 +459,7 @@ def format_table(results):
     return "\n".join(lines)
 
 
-SECTIONS = ("paper", "general", "stability", "service", "fit", "browser")  #: sections of ``python -m rotorlib.bench``, in order
+SECTIONS = ("paper", "general", "stability", "service", "fit", "time", "browser")  #: sections of ``python -m rotorlib.bench``, in order
 
 
 def _section_general(runs):
@@ -485,6 +485,12 @@ def _section_fit(runs):
     from .bench_fit import format_fit, run_fit
     res = run_fit(runs=min(runs, 3))
     return res, format_fit(res)
+
+
+def _section_time(runs):
+    from .bench_time import format_time, run_time
+    res = run_time(runs=min(runs, 3))
+    return res, format_time(res)
 
 
 def _section_browser():
@@ -544,6 +550,8 @@ def main(argv=None):
             res, text = _section_service(a.runs)
         elif name == "fit":
             res, text = _section_fit(a.runs)
+        elif name == "time":
+            res, text = _section_time(a.runs)
         else:
             res, text = _section_browser()
         out[name] = res
