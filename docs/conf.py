@@ -7,6 +7,7 @@ folder's ``*.md`` pages, every ``notebooks/NN_*.ipynb`` (executed by myst-nb thr
 """
 import importlib.util
 import os
+import re
 import shutil
 from pathlib import Path
 
@@ -58,6 +59,8 @@ html_theme_options = {
     "icon_links": [],
 }
 html_static_path = []
+html_favicon = "favicon.svg"                  # local (a browser otherwise asks the server for /favicon.ico)
+html_context = {"default_mode": "light"}      # the theme reports an empty mode as an error otherwise
 html_show_sourcelink = False
 html_copy_source = False
 
@@ -84,5 +87,25 @@ def _copy_mathjax(app, exc):
             shutil.copy2(src, dest / part)
 
 
+_BAR = re.compile(r"(?<!\\)\|")
+
+
+def _escape_bars(app, what, name, obj, options, lines):
+    """The docstrings write absolute values and norms as |x| (plain text, for the terminal); reST
+    would read |x| as a substitution. Escape the bars, except in doctest lines and tables."""
+    for i, line in enumerate(lines):
+        s = line.lstrip()
+        if not s.startswith((">>>", "...", "| ", "+-", "+=")):     # doctests, line blocks, grid tables
+            parts = line.split("``")                       # not inside ``literal`` text
+            lines[i] = "``".join(_BAR.sub(r"\\|", p) if k % 2 == 0 else p for k, p in enumerate(parts))
+
+
+def _api_always_outdated(app, env, added, changed, removed):
+    """The API pages show the modules' docstrings, which Sphinx does not track: re-read them every build."""
+    return [d for d in env.found_docs if d.startswith("api/")]
+
+
 def setup(app):
     app.connect("build-finished", _copy_mathjax)
+    app.connect("env-get-outdated", _api_always_outdated)
+    app.connect("autodoc-process-docstring", _escape_bars, priority=100)   # before numpydoc (500)

@@ -167,7 +167,7 @@ def api_pages(package="rotorlib"):
         home = getattr(obj, "__module__", None)
         if home and home.startswith(package + ".") and hasattr(importlib.import_module(home), name) \
                 and callable(obj):
-            exported.append(f"{home}.{name}")
+            exported.append(f"{home[len(package) + 1:]}.{name}")      # relative to the current module
     pages = {}
     toc = "\n".join(mods[1:])
     table = "\n".join(f"   ~{n}" for n in exported)
@@ -200,7 +200,7 @@ def _copy(src, dest):
 
 
 def stage(root, src):
-    """Lay out the book's source folder: docs/*.md, the notebooks in chapter order, data/README.md,
+    """Lay out the book's source folder: ``docs/*.md``, the notebooks in chapter order, data/README.md,
     the results page and the API pages (the repository's relative links keep working).
 
     Parameters

@@ -285,9 +285,6 @@ def response_direct(system, omega, probe=None, dofs=None, method="banded"):
     >>> b = response_direct(s, w, probe=0.4, method="dense")
     >>> bool(np.max(np.abs(a.q - b.q)) < 1e-10 * np.max(np.abs(b.q)))
     True
-
-    Examples
-    --------
     >>> from rotorlib import rotor_example
     >>> resp = response_direct(rotor_example(), np.linspace(100.0, 1000.0, 10), probe=0.6)
     >>> resp.q.shape                                      # speeds x (u, w) at the probe
