@@ -62,7 +62,7 @@ html_static_path = []
 html_favicon = "favicon.svg"                  # local (a browser otherwise asks the server for /favicon.ico)
 html_context = {"default_mode": "light"}      # the theme reports an empty mode as an error otherwise
 html_show_sourcelink = False
-html_copy_source = False
+html_copy_source = True                       # the download button offers each page's source (a chapter: its .ipynb)
 
 # ---- MathJax 3 shipped with the build (the copy packaged by sphinx-mathjax-offline; only the parts the
 # CommonHTML output needs: the tex-chtml component, its fonts, the TeX extensions it may autoload, the menu)

@@ -30,6 +30,8 @@ DEFAULT_OUT = ROOT / "build" / "book"
 DEFAULT_CACHE = ROOT / "build" / "book-cache"
 _NOTEBOOK_RE = re.compile(r"^\d\d_\w+\.ipynb$")
 _LINK_RE = re.compile(r"\((\d\d_\w+\.ipynb)\)")
+#: book pages of docs/ (executed MyST notebooks) placed right after a chapter in the table of contents
+COMPANIONS = {"notebooks/10_explorer": ["explorer_stills"]}
 
 
 def notebook_order(notebooks_dir):
@@ -236,10 +238,13 @@ def stage(root, src):
     for p in notebook_order(root / "notebooks"):
         _copy(p, src / "notebooks" / p.name)
         wanted.add(src / "notebooks" / p.name)
+    toc = []
+    for c in chapters:                       # a book page that accompanies a notebook follows it
+        toc += [c] + [page for page in COMPANIONS.get(c, []) if (root / "docs" / f"{page}.md").exists()]
     for p in sorted((root / "docs").glob("*.md")):
         text = p.read_text(encoding="utf-8")
         if p.name == "index.md":
-            text = text.replace("%NOTEBOOKS%", "\n".join(chapters))
+            text = text.replace("%NOTEBOOKS%", "\n".join(toc))
         _write(src / p.name, text)
         wanted.add(src / p.name)
     _copy(root / "data" / "README.md", src / "data" / "README.md")

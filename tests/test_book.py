@@ -35,6 +35,7 @@ from rotorlib import book
 ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM_ARGS = ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync", "--no-first-run"]
+PAGE_TIMEOUT_MS = 180_000     # one page's load and typesetting (seconds on an idle machine; a loaded one is slower)
 SHOTS = {"index.html": "index", "notebooks/04_support_models.html": "derivation",
          "notebooks/09_commercial_rotor.html": "figures", "notebooks/10_explorer.html": "explorer",
          "api/rotorlib.response.html": "api", "notebooks/00_index.html": "assumptions"}
@@ -252,6 +253,8 @@ def test_every_page_in_a_browser(served, built_book):
         br = pw.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS)
         ctx = br.new_context(viewport={"width": 1280, "height": 900})
         page = ctx.new_page()
+        page.set_default_timeout(PAGE_TIMEOUT_MS)
+        page.set_default_navigation_timeout(PAGE_TIMEOUT_MS)
         events = []
         page.on("console", lambda m: events.append(f"console {m.type}: {m.text}") if m.type == "error" else None)
         page.on("pageerror", lambda e: events.append(f"page error: {e}"))
