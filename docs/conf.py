@@ -29,6 +29,7 @@ nb_execution_timeout = 600
 nb_execution_raise_on_error = True            # a notebook that fails is a failed build, never a silent page
 nb_execution_show_tb = True
 nb_merge_streams = True
+nb_render_markdown_format = "myst"           # Markdown outputs (display(Markdown(...))) get $math$ like the cells
 # widgets: the explorer's live controls need a kernel. Their views stay inert in the page (no widget
 # JavaScript, which myst-nb would otherwise load from a CDN); each explorer shows its still instead.
 nb_ipywidgets_js = {}
@@ -105,7 +106,19 @@ def _api_always_outdated(app, env, added, changed, removed):
     return [d for d in env.found_docs if d.startswith("api/")]
 
 
+def _tagged_multiline_math(app, doctree, docname):
+    """Sphinx wraps a display equation that has line breaks (a matrix) in ``split``, where MathJax
+    refuses ``\\tag``; give such equations to MathJax as they are written, inside \\[ \\]."""
+    from docutils import nodes
+    for node in doctree.findall(nodes.math_block):
+        latex = node.astext()
+        if r"\tag" in latex and "\\\\" in latex and not node.get("nowrap"):
+            node["nowrap"] = True
+            node.children = [nodes.Text("\\[" + latex + "\\]")]
+
+
 def setup(app):
+    app.connect("doctree-resolved", _tagged_multiline_math)
     app.connect("build-finished", _copy_mathjax)
     app.connect("env-get-outdated", _api_always_outdated)
     app.connect("autodoc-process-docstring", _escape_bars, priority=100)   # before numpydoc (500)

@@ -110,7 +110,13 @@ def _browser():
 
 @pytest.fixture(scope="session")
 def built_book():
-    """The book, built once per session (executed notebooks re-used from build/book-cache/)."""
+    """The book, built once per session (executed notebooks re-used from build/book-cache/), or the
+    already built book in ``$ROTORLIB_BOOK_DIR`` (e.g. build/book after ``python -m rotorlib.book``)."""
+    given = os.environ.get("ROTORLIB_BOOK_DIR")
+    if given:
+        assert (Path(given) / "index.html").exists(), f"ROTORLIB_BOOK_DIR={given} holds no built book"
+        yield Path(given).resolve()
+        return
     out = Path(tempfile.mkdtemp(prefix="rotorlib-book-"))
     try:
         res = book.build(out / "html", book.DEFAULT_CACHE)
@@ -164,7 +170,8 @@ def _parse(path):
 
 
 def _pages(root):
-    return sorted(root.rglob("*.html"))
+    """The book's pages (the theme's template fragments under _static/ are not pages)."""
+    return sorted(p for p in root.rglob("*.html") if p.relative_to(root).parts[0] not in ("_static", "_sources"))
 
 
 @pytest.mark.book
@@ -239,7 +246,8 @@ PAGE_JS = """async () => {
     mathjax: !!window.MathJax,
   };
 }"""
-RAW_TEX = re.compile(r"\$\$|\\frac|\\\(|\\\[|\\begin\{|\$[^$\s][^$]{0,80}?[\\_^][^$]{0,80}?\$")
+# TeX a reader would see raw: display delimiters, common commands, or $...$ around text (the pages have no prices)
+RAW_TEX = re.compile(r"\$\$|\\frac|\\\(|\\\[|\\begin\{|\$(?=\S)[^$\n]{1,160}?(?<=\S)\$")
 
 
 @pytest.mark.book
@@ -258,7 +266,9 @@ def test_every_page_in_a_browser(served, built_book):
         events = []
         page.on("console", lambda m: events.append(f"console {m.type}: {m.text}") if m.type == "error" else None)
         page.on("pageerror", lambda e: events.append(f"page error: {e}"))
-        page.on("requestfailed", lambda r: events.append(f"request failed: {r.url} ({r.failure})"))
+        # a favicon request still under way when the test moves to the next page is aborted by the browser
+        page.on("requestfailed", lambda r: None if r.url.endswith("favicon.svg") and "ERR_ABORTED" in (r.failure or "")
+                else events.append(f"request failed: {r.url} ({r.failure})"))
         page.on("request", lambda r: None if r.url.startswith((served, "data:", "blob:", "about:"))
                 else events.append(f"request to another host: {r.url}"))
         for rel in pages:
@@ -288,6 +298,8 @@ def test_every_page_in_a_browser(served, built_book):
         br.close()
     print(f"\nbook in the browser: {counts['pages']} pages, {counts['images']} images, "
           f"{counts['equations']} typeset equations")
+    for line in problems:
+        print("  ", line)
     assert not problems, problems[:10]
     assert counts["pages"] == len(pages) and counts["images"] >= 30 and counts["equations"] >= 300, counts
 
