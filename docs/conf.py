@@ -59,7 +59,8 @@ html_theme_options = {
     "home_page_in_toc": True,
     "icon_links": [],
 }
-html_static_path = []
+html_static_path = ["_static"]
+html_css_files = ["book.css"]
 html_favicon = "favicon.svg"                  # local (a browser otherwise asks the server for /favicon.ico)
 html_context = {"default_mode": "light"}      # the theme reports an empty mode as an error otherwise
 html_show_sourcelink = False

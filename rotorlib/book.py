@@ -103,8 +103,7 @@ def results_page(readme_text):
     m = re.search(r"^## Results[ \t]*\n(.*?)(?=^## |\Z)", readme_text, flags=re.M | re.S)
     if m is None:
         raise ValueError("readme_text: README.md has no '## Results' section (the book's results page)")
-    intro = ("The table of the repository's README.md, computed by the model "
-             "(`python -m rotorlib.paper` writes the same numbers to `summary.json`).\n\n")
+    intro = "From the repository's README.md.\n\n"
     return "# Results\n\n" + intro + m.group(1).strip() + "\n"
 
 
