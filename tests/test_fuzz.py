@@ -93,6 +93,15 @@ def ve_system():
     return rl.RotorSystem(rotor(), [(0.05, s), (0.45, s)], [rl.Unbalance(0.25, 1e-5)])
 
 
+def _time_shape(q, kw):
+    assert q.shape == (len(np.atleast_1d(kw["t"])), 2), q.shape
+
+
+@lru_cache(maxsize=None)
+def _time_run():
+    return rl.time_response(roller_system(), np.linspace(0.0, 0.01, 4), 300.0, 0.25, rtol=1e-4)
+
+
 @lru_cache(maxsize=None)
 def lowrank():
     return rl.LowRankGEP(ve_system(), OMEGA, probe=0.25)
@@ -467,6 +476,11 @@ ENTRIES = [
     Entry("natural_frequencies_fd", lambda spin, max_frequency, n_modes, n_trial:
           rl.natural_frequencies_fd(ve_system(), spin, max_frequency, n_modes, n_trial),
           dict(spin=0.0, max_frequency=3000.0, n_modes=3, n_trial=5), examples=6),
+    Entry("time_response", lambda t, spin, probe, q0, rtol: rl.time_response(roller_system(), t, spin, probe, q0=q0,
+                                                                             rtol=rtol).q,
+          dict(t=np.linspace(0.0, 0.01, 4), spin=300.0, probe=0.25, q0="steady", rtol=1e-4), examples=12,
+          shape=_time_shape),
+    Entry("TimeResponse.state", lambda i: _time_run().state(i), dict(i=2), examples=10),
     Entry("response_direct", lambda system, omega, probe, dofs: rl.response_direct(system, omega, probe, dofs),
           dict(system=ve_system(), omega=OMEGA, probe=0.25, dofs=None),
           shape=_q_shape(_outs(ve_system())), aliases=dict(probe=["probe position"])),
