@@ -1,5 +1,9 @@
-"""pytest hook for the notebooks run by nbmake: a notebook that takes longer than the per-cell
-timeout (``--nbmake-timeout`` in pyproject.toml) fails.
+"""pytest hooks for the notebooks run by nbmake.
+
+* Every notebook is marked ``slow`` and ``notebook``: ``pytest -m "not slow"`` skips them,
+  ``pytest -m notebook`` runs only them (CONTRIBUTING.md, *Test tiers*).
+* A notebook that takes longer than the per-cell timeout (``--nbmake-timeout`` in pyproject.toml)
+  fails, also under pytest-xdist (``tests/test_tiers.py`` checks this with a notebook that does).
 
 Why: when nbclient misses the wake-up for a cell's ``execute_reply`` (see
 ``rotorlib/paper/explorer.py``: its Output-widget mimic sends on the shell channel while it
@@ -10,6 +14,14 @@ has stalled (or has become too slow for CI); either way it must not pass silentl
 import time
 
 import pytest
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark every notebook item ``slow`` and ``notebook``."""
+    for item in items:
+        if getattr(item, "nbmake", False) or str(item.fspath).endswith(".ipynb"):
+            item.add_marker(pytest.mark.slow)
+            item.add_marker(pytest.mark.notebook)
 
 
 @pytest.hookimpl(wrapper=True)

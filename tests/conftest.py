@@ -1,9 +1,14 @@
-"""Shared fixtures of the rotorlib validation suite.
+"""Shared fixtures of the rotorlib validation suite, and the test tiers.
 
-Only session-scoped fixtures live here (no hooks, no option changes), so that the other
-test files in ``tests/`` are unaffected. Expensive objects -- the paper systems, the
-direct (DOF-addition) responses on the 1000-speed grid and the didactic optimum -- are
-built once per session and shared by test_response, test_optimize and test_paper_cases.
+Expensive objects -- the paper systems, the direct (DOF-addition) responses on the 1000-speed
+grid and the didactic optimum -- are built once per session (per xdist worker) and shared by
+test_response, test_optimize and test_paper_cases.
+
+One hook, ``pytest_collection_modifyitems``, sorts the tests into tiers without editing the test
+files: every test of ``tests/test_browser.py`` (already marked ``browser``) and every test listed
+in ``SLOW_TESTS`` is also marked ``slow``; notebooks/conftest.py marks the notebooks. So
+``pytest -m "not slow"`` runs the unit tests and docstring examples only (CONTRIBUTING.md, *Test
+tiers*).
 """
 import sys
 from pathlib import Path
@@ -60,6 +65,22 @@ class _DirectCache:
 def didactic_direct(didactic_systems, didactic_grid):
     """``didactic_direct[kind]`` -> Response (nf, 2) at the 0.4 m probe, DOF addition solved directly."""
     return _DirectCache(didactic_systems, didactic_grid)
+
+
+# tests (file::name, without parameters) that take several seconds each on the reference machine;
+# `pytest -m "not slow"` leaves them out. Measured with `pytest -m "not slow" --durations=40`.
+SLOW_TESTS = frozenset()
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark the browser test and the tests in ``SLOW_TESTS`` as ``slow``."""
+    for item in items:
+        path = Path(str(item.fspath))
+        if path.parent.name != "tests":
+            continue
+        base = item.nodeid.split("[")[0].split("::", 1)[-1]
+        if item.get_closest_marker("browser") or f"{path.name}::{base}" in SLOW_TESTS:
+            item.add_marker(pytest.mark.slow)
 
 
 def rel_err(a, b):
