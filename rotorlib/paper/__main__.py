@@ -1,15 +1,86 @@
-"""python -m rotorlib.paper [--out DIR] [--no-figures]: regenerate every result of the workbook.
+"""python -m rotorlib.paper [--out DIR] [--no-figures] [--jobs N]: regenerate every result of the workbook.
 
 Writes the paper's figures fig01...fig12, the stability figures fig13-fig14 and the design-for-service
 figures service_*.png, claims.md and summary.json (SI; speeds in rpm) into DIR
-(default: ./figures, git-ignored), showing progress.
+(default: ./figures, git-ignored), showing progress. The independent parts (summary, Campbell
+surface, the three Pareto fronts, the other figures: :mod:`rotorlib.paper.jobs`) run in ``--jobs``
+processes (default: one per core, at most 4); the timing rows of claims.md are measured afterwards,
+alone.
 """
 import argparse
+import os
 import sys
 import time
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from multiprocessing import get_context
 from pathlib import Path
 
 from ..threads import single_threaded
+from . import jobs
+
+
+class _Serial:
+    """The executor interface, run in this process (``--jobs 1``)."""
+
+    def submit(self, fn, *args, **kwargs):
+        from concurrent.futures import Future
+        f = Future()
+        try:
+            f.set_result(fn(*args, **kwargs))
+        except BaseException as exc:  # noqa: BLE001  (handed to the caller through the future)
+            f.set_exception(exc)
+        return f
+
+    def shutdown(self, wait=True, cancel_futures=False):
+        pass
+
+
+def _executor(n_jobs):
+    if n_jobs <= 1:
+        return _Serial()
+    # spawn: a clean interpreter per worker (no inherited BLAS thread pool or matplotlib state)
+    return ProcessPoolExecutor(max_workers=n_jobs, mp_context=get_context("spawn"), initializer=jobs._agg)
+
+
+def run(out, figures=True, n_jobs=1, step=print):
+    """Run the summary and (optionally) every figure with ``n_jobs`` processes; return the summary dict.
+
+    The tasks are submitted longest first (summary, Campbell surface, Pareto fronts, other figures);
+    ``service_pareto`` is drawn as soon as the three fronts are back.
+    """
+    ex = _executor(n_jobs)
+    try:
+        pending = {ex.submit(jobs.summary_task, str(out), figures): "summary"}
+        if figures:
+            pending[ex.submit(jobs.figures_task, str(out), list(jobs.CAMPBELL_FIGURES))] = "campbell"
+            for case, area in jobs.FRONTS:
+                pending[ex.submit(jobs.front_task, case, area)] = "front"
+            pending[ex.submit(jobs.figures_task, str(out), jobs.other_figures())] = "figures"
+        fronts, s = {}, None
+        while pending:
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in done:
+                kind = pending.pop(fut)
+                res = fut.result()
+                if kind == "summary":
+                    s, drawn, t_sum = res
+                    step(f"summary (responses, optima, robust optima, stability maps) ({t_sum:.1f} s)")
+                elif kind == "front":
+                    key, front, t_front = res
+                    fronts[key] = front
+                    step(f"Pareto front {key[0]}{' with the sheet area' if key[1] else ''} ({t_front:.1f} s)")
+                    if len(fronts) == len(jobs.FRONTS):
+                        ordered = {k: fronts[k] for k in jobs.FRONTS}
+                        pending[ex.submit(jobs.figures_task_with, str(out), "service_pareto",
+                                          fronts=ordered)] = "figures"
+                    continue
+                else:
+                    drawn = res
+                for name, sec in drawn:
+                    step(f"{name}.png ({sec:.1f} s)")
+        return s
+    finally:
+        ex.shutdown(wait=True, cancel_futures=True)
 
 
 @single_threaded
@@ -18,10 +89,12 @@ def main(argv=None):
     ap.add_argument("--out", default="figures", help="output directory (default: figures/)")
     ap.add_argument("--no-figures", action="store_true", help="only summary.json and claims.md")
     ap.add_argument("--no-timings", action="store_true", help="skip the timing rows of claims.md")
+    ap.add_argument("--jobs", type=int, default=min(4, os.cpu_count() or 1),
+                    help="worker processes (default: one per core, at most 4; 1 runs everything in this process)")
     args = ap.parse_args(argv)
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    if args.jobs < 1:
+        ap.error(f"--jobs must be >= 1; got {args.jobs}")
+    jobs._agg()
 
     from . import report
     out = Path(args.out)
@@ -31,8 +104,10 @@ def main(argv=None):
     def step(msg):
         print(f"[{time.perf_counter() - t_start:6.1f} s] {msg}", flush=True)
 
-    step("summary: responses, optima (hybrid DE + Nelder-Mead), natural frequencies ...")
-    s = report.summary()
+    n = args.jobs if not args.no_figures else 1
+    step(f"summary{'' if args.no_figures else ' and ' + str(len(jobs.all_figures())) + ' figures'} "
+         f"in {n} process{'es' if n > 1 else ''} ...")
+    s = run(out, figures=not args.no_figures, n_jobs=n, step=step)
     (out / "summary.json").write_text(report.summary_json(s))
     step(f"wrote {out / 'summary.json'}")
     t = None
@@ -41,20 +116,9 @@ def main(argv=None):
         t = report.timings()
     (out / "claims.md").write_text(report.claims_markdown(s, t))
     step(f"wrote {out / 'claims.md'}")
-    if not args.no_figures:
-        from . import figures
-        from .figures.service import SERVICE_FIGURES
-        names = list(report.FIGURES) + list(SERVICE_FIGURES)
-        n = len(names)
-        for i, name in enumerate(names, 1):
-            t0 = time.perf_counter()
-            fn = getattr(figures, name)
-            fig, _ = fn()
-            fig.savefig(out / f"{name}.png", dpi=110, bbox_inches="tight")
-            plt.close(fig)
-            step(f"[{i:2d}/{n}] {name}.png ({time.perf_counter() - t0:.1f} s)")
     d, c = s["didactic"], s["commercial"]
-    print(f"didactic: roller {d['roller']['peak_m'] * 1e6:.1f} um, roller+sheet {d['roller_sheet']['peak_m'] * 1e6:.2f} um, "
+    print(f"didactic: roller {d['roller']['peak_m'] * 1e6:.1f} um, "
+          f"roller+sheet {d['roller_sheet']['peak_m'] * 1e6:.2f} um, "
           f"VE {d['ve']['peak_m'] * 1e6:.2f} um -> {d['reduction_vs_roller_pct']:.2f} % (paper 97.5 %)")
     print(f"commercial: journal {max(c['journal']['peak_x_m'], c['journal']['peak_z_m']) * 1e6:.3f} um, "
           f"VE {c['ve']['peak_m'] * 1e6:.3f} um -> {c['reduction_vs_journal_pct']:.2f} % (paper 86.4 %)")
