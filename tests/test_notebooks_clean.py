@@ -45,3 +45,15 @@ def test_checker_catches_each_fault(tmp_path, edit, words):
     assert check.problems(good) == []
     assert any(words in p for p in check.problems(bad))
     assert check.main([str(good)]) == 0 and check.main([str(bad)]) == 1
+
+
+def test_whitespace_checker(tmp_path):
+    spec = importlib.util.spec_from_file_location("check_whitespace", ROOT / "scripts" / "check_whitespace.py")
+    ws = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ws)
+    assert ws.offending_lines("a\nb  \nc\t\nd\n") == [2, 3]
+    f = tmp_path / "x.md"
+    f.write_text("ok\nbad \n")
+    assert ws.main([str(f)]) == 1
+    assert ws.main(["--fix", str(f)]) == 0 and f.read_text() == "ok\nbad\n"
+    assert ws.main([str(f)]) == 0

@@ -450,7 +450,8 @@ def format_table(results):
             for k, v in results["targets"].items()))
         lines.append("")
     notes = [f"Route (3) keeps the primary modes with sqrt|λ| ≤ {s['truncation_factor']:g} × top speed; "
-             "(3r) adds the dropped modes' static residual flexibility; (3b) keeps all. Setup of (3): primary system + its modes; of (4): the objective "
+             "(3r) adds the dropped modes' static residual flexibility; (3b) keeps all. "
+             "Setup of (3): primary system + its modes; of (4): the objective "
              "(primary receptances on the grid). Runs of (1)-(3) include building the system and the peak."]
     if s["quick"]:
         notes.append(f"--quick: route (1) ran on every {s['quick_stride']}th speed; its full-grid time is "

@@ -104,7 +104,8 @@ def format_service(result):
              f"{r['robust_over_nominal']:.1f} | 2 ms | {ok[m['robust_objective']]} |",
              f"| robust optimum ({r['robust_optimum_nfev']} evaluations) | {r['robust_optimum_s']:.2f} s | "
              f"{r['nominal_optimum_s']:.2f} s | {r['robust_optimum_over_nominal']:.1f} | 10 s | {ok[m['robust_optimum']]} |",
-             f"| Pareto front, {r['pareto_points']} points | {r['pareto_front_s']:.1f} s | - | - | 60 s | {ok[m['pareto_front_40']]} |"]
+             f"| Pareto front, {r['pareto_points']} points | {r['pareto_front_s']:.1f} s | - | - | 60 s | "
+             f"{ok[m['pareto_front_40']]} |"]
     return "\n".join(lines) + "\n"
 
 

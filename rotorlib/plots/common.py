@@ -33,3 +33,51 @@ def amplitude_phase_axes(title=None):
     if title:
         a.set_title(title)
     return fig, (a, p)
+
+
+def readable_log_ticks(axis, fmt="{:g}"):
+    """Label a logarithmic axis with plain numbers (0.5, 1, 2, 5, 10 ...) that a reader can read,
+    also when the data span less than a decade (matplotlib then labels no tick at all).
+
+    Call it after the data and limits are set. The labelled ticks are 1, 2, 5 per decade (1, 2, 3, 5
+    when the axis spans less than about two decades, 1-9 when less than a third of one); the minor
+    ticks stay unlabelled.
+
+    Parameters
+    ----------
+    axis : matplotlib.axis.Axis
+        ``ax.xaxis`` or ``ax.yaxis`` of a log-scaled axes.
+    fmt : str
+        Format of a label (default ``"{:g}"``).
+
+    Returns
+    -------
+    list of float
+        The labelled tick values inside the limits.
+
+    Notebook: 13_pareto_and_area.ipynb
+
+    Examples
+    --------
+    >>> fig, ax = new_figure()
+    >>> _ = ax.semilogy([1, 2], [12.0, 60.0])
+    >>> _ = ax.set_ylim(11.0, 70.0)
+    >>> readable_log_ticks(ax.yaxis)
+    [20.0, 30.0, 50.0]
+    >>> plt.close(fig)
+    """
+    from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
+    import numpy as np
+    ax = axis.axes
+    lo, hi = sorted(ax.get_xlim() if axis is ax.xaxis else ax.get_ylim())   # the getters apply autoscaling
+    if not (lo > 0 and np.isfinite(hi)):
+        raise ValueError(f"axis must be a log axis with positive finite limits; got ({lo!r}, {hi!r})")
+    span = np.log10(hi / lo)
+    subs = (1, 2, 5) if span > 2.2 else ((1, 2, 3, 5) if span > 0.5 else tuple(range(1, 10)))
+    ticks = [float(f"{m * 10.0 ** e:.12g}") for e in range(int(np.floor(np.log10(lo))), int(np.ceil(np.log10(hi))) + 1)
+             for m in subs]
+    ticks = [t for t in ticks if lo <= t <= hi]
+    axis.set_major_locator(FixedLocator(ticks))
+    axis.set_major_formatter(FuncFormatter(lambda v, _: fmt.format(v)))
+    axis.set_minor_formatter(NullFormatter())
+    return ticks

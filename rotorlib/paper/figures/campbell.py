@@ -13,9 +13,12 @@ Notebook: 05_campbell.ipynb
 from functools import lru_cache
 
 import numpy as np
+from matplotlib.cm import ScalarMappable
+from matplotlib.colors import BoundaryNorm
 
 from ... import checks
-from ...modal import auxiliary_campbell, campbell_surface, crossings, modal_analysis, split_degenerate, surface_crossings
+from ...modal import (auxiliary_campbell, campbell_surface, crossings, modal_analysis, split_degenerate,
+                      surface_crossings)
 from ...plots.campbell import WHIRL_STYLE, branches
 from ...plots.common import new_figure, plt
 from ...units import hz_to_rad_s, rad_s_to_hz, rad_s_to_rpm, rpm_to_rad_s
@@ -88,11 +91,14 @@ def fig05a_campbell(system=None, surface=None, points=None, max_hz=None):
                 system, rpm_to_rad_s(FIG5_SPINS_RPM), hz_to_rad_s(FIG5_TRIAL_HZ))
         points = surface_crossings(surface)
     fig, ax = new_figure()
-    for wh, st in WHIRL_STYLE.items():
+    for j, (wh, st) in enumerate(WHIRL_STYLE.items()):
         s, br = branches(points, wh)
         if len(s):
             rpm = rad_s_to_rpm(s)
-            ax.plot(rpm, rad_s_to_hz(br), color=st["color"], marker=st["marker"], ms=5, lw=1.2)
+            # markers on alternate spins (forward on even, backward on odd): a forward / backward pair
+            # that coincides (at rest, or on a branch that does not split) shows both markers
+            ax.plot(rpm, rad_s_to_hz(br), color=st["color"], marker=st["marker"], ms=5, lw=1.2,
+                    markevery=(j % 2, 2))
             ax.plot([], [], color=st["color"], marker=st["marker"], label=st["label"])
     spins_rpm = rad_s_to_rpm(np.array(sorted({p[0] for p in points})))
     ax.plot(spins_rpm, spins_rpm / 60.0, "k--", lw=1, label="1× (ω = Ω$_{rpm}$)")
@@ -102,7 +108,7 @@ def fig05a_campbell(system=None, surface=None, points=None, max_hz=None):
     ax.set_ylim(0, max_hz)
     ax.set_xlabel("Spin speed [rpm]")
     ax.set_ylabel("Natural frequency [Hz]")
-    ax.set_title("Fig. 5a  Campbell diagram, didactic rotor on VE supports", pad=24)
+    ax.set_title("Fig. 5a — Campbell diagram, didactic rotor on VE supports", pad=24)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3, fontsize=8, frameon=False)  # above the branches
     return fig, ax
@@ -160,7 +166,7 @@ def fig05b_auxiliary_campbell(system=None, spin_rpm=FIG5B_SPIN_RPM, trial_hz=Non
     ax.set_ylim(0, th.max())
     ax.set_xlabel("Trial excitation frequency Ω [Hz]")
     ax.set_ylabel("Natural frequency ω$_i$ [Hz]")
-    ax.set_title(f"Fig. 5b  Auxiliary Campbell diagram at {float(spin_rpm):.0f} rpm")
+    ax.set_title(f"Fig. 5b — Auxiliary Campbell diagram at {float(spin_rpm):.0f} rpm")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="upper left", fontsize=8)
     return fig, ax
@@ -190,10 +196,11 @@ def fig05c_campbell_3d(system=None, surface=None, points=None, n_surfaces=N_MODE
     fig = plt.figure(figsize=(8.0, 6.2))
     ax = fig.add_subplot(projection="3d")
     S, W = np.meshgrid(rad_s_to_rpm(surface.spins) / 1000.0, rad_s_to_hz(surface.trial_omegas), indexing="ij")
-    cmap = plt.get_cmap("viridis")
     n = min(n_surfaces, surface.frequencies.shape[2])
+    n_pairs = (n + 1) // 2
+    cmap = plt.get_cmap("viridis", n_pairs)   # one colour per pair of surfaces (i = 2p-1, 2p)
     for k in range(n):
-        ax.plot_surface(S, W, rad_s_to_hz(surface.frequencies[:, :, k]), color=cmap((k // 2) / max((n - 1) // 2, 1)),
+        ax.plot_surface(S, W, rad_s_to_hz(surface.frequencies[:, :, k]), color=cmap(k // 2),
                         alpha=0.35, linewidth=0.15, edgecolor="0.3", shade=False)
     ax.plot_wireframe(S, W, W, color="0.55", linewidth=0.3, rstride=2, cstride=3)
     zmax = float(rad_s_to_hz(surface.trial_omegas).max())
@@ -211,7 +218,11 @@ def fig05c_campbell_3d(system=None, surface=None, points=None, n_surfaces=N_MODE
     ax.set_ylabel("Trial frequency Ω [Hz]")
     ax.set_zlabel("Natural frequency ω$_i$ [Hz]")
     ax.set_zlim(0, zmax)
-    ax.set_title("Fig. 5c  3D Campbell diagram: surfaces ω$_i$(Ω$_{rpm}$, Ω)")
+    ax.set_title("Fig. 5c — 3D Campbell diagram: surfaces ω$_i$(Ω$_{rpm}$, Ω)")
     ax.view_init(elev=18, azim=-50)
     ax.legend(loc="upper left", fontsize=8)
+    sm = ScalarMappable(norm=BoundaryNorm(np.arange(n_pairs + 1) + 0.5, n_pairs), cmap=cmap)
+    cb = fig.colorbar(sm, ax=ax, shrink=0.6, pad=0.1, ticks=np.arange(1, n_pairs + 1))
+    cb.set_ticklabels([f"{2 * p - 1}-{2 * p}" for p in range(1, n_pairs + 1)])
+    cb.set_label("surface ω$_i$, i (sorted at each point, in pairs)")
     return fig, ax

@@ -50,7 +50,7 @@ def fig07_dof_vs_gep(dof=None, gep=None, design=None, component=1):
               ("GEP (Eq. 29-36, exact low rank)", gep,
                dict(color=COLORS["gep"], ls="none", marker="o", ms=4, mfc="none", markevery=20))]
     fig, ax = amplitude_phase_plot(curves, component,
-                                   title=f"Fig. 7 - didactic rotor, VE supports, probe 0.4 m, {COMPONENT_NAMES[component]}\n"
+                                   title=f"Fig. 7 — didactic rotor, VE supports, probe 0.4 m, {COMPONENT_NAMES[component]}\n"
                                          f"(optimised design: {_design_label(design)})", min_um=1e-1)
     return fig, ax
 
@@ -90,7 +90,7 @@ def fig09_bearing_comparison(responses=None, design=None, component=1):
     curves = [(LABELS[k] + (" (optimised)" if k == "ve" else ""), responses[k], dict(color=COLORS[k], lw=1.8))
               for k in KINDS_DIDACTIC]
     return amplitude_phase_plot(curves, component,
-                                title=f"Fig. 9 - didactic rotor, probe 0.4 m, {COMPONENT_NAMES[component]}", min_um=1e-1)
+                                title=f"Fig. 9 — didactic rotor, probe 0.4 m, {COMPONENT_NAMES[component]}", min_um=1e-1)
 
 
 # ------------------------------------------------------------------------------ Fig. 10
@@ -130,7 +130,7 @@ def fig10_transmissibility(transmissibilities=None, omega=None, design=None, dir
     ax.set_xlim(0.0, float(rpm[-1]))
     ax.set_xlabel("Frequency [rpm]")
     ax.set_ylabel("Transmitted force / applied force [-]")
-    ax.set_title(f"Fig. 10 - didactic rotor, transmissibility ({direction})")
+    ax.set_title(f"Fig. 10 — didactic rotor, transmissibility ({direction})")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, loc="upper right")
     ax.text(0.01, 0.02, f"solid: support 1 ({positions[0]:g} m)   dashed: support 2 ({positions[1]:g} m)",
@@ -154,15 +154,35 @@ def _split_at(resp, rpm):
     return below, above
 
 
-def _fig12(component, responses, design, panel, onset_rpm=None):
+FIG12_MAX_RPM = 12000.0  #: right end of Fig. 12's speed axis [rpm]: past the journal bearing's onset (9996 rpm)
+
+
+def _beyond_grid(kind, design, max_rpm):
+    """Probe response of a commercial case from the end of its speed grid to ``max_rpm`` [rpm], same
+    speed step, by direct DOF addition (:func:`rotorlib.response_direct`); None if the grid reaches it."""
+    grid = cases.speed_grid("commercial")
+    step = grid[1] - grid[0]
+    omega = np.arange(grid[-1] + step, float(rpm_to_rad_s(max_rpm)) + 0.5 * step, step)
+    if not len(omega):
+        return None
+    s = cases.system("commercial", kind, design=design if kind == "ve" else None)
+    return response_direct(s, omega, probe=cases.probe("commercial"))
+
+
+def _joined(a, b):
+    """Response ``a`` followed by ``b`` (same DOFs; b's speeds above a's)."""
+    return a if b is None else Response(np.concatenate([a.omega, b.omega]), np.vstack([a.q, b.q]), a.dofs)
+
+
+def _fig12(component, responses, design, panel, onset_rpm=None, max_rpm=FIG12_MAX_RPM):
     if design is None:
         design = tuple(results.optimum("commercial").x)
     design = tuple(float(v) for v in design)
     responses = dict(responses or {})
-    if "journal" not in responses:
-        responses["journal"] = results.probe_response("commercial", "journal")
-    if "ve" not in responses:
-        responses["ve"] = results.probe_response("commercial", "ve", design)
+    for kind in ("journal", "ve"):   # the paper's grid ends at 10 000 rpm: extend it to show the onset
+        if kind not in responses:
+            base = results.probe_response("commercial", kind, design if kind == "ve" else None)
+            responses[kind] = _joined(base, _beyond_grid(kind, design, max_rpm))
     if onset_rpm is None:
         from ..stability_maps import onset_rpm as _onset
         onset_rpm = _onset("commercial", "journal")
@@ -176,26 +196,35 @@ def _fig12(component, responses, design, panel, onset_rpm=None):
         curves.append(("... beyond the oil-whip onset (unstable: formal steady state)", beyond,
                        dict(jstyle, ls="--", lw=1.4)))
     fig, (a, p) = amplitude_phase_plot(
-        curves, component, title=f"Fig. 12{panel} - commercial rotor, probe 0.86 m, {COMPONENT_NAMES[component]}\n"
+        curves, component, title=f"Fig. 12{panel} — commercial rotor, probe 0.86 m, {COMPONENT_NAMES[component]}\n"
                                  f"(VE design: {_design_label(design)})", min_um=1e-2)
-    if onset_rpm is not None and onset_rpm is not False:
+    right = float(rad_s_to_rpm(max(r.omega[-1] for r in responses.values())))
+    p.set_xlim(0.0, right)
+    if onset_rpm is not None and onset_rpm is not False and onset_rpm < right:
         for x in (a, p):
             x.axvline(onset_rpm, color="k", ls=":", lw=1.0,
                       label=f"journal onset of instability {onset_rpm:.0f} rpm" if x is a else None)
-        a.legend(loc="best", fontsize=8)
+    # legend entries only for what the axes show (a curve beyond the onset, the onset line)
+    handles = [(h, lab) for h, lab in zip(*a.get_legend_handles_labels())
+               if not hasattr(h, "get_xdata") or np.any(np.asarray(h.get_xdata(), dtype=float) < right)]
+    a.legend(*zip(*handles), loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=2, fontsize=8, frameon=False)
+    a.set_title(a.get_title(), pad=30)
     return fig, (a, p)
 
 
 def fig12a_commercial_z(responses=None, design=None, onset_rpm=None):
-    """Fig. 12 (a): commercial rotor, z (w) at 0.86 m, 0-10000 rpm: short journal bearing vs
-    the optimised VE support, amplitude [um] and phase [deg]. The journal-bearing curve is dashed
-    beyond its onset of instability (a vertical dotted line), where the linear steady state is
-    formal: the rotor would not settle into it.
+    """Fig. 12 (a): commercial rotor, z (w) at 0.86 m: short journal bearing vs the optimised VE
+    support, amplitude [um] and phase [deg], 0-12000 rpm (``FIG12_MAX_RPM``: the paper's
+    0-10000 rpm grid, extended past the journal bearing's onset by direct DOF addition). The
+    journal-bearing curve is dashed beyond its onset of instability (a vertical dotted line), where
+    the linear steady state is formal: the rotor would not settle into it. The legend lists only
+    what the axes show.
 
     Parameters
     ----------
     responses : dict, optional
-        {'journal' | 've': Response (nf, 2)} precomputed probe responses [m].
+        {'journal' | 've': Response (nf, 2)} precomputed probe responses [m] (the axis ends at
+        their last speed; a case not given is computed to ``FIG12_MAX_RPM``).
     design : sequence, optional
         VE support (h1 [m], h2 [m], m [kg]); default the paper-style optimum.
     onset_rpm : float or False, optional

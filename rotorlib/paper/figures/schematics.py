@@ -72,7 +72,7 @@ def fig01_viscoelastic_support(ax=None):
             color="tab:red")
     ax.text(1.5, -4.35, "axial half-sections, symmetric about the shaft axis y (support symmetric in x and z)",
             ha="center", fontsize=8.5, color="0.3")
-    ax.set_title("Fig. 1  Viscoelastic support")
+    ax.set_title("Fig. 1 — Viscoelastic support")
     return fig, ax
 
 
@@ -100,7 +100,7 @@ def fig02_compound_system(ax=None):
             "(Eq. 6–9: K$_{ad}$, M$_{ad}$)", ha="center", va="center", fontsize=9, color="0.25")
     ax.text(5.0, -4.6, "dimension d + 2s per direction: rotor DOFs + 2 masses × s supports", ha="center",
             fontsize=9, color="0.3")
-    ax.set_title("Fig. 2  Compound system (rotor + supports I and J, DOF addition)")
+    ax.set_title("Fig. 2 — Compound system (rotor + supports I and J, DOF addition)")
     return fig, ax
 
 
@@ -138,7 +138,7 @@ def fig03_support_equivalence(ax=None):
     ax.text(4.75, -5.1, r"$k_{eq}(\Omega) = k_b - \dfrac{k_b^2}{k_b + k(\Omega)_1 - \Omega^2 m_{bs}"
                         r" - \dfrac{k(\Omega)_1^2}{k(\Omega)_1 + k(\Omega)_2 - \Omega^2 m}}$     (10)",
             ha="center", va="center", fontsize=12)
-    ax.set_title("Fig. 3  Equivalence between support models")
+    ax.set_title("Fig. 3 — Equivalence between support models")
     return fig, ax
 
 
@@ -189,7 +189,7 @@ def fig04_beam_element():
     ax.text(*(o + (0.0, 1.15)), "z", ha="center", fontsize=10)
     arrow(ax, o, o + (-0.5, -0.5))
     ax.text(*(o + (-0.6, -0.6)), "x", ha="right", va="top", fontsize=10)
-    ax.set_title("Fig. 4  (a) Beam finite element: 3 nodes, 4 DOFs per node (u, w, θ, ψ)")
+    ax.set_title("Fig. 4 — (a) Beam finite element: 3 nodes, 4 DOFs per node (u, w, θ, ψ)")
     # shape functions
     axs = fig.add_subplot(gs[1])
     xi = np.linspace(-1, 1, 201)
@@ -239,6 +239,6 @@ def fig06_primary_vs_compound():
                     "Q = Θ D(Ω)$^{-1}$ Ψ$^T$ F   (33)–(36)", ha="center", va="center", fontsize=9.5)
     axs[0].text(5.0, -3.1, "the reference springs are part of the primary system; (b) then adds k$_{eq}$ − k$_{ref}$",
                 ha="center", fontsize=8, color="0.3")
-    fig.suptitle("Fig. 6  Primary and compound system through GEP", y=0.98)
+    fig.suptitle("Fig. 6 — Primary and compound system through GEP", y=0.98)
     fig.tight_layout()
     return fig, axs

@@ -1,4 +1,4 @@
-"""Figures of the design for service (issue 9, notebooks 12-13): peak over the temperature band for the
+"""Figures of the design for service (notebooks 12-13): peak over the temperature band for the
 nominal and the robust optimum, the price of robustness, the Pareto fronts peak vs static sag and
 the sheet strain. Each function computes what it needs with the defaults of
 :mod:`rotorlib.paper.design` (or takes it as keyword arguments), returns ``(fig, axes)`` and never shows.
@@ -6,9 +6,10 @@ the sheet strain. Each function computes what it needs with the defaults of
 Notebook: 12_design_for_service.ipynb
 """
 import numpy as np
-from matplotlib.ticker import FuncFormatter, NullFormatter
+from matplotlib.colors import to_rgba
+from matplotlib.patches import Patch
 
-from ...plots.common import new_figure
+from ...plots.common import new_figure, readable_log_ticks
 from ...units import kelvin_to_celsius, m_to_mm, m_to_um
 from .. import cases, design, results
 
@@ -41,7 +42,8 @@ def service_band_sweep(sweeps=None):
             s = sweeps[(case, mat)]
             T = kelvin_to_celsius(s["T_K"])
             ax.plot(T, m_to_um(s["nominal_peak_m"]), color="0.35", ls="--", lw=1.8, label="optimum at 25 °C")
-            ax.plot(T, m_to_um(s["robust_peak_m"]), color=MAT_COLORS[mat], lw=2.2, label="robust optimum (worst over band)")
+            ax.plot(T, m_to_um(s["robust_peak_m"]), color=MAT_COLORS[mat], lw=2.2,
+                    label="robust optimum (worst over band)")
             for key, col in (("nominal_worst", "0.35"), ("robust_worst", MAT_COLORS[mat])):
                 pk, tw = s[key]
                 ax.plot([float(kelvin_to_celsius(tw))], [float(m_to_um(pk))], "o", color=col, ms=7)
@@ -51,7 +53,8 @@ def service_band_sweep(sweeps=None):
             ax.set_ylabel("peak at the probe [µm]")
             ax.grid(True, alpha=0.3)
             ax.legend(fontsize=8)
-    fig.suptitle("Peak of the unbalance response over the service band (dots: worst case)", fontsize=11)
+    fig.suptitle("Design for service — peak of the unbalance response over the service band (dots: worst case)",
+                 fontsize=11)
     fig.tight_layout()
     return fig, axes
 
@@ -73,33 +76,38 @@ def service_price_of_robustness(rows=None):
     """
     if rows is None:
         rows = {(c, m): design.robust_summary(c, m) for c in CASE_LIST for m in design.MATERIALS}
-    fig, axes = new_figure(1, 2, figsize=(12.0, 4.6))
+    fig, axes = new_figure(1, 2, figsize=(12.0, 4.8), layout="constrained")
     w = 0.2
-    labels = ["25 °C optimum, at 25 °C", "robust optimum, at 25 °C", "25 °C optimum, worst in band",
-              "robust optimum, worst in band"]
     for ax, case in zip(axes, CASE_LIST):
-        top = 0.0
+        top, bottom = 0.0, np.inf
         for j, mat in enumerate(design.MATERIALS):
             r = rows[(case, mat)]
-            vals = [r["nominal_design_peak_m"], r["nominal_peak_m"], r["nominal_design_worst_peak_m"], r["worst_peak_m"]]
+            vals = [r["nominal_design_peak_m"], r["nominal_peak_m"], r["nominal_design_worst_peak_m"],
+                    r["worst_peak_m"]]
             xs = j + w * (np.arange(4) - 1.5)
-            cols = ["0.65", MAT_COLORS[mat], "0.35", MAT_COLORS[mat]]
-            for x, v, c, h, lab in zip(xs, vals, cols, ["", "", "//", "//"], labels):
-                ax.bar(x, m_to_um(v), width=w * 0.95, color=c, hatch=h, edgecolor="k", lw=0.5,
-                       label=lab if j == 0 else None)
-            top = max(top, m_to_um(max(vals)))
+            # colour: the material; pale: the 25 degC optimum, full: the robust one; hatched: worst in band
+            for x, v, a, h in zip(xs, vals, (0.35, 1.0, 0.35, 1.0), ("", "", "//", "//")):
+                ax.bar(x, m_to_um(v), width=w * 0.95, color=to_rgba(MAT_COLORS[mat], a), hatch=h,
+                       edgecolor="k", lw=0.5)
+            top, bottom = max(top, m_to_um(max(vals))), min(bottom, m_to_um(min(vals)))
             ax.text(j, m_to_um(max(vals)) * 1.12,
                     f"at 25 °C: +{100 * (r['nominal_peak_m'] / r['nominal_design_peak_m'] - 1):.1f} %\n"
                     f"worst: {100 * (r['worst_peak_m'] / r['nominal_design_worst_peak_m'] - 1):+.1f} %",
                     ha="center", fontsize=8)
         ax.set_xticks(range(len(design.MATERIALS)), design.MATERIALS)
         ax.set_yscale("log")
-        ax.set_ylim(top=top * 3.0)
+        ax.set_ylim(bottom * 0.6, top * 2.2)
+        readable_log_ticks(ax.yaxis)
         ax.set_ylabel("peak at the probe [µm]")
         ax.set_title(f"{case} rotor: price of robustness (robust vs 25 °C optimum)", fontsize=10)
-        ax.grid(True, axis="y", which="both", alpha=0.3)
-        ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout()
+        ax.grid(True, axis="y", which="major", alpha=0.3)
+    legend = [Patch(fc=to_rgba("0.3", 0.35), ec="k", lw=0.5, label="25 °C optimum"),
+              Patch(fc="0.3", ec="k", lw=0.5, label="robust (0-50 °C) optimum"),
+              Patch(fc="w", ec="k", lw=0.5, label="peak at 25 °C"),
+              Patch(fc="w", ec="k", lw=0.5, hatch="//", label="worst peak in the band")]
+    legend += [Patch(fc=c, ec="k", lw=0.5, label=m) for m, c in MAT_COLORS.items()]
+    fig.legend(handles=legend, loc="outside lower center", ncols=6, fontsize=8, frameon=False)
+    fig.suptitle("Design for service — price of robustness", fontsize=11)
     return fig, axes
 
 
@@ -128,7 +136,8 @@ def service_pareto(fronts=None):
         for (c, area), pf in fronts.items():
             if c != case:
                 continue
-            lab = "sheet area A free (4th variable)" if area else f"A = {results.objective(case).area:g} m² (paper design variables)"
+            lab = ("sheet area A free (4th variable)" if area else
+                   f"A = {results.objective(case).area:g} m² (paper design variables)")
             ax.plot(m_to_mm(pf.sag_m), m_to_um(pf.peak_m), "o-" if not area else "s-", ms=3, lw=1.3,
                     color="tab:orange" if area else "tab:blue", label=f"{lab}, {len(pf.sag_m)} optima")
         o = results.optimum(case)
@@ -136,15 +145,14 @@ def service_pareto(fronts=None):
         ax.axvline(m_to_mm(results.SAG_LIMIT), color="tab:red", ls=":", label="1 mm sag")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.xaxis.set_minor_formatter(NullFormatter())
-        ax.yaxis.set_minor_formatter(NullFormatter())
-        ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
-        ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+        readable_log_ticks(ax.xaxis)
+        readable_log_ticks(ax.yaxis)   # the peaks can span less than a decade
         ax.set_xlabel("static sag with the support's weight [mm]")
         ax.set_ylabel("peak at the probe [µm]")
         ax.set_title(f"{case} rotor: peak vs sag (Butylic, ε-constraint)", fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
+    fig.suptitle("Design for service — Pareto fronts: peak against static sag", fontsize=11)
     fig.tight_layout()
     return fig, axes
 

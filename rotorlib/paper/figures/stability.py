@@ -18,7 +18,7 @@ import warnings
 from functools import lru_cache
 
 import numpy as np
-from matplotlib.colors import Normalize, TwoSlopeNorm
+from matplotlib.colors import LinearSegmentedColormap, Normalize, TwoSlopeNorm
 
 from ...plots.common import new_figure, plt
 from ...stability import complex_modes
@@ -27,7 +27,13 @@ from .. import stability_maps as sm
 from .campbell import FIG5_SPINS_RPM, didactic_ve_system
 
 ZETA_NORM = dict(vmin=-0.1, vcenter=0.0, vmax=0.5)   #: colour scale of the damping ratio [-]
-CMAP = "RdYlBu"                                       #: red: unstable, blue: well damped
+#: damping-ratio colours: red (unstable) - amber (zeta = 0, no white: a mode of no damping stays visible on a
+#: white background) - green - blue (well damped)
+CMAP = LinearSegmentedColormap.from_list("zeta", [(0.0, "#b2182b"), (0.35, "#e08214"), (0.5, "#d9b300"),
+                                                  (0.6, "#66a61e"), (0.72, "#1b9e77"), (0.85, "#2c7fb8"),
+                                                  (1.0, "#253494")])
+LINTHRESH = 0.1   #: log-dec maps: the symlog axis is linear within +-LINTHRESH, logarithmic beyond
+PANEL_SIZE = (4.4, 3.5)                               #: inches per panel of the multi-panel figures
 FREQ_CMAP = "viridis"                                 #: colour of the damped frequency on the log-dec maps
 MARKERS = {"forward": "o", "backward": "s"}           #: whirl direction markers
 
@@ -131,10 +137,10 @@ def fig14a_campbell_damping(modes=None, spins_rpm=None, max_hz=100.0, crossings=
     ax.set_ylim(0, max_hz)
     ax.set_xlabel("Spin speed [rpm]")
     ax.set_ylabel("Damped natural frequency [Hz]")
-    ax.set_title("Fig. 14a  Campbell diagram coloured by damping (exact complex modes),\n"
-                 "didactic rotor on the optimised VE supports")
+    ax.set_title("Fig. 14a — Campbell diagram coloured by damping (exact complex modes),\n"
+                 "didactic rotor on the optimised VE supports", pad=26)
     ax.grid(True, alpha=0.3)
-    ax.legend(loc="upper left", fontsize=8)
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=4, fontsize=8, frameon=False)
     return fig, ax
 
 
@@ -149,8 +155,8 @@ def _map_panel(ax, m, what="log_dec"):
     _mark_onset(ax, m, freq=what != "log_dec")
     if what == "log_dec":
         ax.axhline(0.0, color="k", lw=0.8)
-        ax.set_yscale("symlog", linthresh=0.1)
-        ax.set_ylabel("log decrement δ [-]")
+        ax.set_yscale("symlog", linthresh=LINTHRESH)
+        ax.set_ylabel(f"log decrement δ [-]\n(linear within ±{LINTHRESH:g})", fontsize=9)
         verdict = (f"unstable above {m.onset_rpm:.0f} rpm ({m.onset_frequency_hz:.1f} Hz, {m.onset_whirl})"
                    if m.onset_rpm is not None else
                    f"stable to {m.max_rpm:.0f} rpm, least δ = {m.min_log_decrement:.3f}")
@@ -172,20 +178,48 @@ def _maps_figure(case, maps, what, title):
     for k in kinds:
         if k not in maps:
             maps[k] = sm.stability_map(case, k)
-    n = len(kinds)
-    ncols = 2 if n == 4 else n
-    nrows = (n + ncols - 1) // ncols
-    fig, axes = plt.subplots(nrows, ncols, figsize=(4.6 * ncols + 1.0, 3.8 * nrows), squeeze=False,
-                             layout="constrained")
+    fig, axes, panels = _panel_grid(len(kinds))
     art = None
-    for ax, k in zip(axes.ravel(), kinds):
+    for ax, k in zip(panels, kinds):
         art = _map_panel(ax, maps[k], what) or art
-    axes.ravel()[0].legend(fontsize=7, loc="best")
+    if what == "log_dec":   # one y range for every panel, with head-room for the top markers
+        ld = np.concatenate([np.ravel(maps[k].log_dec) for k in kinds])
+        ld = ld[np.isfinite(ld)]
+        lo, hi = min(float(ld.min()), 0.0), max(float(ld.max()), LINTHRESH)
+        top = hi * 2.0 if hi > LINTHRESH else hi + LINTHRESH
+        bottom = -LINTHRESH if lo >= -LINTHRESH / 2 else (lo * 2.0 if lo < -LINTHRESH else lo - LINTHRESH / 2)
+        for ax in panels:
+            ax.set_ylim(bottom, top)
+    _figure_legend(fig, panels)
     if art is not None:
-        fig.colorbar(art, ax=axes.ravel().tolist(), shrink=0.9,
+        fig.colorbar(art, ax=panels, shrink=0.9,
                      label="damped frequency [Hz]" if what == "log_dec" else "damping ratio ζ [-]")
     fig.suptitle(title)
     return fig, axes
+
+
+def _panel_grid(n):
+    """(fig, axes array, the n panels in use): 2 columns from 3 panels on, so that a notebook shows each
+    panel at a readable size; an unused fourth slot is hidden."""
+    ncols = 1 if n == 1 else 2
+    nrows = (n + ncols - 1) // ncols
+    fig, axes = plt.subplots(nrows, ncols, figsize=(PANEL_SIZE[0] * ncols + 1.2, PANEL_SIZE[1] * nrows + 0.6),
+                             squeeze=False, layout="constrained")
+    panels = list(axes.ravel()[:n])
+    for ax in axes.ravel()[n:]:
+        ax.set_visible(False)
+    return fig, axes, panels
+
+
+def _figure_legend(fig, panels):
+    """One legend for the figure, below the panels (never over the data), from every panel's entries."""
+    seen = {}
+    for ax in panels:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(lab, h)
+    if seen:
+        fig.legend(list(seen.values()), list(seen), loc="outside lower center", ncols=min(4, len(seen)),
+                   fontsize=8, frameon=False)
 
 
 def fig13a_stability_didactic(maps=None):
@@ -202,7 +236,7 @@ def fig13a_stability_didactic(maps=None):
     Returns (fig, axes). Notebook: 11_stability.ipynb
     """
     return _maps_figure("didactic", maps, "log_dec",
-                        "Stability maps, didactic rotor (exact complex modes, 1-500 Hz, |ζ| ≤ 0.5)")
+                        "Fig. 13a — stability maps, didactic rotor (exact complex modes, 1-500 Hz, |ζ| ≤ 0.5)")
 
 
 def fig13b_stability_commercial(maps=None):
@@ -219,7 +253,7 @@ def fig13b_stability_commercial(maps=None):
     Returns (fig, axes). Notebook: 11_stability.ipynb
     """
     return _maps_figure("commercial", maps, "log_dec",
-                        "Stability maps, commercial rotor (exact complex modes, 1-200 Hz, |ζ| ≤ 0.5)")
+                        "Fig. 13b — stability maps, commercial rotor (exact complex modes, 1-200 Hz, |ζ| ≤ 0.5)")
 
 
 def fig13c_campbell_commercial(maps=None):
@@ -235,7 +269,7 @@ def fig13c_campbell_commercial(maps=None):
     Returns (fig, axes). Notebook: 11_stability.ipynb
     """
     return _maps_figure("commercial", maps, "frequency",
-                        "Campbell diagrams coloured by damping, commercial rotor (1× dashed)")
+                        "Fig. 13c — Campbell diagrams coloured by damping, commercial rotor (1× dashed)")
 
 
 # ------------------------------------------------------------------------------ Fig. 14b
@@ -257,25 +291,36 @@ def fig14b_root_locus_commercial(maps=None):
     for k in kinds:
         if k not in maps:
             maps[k] = sm.stability_map("commercial", k)
-    fig, axes = plt.subplots(1, len(kinds), figsize=(4.6 * len(kinds) + 1.0, 4.2), squeeze=False, layout="constrained")
+    fig, axes, panels = _panel_grid(len(kinds))
     art = None
-    for ax, k in zip(axes.ravel(), kinds):
+    for ax, k in zip(panels, kinds):
         m = maps[k]
         lam = m.eigenvalues
         spin = np.repeat(m.speeds_rpm[:, None], lam.shape[1], axis=1)
         ok = np.isfinite(lam)
         art = ax.scatter(lam.real[ok], lam.imag[ok] / (2 * np.pi), c=spin[ok], cmap="plasma", s=16,
                          vmin=0.0, vmax=m.max_rpm, edgecolors="k", linewidths=0.2)
-        f = np.linspace(0.0, m.f_max_hz, 2)
-        for z in (0.1, 0.3, 0.5):
-            ax.plot(-z / np.sqrt(1 - z ** 2) * 2 * np.pi * f, f, color="0.6", ls=":", lw=0.8)
         ax.axvline(0.0, color="k", lw=0.9)
         ax.set_ylim(0, m.f_max_hz)
+        _zeta_rays(ax, m.f_max_hz)
         ax.set_xlabel("Re s [1/s]  (> 0: unstable)")
         ax.set_ylabel("Im s / 2π [Hz]")
         verdict = f"onset {m.onset_rpm:.0f} rpm" if m.onset_rpm is not None else f"stable to {m.max_rpm:.0f} rpm"
         ax.set_title(f"{sm.LABELS[k]}\n{verdict}", fontsize=9)
         ax.grid(True, alpha=0.3)
-    fig.colorbar(art, ax=axes.ravel().tolist(), label="spin speed [rpm]", shrink=0.9)
-    fig.suptitle("Root locus over speed, commercial rotor (exact complex modes, 1-200 Hz, |ζ| ≤ 0.5)")
+    fig.colorbar(art, ax=panels, label="spin speed [rpm]", shrink=0.9)
+    fig.suptitle("Fig. 14b — root locus over speed, commercial rotor (exact complex modes, 1-200 Hz, |ζ| ≤ 0.5)")
     return fig, axes
+
+
+def _zeta_rays(ax, f_max_hz, zetas=(0.1, 0.3, 0.5)):
+    """Dotted rays of constant damping ratio, Re s = -zeta / sqrt(1 - zeta^2) Im s, each labelled where it
+    leaves the axes (the x range is the data's, fixed before the rays are drawn)."""
+    x0, x1 = ax.get_xlim()
+    for z in zetas:
+        slope = -z / np.sqrt(1 - z ** 2) * 2 * np.pi          # Re s per Hz of Im s / 2 pi
+        f_end = min(f_max_hz, x0 / slope) if slope < 0 else f_max_hz
+        ax.plot([0.0, slope * f_end], [0.0, f_end], color="0.45", ls=":", lw=0.9)
+        ax.annotate(f"ζ = {z:g}", (slope * f_end, f_end), xytext=(3, -10) if f_end < f_max_hz else (2, -9),
+                    textcoords="offset points", fontsize=7, color="0.3")
+    ax.set_xlim(x0, x1)
