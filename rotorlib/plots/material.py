@@ -146,6 +146,9 @@ def update_material_at_temperature(artists, temperature_K):
     return artists
 
 
+ISOTHERM_CMAP = plt.get_cmap("plasma")   #: colours of the nomogram's isotherms (a 0-0.85 slice: no pale yellow)
+
+
 def plot_nomogram(material, temperatures_K=None, reduced_hz=None, frequency_limits_hz=(1e-1, 1e4)):
     """Reduced-frequency nomogram (ISO 10112 style) of one material.
 
@@ -189,24 +192,26 @@ def plot_nomogram(material, temperatures_K=None, reduced_hz=None, frequency_limi
     axf.set_yscale("log")
     axf.set_ylim(*frequency_limits_hz)
     axf.set_ylabel("Frequency f [Hz]")
-    cmap = plt.get_cmap("coolwarm")
     tt = list(temperatures_K)
     for i, t in enumerate(tt):
+        # cold (dark blue) to hot (orange): saturated colours, none pale against the white background
+        col = ISOTHERM_CMAP(0.85 * i / max(len(tt) - 1, 1))
         a = material.shift_factor(t)
         fline = np.array(frequency_limits_hz)
-        axf.plot(fline * a, fline, color=cmap(i / max(len(tt) - 1, 1)), lw=1)
+        axf.plot(fline * a, fline, color=col, lw=1.3)
         # label at the top end if visible
         xt = frequency_limits_hz[1] * a
         if fr[0] < xt < fr[-1]:
             axf.annotate(f"{float(kelvin_to_celsius(t)):.0f} °C", (xt, frequency_limits_hz[1]), xytext=(0, 3),
-                         textcoords="offset points", fontsize=7, ha="center", rotation=45,
-                         color=cmap(i / max(len(tt) - 1, 1)))
+                         textcoords="offset points", fontsize=8, ha="center", rotation=45, color=col,
+                         fontweight="bold")
     ax.set_xlim(fr[0], fr[-1])
     ax.grid(True, which="major", alpha=0.3)
     ax.set_title(f"Reduced-frequency nomogram: {material.name} (T$_0$ = {material.T0:.1f} K)", pad=28)
     h1, l1 = ax.get_legend_handles_labels()
     h2, l2 = axl.get_legend_handles_labels()
-    ax.legend(h1 + h2, l1 + l2, loc="center left", fontsize=8)
+    # on the top-most axes with an opaque frame: over the isotherms, not under them
+    axf.legend(h1 + h2, l1 + l2, loc="center left", fontsize=8, framealpha=1.0)
     fig.tight_layout()
     return fig, (ax, axl, axf)
 

@@ -213,19 +213,31 @@ def journal_coefficients_plot(speeds_rpm, K, C, label=None):
     """
     fig, (a, b) = new_figure(1, 2, figsize=(11.0, 4.2))
     names = [("xx", 0, 0), ("xz", 0, 1), ("zx", 1, 0), ("zz", 1, 1)]
+    speeds_rpm = np.asarray(speeds_rpm, dtype=float)
     for n, i, j in names:
-        a.plot(speeds_rpm, np.asarray(K)[:, i, j] / 1e6, label=f"K_{n}")
+        k = np.asarray(K)[:, i, j] / 1e6
+        line, = a.plot(speeds_rpm, k, label=f"K_{n}")
+        # a coefficient that changes sign passes through the linear band of the symlog axis, which reads
+        # as a kink: mark where it crosses zero so that the shape is read as a sign change
+        between = np.flatnonzero(k[:-1] * k[1:] < 0)
+        at = np.flatnonzero((k[1:-1] == 0) & (k[:-2] * k[2:] < 0)) + 1          # a speed exactly at the zero
+        zeros = [speeds_rpm[c] - k[c] * (speeds_rpm[c + 1] - speeds_rpm[c]) / (k[c + 1] - k[c]) for c in between]
+        for x0 in sorted(zeros + [speeds_rpm[c] for c in at]):
+            a.plot([x0], [0.0], "o", color=line.get_color(), ms=5, mec="k", mew=0.5)
+            a.annotate(f"K_{n} = 0 at {x0:.0f} rpm\n(changes sign)", (x0, 0.0), xytext=(6, 6),
+                       textcoords="offset points", fontsize=8, color=line.get_color())
         if n != "zx":
             b.plot(speeds_rpm, np.asarray(C)[:, i, j] / 1e3, label=f"C_{n}" + (" = C_zx" if n == "xz" else ""))
-    a.set_ylabel("stiffness [MN/m]")
-    b.set_ylabel("damping [kN s/m]")
+    a.set_ylabel("stiffness [MN/m]\n(symlog: linear within ±10)")
+    b.set_ylabel("damping [kN s/m]\n(symlog: linear within ±10)")
     b.set_yscale("symlog", linthresh=10.0)
     a.set_yscale("symlog", linthresh=10.0)
+    a.axhline(0.0, color="0.5", lw=0.6)
     for x in (a, b):
         x.set_xlabel("speed [rpm]")
         x.grid(True, which="both", alpha=0.3)
         x.legend(fontsize=9)
-    fig.suptitle("Short journal bearing coefficients" + (f" - {label}" if label else ""))
+    fig.suptitle("Short journal bearing coefficients" + (f" — {label}" if label else ""))
     fig.tight_layout()
     return fig, (a, b)
 
