@@ -73,12 +73,16 @@ SLOW_TESTS = frozenset()
 
 
 def pytest_collection_modifyitems(config, items):
-    """Mark the browser test and the tests in ``SLOW_TESTS`` as ``slow``."""
+    """Mark the browser test and the tests in ``SLOW_TESTS`` as ``slow`` (the browser tests also share one
+    xdist group)."""
     for item in items:
         path = Path(str(item.fspath))
         if path.parent.name != "tests":
             continue
         base = item.nodeid.split("[")[0].split("::", 1)[-1]
+        if item.get_closest_marker("browser"):
+            # one xdist worker runs both browser tests (`--dist loadgroup`): one JupyterLab/voila at a time
+            item.add_marker(pytest.mark.xdist_group("browser"))
         if item.get_closest_marker("browser") or f"{path.name}::{base}" in SLOW_TESTS:
             item.add_marker(pytest.mark.slow)
 

@@ -12,7 +12,7 @@ import os
 import sys
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from multiprocessing import get_context
+from multiprocessing import get_all_start_methods, get_context
 from pathlib import Path
 
 from ..threads import single_threaded
@@ -38,7 +38,11 @@ class _Serial:
 def _executor(n_jobs):
     if n_jobs <= 1:
         return _Serial()
-    # spawn: a clean interpreter per worker (no inherited BLAS thread pool or matplotlib state)
+    if "fork" in get_all_start_methods():
+        # fork: the workers inherit this process's caches -- the two optima that every task needs are
+        # computed here once (jobs.shared_setup) instead of once per worker -- and skip the start-up imports
+        jobs.shared_setup()
+        return ProcessPoolExecutor(max_workers=n_jobs, mp_context=get_context("fork"), initializer=jobs._agg)
     return ProcessPoolExecutor(max_workers=n_jobs, mp_context=get_context("spawn"), initializer=jobs._agg)
 
 

@@ -13,7 +13,8 @@ cached per process (``functools.lru_cache`` in :mod:`rotorlib.paper.results`, ``
 * ``figures`` -- every other figure (a new figure in ``report.FIGURES`` lands here without edits).
 
 Running the tasks serially in one process (``--jobs 1``) gives the same files: each task computes
-the same numbers whichever process runs it (``tests/test_paper_main.py``).
+the same numbers whichever process runs it (summary.json and every PNG were byte-identical between a
+serial and a 2-process run; ``tests/test_paper_main.py`` checks the task partition).
 
 Notebook: 00_index.ipynb
 """
@@ -42,6 +43,15 @@ def all_figures():
     from .figures.service import SERVICE_FIGURES
     from .report import FIGURES
     return list(FIGURES) + list(SERVICE_FIGURES)
+
+
+@single_threaded
+def shared_setup():
+    """Compute what every task needs -- the paper-style optima of both cases (cached per process,
+    :func:`rotorlib.paper.results.optimum`) -- so that forked workers inherit it instead of each
+    recomputing it. Returns the two optima."""
+    from . import results
+    return tuple(results.optimum(case) for case in ("didactic", "commercial"))
 
 
 def _agg():

@@ -1,0 +1,39 @@
+"""python -m rotorlib.paper's task partition (rotorlib/paper/jobs.py): every figure is drawn exactly once,
+by one task, and the options are checked. (The full main job runs in tests/test_reproducibility.py and
+tests/test_wheel.py.)"""
+from concurrent.futures import Future
+
+import pytest
+
+from rotorlib.paper import __main__ as main_job
+from rotorlib.paper import jobs
+from rotorlib.paper.figures.service import SERVICE_FIGURES
+from rotorlib.paper.report import FIGURES
+
+
+def test_every_figure_is_drawn_by_exactly_one_task():
+    groups = list(jobs.SUMMARY_FIGURES) + list(jobs.CAMPBELL_FIGURES) + ["service_pareto"] + jobs.other_figures()
+    assert sorted(groups) == sorted(set(FIGURES) | set(SERVICE_FIGURES))
+    assert len(groups) == len(set(groups))
+    import rotorlib.paper.figures as figures
+    assert all(callable(getattr(figures, n)) for n in groups)
+
+
+def test_a_new_figure_lands_in_the_figures_task(monkeypatch):
+    import rotorlib.paper.report as report
+    monkeypatch.setattr(report, "FIGURES", list(report.FIGURES) + ["fig99_new"])
+    assert jobs.other_figures()[-1] == "fig99_new" and "fig99_new" in jobs.all_figures()
+
+
+def test_serial_executor_hands_back_results_and_errors():
+    ex = main_job._Serial()
+    assert ex.submit(lambda a, b=1: a + b, 2, b=3).result() == 5
+    f = ex.submit(lambda: 1 / 0)
+    assert isinstance(f, Future) and isinstance(f.exception(), ZeroDivisionError)
+
+
+@pytest.mark.parametrize("bad", ["0", "-2"])
+def test_jobs_must_be_positive(bad, capsys):
+    with pytest.raises(SystemExit):
+        main_job.main(["--jobs", bad, "--no-figures"])
+    assert "--jobs must be >= 1" in capsys.readouterr().err
