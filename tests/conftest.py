@@ -11,6 +11,7 @@ in ``SLOW_TESTS`` is also marked ``slow``; notebooks/conftest.py marks the noteb
 tiers*).
 """
 import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -69,22 +70,55 @@ def didactic_direct(didactic_systems, didactic_grid):
 
 # tests (file::name, without parameters) that take several seconds each on the reference machine;
 # `pytest -m "not slow"` leaves them out. Measured with `pytest -m "not slow" --durations=40`.
-SLOW_TESTS = frozenset()
+# (Each took >= ~10 s there on a loaded machine, i.e. several seconds on a quiet one.) The full `pytest`
+# still runs them.
+SLOW_TESTS = frozenset({
+    "test_reproducibility.py::test_two_runs_of_main_job_give_identical_summary",
+    "test_wheel.py::test_installed_wheel_runs_the_main_job_from_elsewhere",
+    "test_wheel.py::test_wheel_ships_the_data_and_every_package",
+    "test_readme.py::test_readme_results_match_model",
+    "test_tiers.py::test_timeout_guard_fails_a_slow_notebook_under_xdist",
+    "test_tiers.py::test_not_slow_leaves_the_notebooks_out",
+    "test_speed_paths.py::test_campbell_dense_and_shift_invert_agree",
+    "test_speed_paths.py::test_tracked_campbell_keeps_branches",
+    "test_speed_paths.py::test_heavily_damped_modes_go_to_dense",
+    "test_speed_paths.py::test_tracking_from_rest_orders_double_modes_by_the_next_spin",
+    "test_speed_paths.py::test_banded_response_equals_dense",
+    "test_speed_paths.py::test_sorted_campbell_swaps_branches_at_the_crossing",
+    "test_speed_paths.py::test_shift_invert_equals_dense_general",
+    "test_stability.py::test_shapes_solve_the_dense_composed_system_and_the_condensed_one",
+    "test_stability.py::test_bench_structure",
+    "test_stability.py::test_undamped_limit_equals_auxiliary_campbell_crossings",
+    "test_stability_maps.py::test_journal_onsets_are_roots_and_match_the_previous_route",
+    "test_stability_maps.py::test_summary_entries",
+    "test_service.py::test_band_worst_is_not_missed_against_a_dense_sweep",
+    "test_service.py::test_pareto_front_is_monotone_feasible_and_spans_the_trade_off",
+    "test_widgets.py::test_a_blit_gives_the_pixels_of_a_full_draw",
+    "test_widgets.py::test_every_control_updates_the_same_figure_without_error",
+    "test_widgets.py::test_display_offers_the_widget_and_a_still_for_static_renderings",
+})
 
 
 def pytest_collection_modifyitems(config, items):
     """Mark the browser test and the tests in ``SLOW_TESTS`` as ``slow`` (the browser tests also share one
-    xdist group)."""
+    xdist group); warn about a ``SLOW_TESTS`` entry that names no collected test (renamed or removed)."""
+    seen, files = set(), set()
     for item in items:
         path = Path(str(item.fspath))
         if path.parent.name != "tests":
             continue
         base = item.nodeid.split("[")[0].split("::", 1)[-1]
+        files.add(path.name)
+        seen.add(f"{path.name}::{base}")
         if item.get_closest_marker("browser"):
             # one xdist worker runs both browser tests (`--dist loadgroup`): one JupyterLab/voila at a time
             item.add_marker(pytest.mark.xdist_group("browser"))
         if item.get_closest_marker("browser") or f"{path.name}::{base}" in SLOW_TESTS:
             item.add_marker(pytest.mark.slow)
+    stale = sorted(t for t in SLOW_TESTS - seen if t.split("::")[0] in files)
+    if stale:
+        warnings.warn(pytest.PytestWarning(f"tests/conftest.py SLOW_TESTS names tests that were not collected "
+                                           f"(renamed?): {stale}"), stacklevel=1)
 
 
 def rel_err(a, b):

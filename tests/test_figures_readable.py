@@ -132,8 +132,9 @@ def test_zero_damping_is_not_white_and_rays_are_labelled():
     texts = [t.get_text() for ax in axes.ravel() for t in ax.texts]
     assert {"ζ = 0.1", "ζ = 0.3", "ζ = 0.5"} <= set(texts)
     assert fig._suptitle.get_text().startswith("Fig. 14b — ")
-    # three panels laid out 2 x 2 (readable inline), not 1 x 3
-    assert axes.shape == (2, 2) and not axes[1, 1].get_visible()
+    # three panels laid out in 2 columns (readable inline), not 1 x 3; one axes per panel returned
+    assert axes.size == 3
+    assert len({round(ax.get_position().x0, 3) for ax in axes.ravel()}) == 2
     plt.close(fig)
 
 

@@ -36,13 +36,14 @@ def nbdir(tmp_path):
     (tmp_path / "notebooks").mkdir()
     shutil.copy(ROOT / "notebooks" / "conftest.py", tmp_path / "notebooks" / "conftest.py")
     _notebook(tmp_path / "notebooks" / "quick.ipynb", [0])
-    _notebook(tmp_path / "notebooks" / "stalls.ipynb", [2.5, 2.5])   # each cell < 4 s, total > 4 s
+    _notebook(tmp_path / "notebooks" / "stalls.ipynb", [12, 12, 12])   # each cell < 30 s, total > 30 s
     return tmp_path
 
 
 def test_timeout_guard_fails_a_slow_notebook_under_xdist(nbdir):
     pytest.importorskip("xdist")
-    r = _pytest(nbdir, "-n", "2", "--nbmake-timeout=4")
+    # a generous limit: the quick notebook (kernel start included) must pass even on a loaded machine
+    r = _pytest(nbdir, "-n", "2", "--nbmake-timeout=30")
     out = r.stdout + r.stderr
     assert r.returncode == 1, out
     assert "1 failed, 1 passed" in out, out

@@ -199,8 +199,8 @@ def _maps_figure(case, maps, what, title):
 
 
 def _panel_grid(n):
-    """(fig, axes array, the n panels in use): 2 columns from 3 panels on, so that a notebook shows each
-    panel at a readable size; an unused fourth slot is hidden."""
+    """(fig, axes, the n panels in use): 2 columns from 3 panels on, so that a notebook shows each panel
+    at a readable size; an unused fourth slot is hidden and ``axes`` then holds the n panels (1-D)."""
     ncols = 1 if n == 1 else 2
     nrows = (n + ncols - 1) // ncols
     fig, axes = plt.subplots(nrows, ncols, figsize=(PANEL_SIZE[0] * ncols + 1.2, PANEL_SIZE[1] * nrows + 0.6),
@@ -208,6 +208,8 @@ def _panel_grid(n):
     panels = list(axes.ravel()[:n])
     for ax in axes.ravel()[n:]:
         ax.set_visible(False)
+    if len(panels) < axes.size:          # the caller gets one axes per panel (a hidden slot is not one)
+        axes = np.array(panels, dtype=object)
     return fig, axes, panels
 
 
