@@ -115,8 +115,9 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.xdist_group("browser"))
         if item.get_closest_marker("browser") or f"{path.name}::{base}" in SLOW_TESTS:
             item.add_marker(pytest.mark.slow)
+    chosen = any("::" in str(a) for a in config.args) or config.option.keyword or config.option.markexpr
     stale = sorted(t for t in SLOW_TESTS - seen if t.split("::")[0] in files)
-    if stale:
+    if stale and not chosen:   # a whole file collected, yet the entry matched nothing
         warnings.warn(pytest.PytestWarning(f"tests/conftest.py SLOW_TESTS names tests that were not collected "
                                            f"(renamed?): {stale}"), stacklevel=1)
 

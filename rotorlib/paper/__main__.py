@@ -57,7 +57,7 @@ def run(out, figures=True, n_jobs=1, step=print):
         pending = {ex.submit(jobs.summary_task, str(out), figures): "summary"}
         if figures:
             pending[ex.submit(jobs.figures_task, str(out), list(jobs.CAMPBELL_FIGURES))] = "campbell"
-            for case, area in jobs.FRONTS:
+            for case, area in sorted(jobs.FRONTS, key=lambda k: not k[1]):   # the 4-variable front (longest) first
                 pending[ex.submit(jobs.front_task, case, area)] = "front"
             pending[ex.submit(jobs.figures_task, str(out), jobs.other_figures())] = "figures"
         fronts, s = {}, None
