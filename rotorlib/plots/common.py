@@ -41,7 +41,7 @@ def readable_log_ticks(axis, fmt="{:g}"):
 
     Call it after the data and limits are set. The labelled ticks are 1, 2, 5 per decade (1, 2, 3, 5
     when the axis spans less than about two decades, 1-9 when less than a third of one); the minor
-    ticks stay unlabelled.
+    ticks stay unlabelled; an axis that would get fewer than four labels gets 1, 1.5, 2, 3, 4, 5, 7.
 
     Parameters
     ----------
@@ -63,7 +63,7 @@ def readable_log_ticks(axis, fmt="{:g}"):
     >>> _ = ax.semilogy([1, 2], [12.0, 60.0])
     >>> _ = ax.set_ylim(11.0, 70.0)
     >>> readable_log_ticks(ax.yaxis)
-    [20.0, 30.0, 50.0]
+    [15.0, 20.0, 30.0, 40.0, 50.0, 70.0]
     >>> plt.close(fig)
     """
     from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
@@ -73,10 +73,14 @@ def readable_log_ticks(axis, fmt="{:g}"):
     if not (lo > 0 and np.isfinite(hi)):
         raise ValueError(f"axis must be a log axis with positive finite limits; got ({lo!r}, {hi!r})")
     span = np.log10(hi / lo)
-    subs = (1, 2, 5) if span > 2.2 else ((1, 2, 3, 5) if span > 0.5 else tuple(range(1, 10)))
-    ticks = [float(f"{m * 10.0 ** e:.12g}") for e in range(int(np.floor(np.log10(lo))), int(np.ceil(np.log10(hi))) + 1)
-             for m in subs]
-    ticks = [t for t in ticks if lo <= t <= hi]
+    decades = range(int(np.floor(np.log10(lo))), int(np.ceil(np.log10(hi))) + 1)
+
+    def inside(subs):
+        return [t for t in (float(f"{m * 10.0 ** e:.12g}") for e in decades for m in subs) if lo <= t <= hi]
+
+    ticks = inside((1, 2, 5) if span > 2.2 else ((1, 2, 3, 5) if span > 0.5 else tuple(range(1, 10))))
+    if len(ticks) < 4:                       # a short axis: finer steps, still round numbers
+        ticks = inside((1, 1.5, 2, 3, 4, 5, 7) if span > 0.5 else tuple(range(1, 10)))
     axis.set_major_locator(FixedLocator(ticks))
     axis.set_major_formatter(FuncFormatter(lambda v, _: fmt.format(v)))
     axis.set_minor_formatter(NullFormatter())

@@ -134,7 +134,7 @@ def fig14a_campbell_damping(modes=None, spins_rpm=None, max_hz=100.0, crossings=
     if art is not None:
         fig.colorbar(art, ax=ax, label="damping ratio ζ [-]")
     ax.set_xlim(spins_rpm.min(), spins_rpm.max())
-    ax.set_ylim(0, max_hz)
+    ax.set_ylim(0, max_hz * 1.04)                 # head-room: a marker at max_hz is not cut
     ax.set_xlabel("Spin speed [rpm]")
     ax.set_ylabel("Damped natural frequency [Hz]")
     ax.set_title("Fig. 14a — Campbell diagram coloured by damping (exact complex modes),\n"
