@@ -224,7 +224,7 @@ def journal_coefficients_plot(speeds_rpm, K, C, label=None):
         zeros = [speeds_rpm[c] - k[c] * (speeds_rpm[c + 1] - speeds_rpm[c]) / (k[c + 1] - k[c]) for c in between]
         for x0 in sorted(zeros + [speeds_rpm[c] for c in at]):
             a.plot([x0], [0.0], "o", color=line.get_color(), ms=5, mec="k", mew=0.5)
-            a.annotate(f"K_{n} = 0 at {x0:.0f} rpm\n(changes sign)", (x0, 0.0), xytext=(6, 6),
+            a.annotate(f"K_{n} = 0 at {x0:.0f} rpm\n(changes sign)", (x0, 0.0), xytext=(-8, 8), ha="right",
                        textcoords="offset points", fontsize=8, color=line.get_color())
         if n != "zx":
             b.plot(speeds_rpm, np.asarray(C)[:, i, j] / 1e3, label=f"C_{n}" + (" = C_zx" if n == "xz" else ""))
@@ -233,6 +233,10 @@ def journal_coefficients_plot(speeds_rpm, K, C, label=None):
     b.set_yscale("symlog", linthresh=10.0)
     a.set_yscale("symlog", linthresh=10.0)
     a.axhline(0.0, color="0.5", lw=0.6)
+    # the band where the symlog axis is linear: a curve bends where it enters it (not a kink in the data)
+    a.axhspan(-10.0, 10.0, color="0.92", zorder=0, lw=0)
+    a.text(0.01, 5.0, "linear scale within ±10", transform=a.get_yaxis_transform(), fontsize=7, color="0.4",
+           va="center")
     for x in (a, b):
         x.set_xlabel("speed [rpm]")
         x.grid(True, which="both", alpha=0.3)
