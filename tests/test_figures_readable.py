@@ -147,8 +147,9 @@ def test_journal_coefficient_sign_change_is_marked():
     K[:, 1, 0] = -3e8
     C = np.ones((100, 2, 2)) * 1e5
     fig, (a, _) = journal_coefficients_plot(rpm, K, C)
-    notes = [t.get_text() for t in a.texts]
+    notes = [t.get_text() for t in a.texts if "changes sign" in t.get_text()]
     assert len(notes) == 1 and "K_xz = 0 at 7400 rpm" in notes[0]
+    assert any("linear" in t.get_text() for t in a.texts)       # the symlog's linear band is named
     plt.close(fig)
 
 
