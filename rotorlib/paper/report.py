@@ -20,7 +20,7 @@ FIGURES = [  #: (function name in rotorlib.paper.figures, output file stem) in t
     "fig05a_campbell", "fig05b_auxiliary_campbell", "fig05c_campbell_3d", "fig06_primary_vs_compound",
     "fig07_dof_vs_gep", "fig08_didactic_mesh", "fig09_bearing_comparison", "fig10_transmissibility",
     "fig11_commercial_mesh", "fig12a_commercial_z", "fig12b_commercial_x",
-    # not in the paper (issue 8): stability
+    # not in the paper: stability (notebook 11)
     "fig13a_stability_didactic", "fig13b_stability_commercial", "fig13c_campbell_commercial",
     "fig14a_campbell_damping", "fig14b_root_locus_commercial",
 ]
@@ -125,7 +125,7 @@ def summary():
 
 
 def _service_summary(out):
-    """Design for service (issue 9, notebook 12): robust optima over the temperature band, the
+    """Design for service (notebook 12): robust optima over the temperature band, the
     nominal optimum's band-worst peak, bounds flags, sheet strain and the commercial area for 1 mm sag."""
     from . import design
     for case in cases.CASES:

@@ -1,4 +1,4 @@
-"""Stability figures (issue 8; not in the paper): damping-coloured Campbell diagrams and log-dec maps.
+"""Stability figures (not in the paper; notebook 11): damping-coloured Campbell diagrams and log-dec maps.
 
 * :func:`fig14a_campbell_damping` -- the companion of Fig. 5a: the same rotor (didactic, VE optimum)
   and speed range, but the exact complex modes (:func:`rotorlib.complex_modes`), each point
