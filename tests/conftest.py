@@ -69,7 +69,7 @@ def didactic_direct(didactic_systems, didactic_grid):
 
 
 # tests (file::name, without parameters) that take several seconds each on the reference machine;
-# `pytest -m "not slow"` leaves them out. Measured with `pytest -m "not slow" --durations=40`.
+# `pytest -m "not slow"` leaves them out. Chosen from two runs of `pytest -m "not slow" --durations=60`.
 # (Each took >= ~10 s there on a loaded machine, i.e. several seconds on a quiet one.) The full `pytest`
 # still runs them.
 SLOW_TESTS = frozenset({
@@ -96,6 +96,12 @@ SLOW_TESTS = frozenset({
     "test_widgets.py::test_a_blit_gives_the_pixels_of_a_full_draw",
     "test_widgets.py::test_every_control_updates_the_same_figure_without_error",
     "test_widgets.py::test_display_offers_the_widget_and_a_still_for_static_renderings",
+    "test_service.py::test_robust_optimum_trades_nominal_peak_for_the_worst_case",
+    "test_bench.py::test_structure",                  # the next three share the bench fixture (~15 s)
+    "test_bench.py::test_accuracy_against_direct",
+    "test_bench.py::test_format_table",
+    "test_bench.py::test_main_writes_json",
+    "test_stability_maps.py::test_figures_return_fig_and_axes",
 })
 
 
