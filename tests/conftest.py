@@ -106,8 +106,8 @@ SLOW_TESTS = frozenset({
 
 
 def pytest_collection_modifyitems(config, items):
-    """Mark the browser test and the tests in ``SLOW_TESTS`` as ``slow`` (the browser tests also share one
-    xdist group); warn about a ``SLOW_TESTS`` entry that names no collected test (renamed or removed)."""
+    """Mark the browser tests, the book's tests and the tests in ``SLOW_TESTS`` as ``slow`` (the browser tests
+    share one xdist group, the book's another); warn about a ``SLOW_TESTS`` entry that names no collected test (renamed or removed)."""
     seen, files = set(), set()
     for item in items:
         path = Path(str(item.fspath))
@@ -119,7 +119,11 @@ def pytest_collection_modifyitems(config, items):
         if item.get_closest_marker("browser"):
             # one xdist worker runs both browser tests (`--dist loadgroup`): one JupyterLab/voila at a time
             item.add_marker(pytest.mark.xdist_group("browser"))
-        if item.get_closest_marker("browser") or f"{path.name}::{base}" in SLOW_TESTS:
+        if item.get_closest_marker("book"):
+            # one xdist worker builds the book once (a session fixture) and runs every test that reads it
+            item.add_marker(pytest.mark.xdist_group("book"))
+        if (item.get_closest_marker("browser") or item.get_closest_marker("book")
+                or f"{path.name}::{base}" in SLOW_TESTS):
             item.add_marker(pytest.mark.slow)
     chosen = any("::" in str(a) for a in config.args) or config.option.keyword or config.option.markexpr
     stale = sorted(t for t in SLOW_TESTS - seen if t.split("::")[0] in files)

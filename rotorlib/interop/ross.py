@@ -54,7 +54,7 @@ import numpy as np
 from .. import checks
 from ..element import disc_matrices, timoshenko_element
 from ..rotor import POSITION_TOL, Rotor, ShaftSection
-from ..supports import EYE2, ChainSupport, LinearSpring, _laplace_spin, _laplace_variable, _omega, _spin
+from ..supports import ChainSupport, LinearSpring, _laplace_spin, _laplace_variable, _omega, _spin
 from ..system import RotorSystem, Unbalance
 from ..threads import single_threaded
 
