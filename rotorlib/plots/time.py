@@ -86,6 +86,56 @@ def plot_waterfall(spins, freqs, amp, ax=None, title=None, whip_hz=None, floor=1
     return fig, ax
 
 
+#: the glyphs of matplotlib's JavaScript player buttons, drawn from the page's own fonts (no icon font)
+_PLAYER_CSS = """<style>
+.anim-buttons .fa {font-style: normal; font-family: sans-serif; display: inline-block; min-width: 1em}
+.anim-buttons .fa-minus:before {content: "\\2212"} .anim-buttons .fa-plus:before {content: "+"}
+.anim-buttons .fa-fast-backward:before {content: "\\21E4"} .anim-buttons .fa-step-backward:before {content: "\\2039"}
+.anim-buttons .fa-play:before {content: "\\25B6"} .anim-buttons .fa-pause:before {content: "\\275A\\275A"}
+.anim-buttons .fa-step-forward:before {content: "\\203A"} .anim-buttons .fa-fast-forward:before {content: "\\21E5"}
+.anim-buttons .fa-flip-horizontal {transform: scaleX(-1)}
+</style>"""
+
+
+def offline_jshtml(anim, **kwargs):
+    """``anim.to_jshtml(**kwargs)`` without its one external request: matplotlib's player links the
+    Font Awesome style sheet from a CDN for its button icons; here the link is replaced by a small
+    inline style that draws the same buttons with plain Unicode glyphs, so the player works offline
+    (JupyterLab, voila, a static HTML export, the book).
+
+    Parameters
+    ----------
+    anim : matplotlib.animation.Animation
+    **kwargs
+        Passed to ``to_jshtml`` (fps, embed_frames, default_mode).
+
+    Returns
+    -------
+    str
+        Self-contained HTML: no ``http`` link.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from matplotlib.animation import FuncAnimation
+    >>> fig, ax = plt.subplots(dpi=20)
+    >>> line, = ax.plot([0, 1], [0, 1])
+    >>> html = offline_jshtml(FuncAnimation(fig, lambda k: (line,), frames=2))
+    >>> plt.close(fig)
+    >>> "http" in html, "anim-buttons" in html
+    (False, True)
+
+    Notebook: 15_run_up.ipynb
+    """
+    import re
+    html = anim.to_jshtml(**kwargs)
+    html, n = re.subn(r"<link[^>]*font-awesome[^>]*>", lambda m: _PLAYER_CSS, html)
+    if n != 1 or "http" in html:    # matplotlib changed its player: fail loudly rather than ship a CDN link
+        raise RuntimeError("matplotlib's JavaScript player no longer has the one Font Awesome link "
+                           "offline_jshtml replaces; update rotorlib/plots/time.py")
+    return html
+
+
 def orbit_animation(t, spin, q_probe, y_nodes, w_nodes, frames=80, trail_s=0.05, dpi=60, interval=80):
     """Animation of a run: the orbit at the probe (with a trailing trace) and the deflected shaft.
 
