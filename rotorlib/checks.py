@@ -443,10 +443,17 @@ def csv_table(path, columns, name="path", key=None, numeric=()):
     if not p.is_file():
         fail(name, None, "be an existing CSV file", repr(str(p)))
     try:
-        df = pd.read_csv(p)
+        # key column as text: a numeric name ("123") stays the string "123", not a NumPy integer
+        df = pd.read_csv(p, dtype={key: str} if key is not None else None)
+        import csv
+        with open(p, newline="", encoding="utf-8") as fh:
+            header = next(csv.reader(fh), [])
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         fail(name, None, f"be a readable CSV file with the columns {list(columns)}",
              f"{repr(str(p))} ({type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''})")
+    twice = sorted({c.strip() for c in header if [h.strip() for h in header].count(c.strip()) > 1})
+    if twice:      # pandas would rename the second copy ("x.1") and read only the first
+        fail(name, None, "be a CSV file with each column once", f"{repr(str(p))} with the column(s) {twice} twice")
     missing = [c for c in columns if c not in df.columns]
     if missing:
         fail(name, None, f"be a CSV file with the columns {list(columns)}", f"{repr(str(p))} without {missing}")

@@ -106,7 +106,18 @@ class FractionalMaterial:
         return self.T0 - self.phi2
 
     def check_temperature(self, T):
-        """Return T [K] as float, raising ValueError at or below the WLF singularity."""
+        """Return T [K] as float, raising ValueError at or below absolute zero, at or below the WLF
+        singularity T0 - phi2, or outside the fit's validity range ``T_valid`` (when stated).
+
+        Every evaluation of the model (shift factor, moduli, the sheets of a support, the paper's
+        objectives) goes through this check, so no temperature outside the fit gives a number.
+
+        >>> from rotorlib.material import material_example
+        >>> material_example().check_temperature(5000.0)
+        Traceback (most recent call last):
+        ...
+        ValueError: T [K] must be in [253.15, 353.15] K, the validity range of the Butylic fit (-20 to 80 degC); got 5000.0
+        """
         T = checks.finite("T", T, "K")
         if T.ndim != 0:
             raise ValueError(f"T [K] must be a single temperature; got shape {T.shape}")
@@ -114,13 +125,20 @@ class FractionalMaterial:
         if T <= self.T_min:
             raise ValueError(
                 f"T [K] must be > T0 - phi2 = {self.T_min:.2f} K (WLF singularity of {self.name}); got {T!r}")
+        if T <= 0.0:
+            raise ValueError(f"T [K] must be > 0 K (absolute zero; the WLF singularity T0 - phi2 = "
+                             f"{self.T_min:.2f} K of {self.name} lies below it); got {T!r}")
+        if self.T_valid is not None and not self.T_valid[0] <= T <= self.T_valid[1]:
+            lo, hi = self.T_valid
+            raise ValueError(f"T [K] must be in [{lo:g}, {hi:g}] K, the validity range of the {self.name} fit "
+                             f"({lo - 273.15:.0f} to {hi - 273.15:.0f} degC); got {T!r}")
         return T
 
     def validity_range(self):
         """(low, high) temperature [K] over which the fit is trusted: ``T_valid``, or (just above
         the WLF singularity, inf) when none is stated."""
         if self.T_valid is None:
-            return (float(np.nextafter(self.T_min, np.inf)), float("inf"))
+            return (float(np.nextafter(max(self.T_min, 0.0), np.inf)), float("inf"))
         return self.T_valid
 
     def check_service_temperature(self, T):
@@ -129,12 +147,7 @@ class FractionalMaterial:
 
         Notebook: 10_explorer.ipynb
         """
-        T = self.check_temperature(T)
-        lo, hi = self.validity_range()
-        if not lo <= T <= hi:
-            raise ValueError(f"T [K] must be in [{lo:g}, {hi:g}] K, the validity range of the {self.name} fit "
-                             f"({lo - 273.15:.0f} to {hi - 273.15:.0f} degC); got {T!r}")
-        return T
+        return self.check_temperature(T)
 
     def shift_factor(self, T):
         """WLF shift factor alpha(T) [-], Eq. (2). alpha < 1 above T0 (warmer = softer)."""
@@ -244,7 +257,8 @@ class FractionalMaterial:
         return (self.G1 - self.G0) * r0 * s / (self.G0 + (self.G0 + self.G1) * r0 * c + self.G1 * r0 ** 2)
 
 
-TABLE4_COLUMNS = ("material", "G0_MPa", "G1_MPa", "b1_s_beta", "beta", "phi1", "phi2_K", "T0_K")
+TABLE4_COLUMNS = ("material", "G0_MPa", "G1_MPa", "b1_s_beta", "beta", "phi1", "phi2_K", "T0_K",
+                  "T_valid_min_K", "T_valid_max_K")
 
 
 def load_table4(path=None):
@@ -254,20 +268,17 @@ def load_table4(path=None):
     ----------
     path : str or Path, optional
         A CSV file with the columns of data/table4_vem.csv (default: that file); one row per
-        material, finite numbers. A missing file, a header-only file, a duplicated material or a
-        missing column raises ValueError.
+        material, finite numbers. A missing file, a header-only file, a duplicated material, a
+        duplicated or missing column (the validity range T_valid_min_K, T_valid_max_K included)
+        raises ValueError. Material names are read as text.
 
     Notebook: 01_viscoelastic_material.ipynb
     """
-    import pandas as pd
-
     path = DATA_DIR / "table4_vem.csv" if path is None else path
     df = checks.csv_table(path, TABLE4_COLUMNS, key="material", numeric=TABLE4_COLUMNS[1:])
     out = {}
     for _, r in df.iterrows():
-        tv = None
-        if "T_valid_min_K" in df.columns and not (pd.isna(r["T_valid_min_K"]) or pd.isna(r["T_valid_max_K"])):
-            tv = (float(r["T_valid_min_K"]), float(r["T_valid_max_K"]))
+        tv = (float(r["T_valid_min_K"]), float(r["T_valid_max_K"]))
         try:
             out[r["material"]] = FractionalMaterial(
                 name=str(r["material"]), G0=r["G0_MPa"] * MPA, G1=r["G1_MPa"] * MPA, b1=float(r["b1_s_beta"]),

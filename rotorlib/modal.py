@@ -121,12 +121,111 @@ KRYLOV_SHARE = 0.4        #: ... or share of the state-space size 2 N (beyond it
 DOUBT_ZETA = 0.9          #: a heavily damped mode (zeta >= this) near the shift sends the analysis to dense
 
 
+CLUSTER_RTOL = 1e-8   #: eigenvalues this close (relative) form one multiple eigenvalue (a degenerate eigenspace)
+
+
+def clusters(lam, rtol=CLUSTER_RTOL):
+    """Runs of consecutive eigenvalues equal to ``rtol`` (relative): the degenerate eigenspaces.
+
+    Parameters
+    ----------
+    lam : array_like (m,)
+        Eigenvalues [1/s] (or frequencies [rad/s]), sorted by damped frequency.
+    rtol : float
+        Relative distance [-] under which two neighbours count as one multiple eigenvalue.
+
+    Returns
+    -------
+    list of range
+        One range of indices per cluster, singletons included, covering 0..m-1 in order.
+
+    Examples
+    --------
+    >>> [list(r) for r in clusters([1.0, 1.0 + 1e-12, 2.0, 3.0])]
+    [[0, 1], [2], [3]]
+
+    Notebook: 05_campbell.ipynb
+    """
+    lam = np.asarray(lam)
+    out, i = [], 0
+    while i < len(lam):
+        j = i + 1
+        while j < len(lam) and np.isfinite(lam[j]) and abs(lam[j] - lam[j - 1]) <= rtol * max(abs(lam[j]), abs(lam[i])):
+            j += 1
+        out.append(range(i, j))
+        i = j
+    return out
+
+
+def whirl_basis(system, Q):
+    """Basis of a degenerate eigenspace ordered from most backward to most forward whirl.
+
+    The eigensolver returns an arbitrary (possibly non-orthogonal) basis inside a multiple
+    eigenvalue's eigenspace -- which one depends on the LAPACK build, the CPU kernel and the
+    thread count. This replaces it by a basis defined by the space alone: the stationary
+    vectors of the forward-whirl fraction sum |w + i u|^2 / sum (|w + i u|^2 + |w - i u|^2)
+    over the rotor nodes (a generalised Hermitian eigenproblem on the space), i.e. the
+    circular backward and forward orbits of an isotropic rotor at rest.
+
+    Parameters
+    ----------
+    system : RotorSystem
+    Q : ndarray (n_composed, d)
+        Any basis of the eigenspace [-] (d >= 1).
+
+    Returns
+    -------
+    ndarray (n_composed, d)
+        Columns of unit norm, most backward first (the backward branch is the lower one
+        once the rotor spins).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotorlib.paper import cases
+    >>> s = cases.system("didactic", "roller")
+    >>> m = modal_analysis(s, 0.0, n_modes=2, method="dense")
+    >>> mixed = m.shapes @ np.array([[1.0, 0.9], [0.3j, 1.0]])   # another basis of the same pair
+    >>> B = whirl_basis(s, mixed)
+    >>> _whirl(s, B)
+    ['backward', 'forward']
+
+    Notebook: 05_campbell.ipynb
+    """
+    Q = np.linalg.qr(np.asarray(Q, dtype=complex))[0]
+    n = system.rotor.n_dof
+    fwd, bwd = Q[1:n:4] + 1j * Q[0:n:4], Q[1:n:4] - 1j * Q[0:n:4]
+    Af, Ab = fwd.conj().T @ fwd, bwd.conj().T @ bwd
+    try:
+        _, Y = sla.eigh(Af, Af + Ab)          # ascending forward fraction: most backward first
+    except np.linalg.LinAlgError:             # the space does not move the rotor's translations
+        return Q
+    V = Q @ Y
+    return V / np.linalg.norm(V, axis=0)
+
+
+def _canonical(system, lam, vec):
+    """Replace the basis of every degenerate eigenspace by :func:`whirl_basis` (in place order)."""
+    for r in clusters(lam):
+        if len(r) > 1:
+            sl = slice(r.start, r.stop)
+            vec[:, sl] = whirl_basis(system, vec[:, sl])
+    return vec
+
+
 def _finish(system, spin, lam, vec, n_modes):
-    """Sort by damped frequency, keep n_modes, normalise the shapes, label the whirl."""
+    """Sort by damped frequency, keep n_modes, fix the basis of degenerate eigenspaces, normalise
+    the shapes, label the whirl."""
     order = np.argsort(lam.imag)
-    lam, vec = lam[order], vec[:, order]
+    lam, vec = lam[order], np.array(vec[:, order], dtype=complex)
     if n_modes is not None:
+        # a cluster cut by n_modes is completed first, so that its basis is that of the whole space
+        cl = clusters(lam)
+        stop = next((r.stop for r in cl if r.stop >= n_modes), len(lam))
+        lam, vec = lam[:stop], _canonical(system, lam[:stop], vec[:, :stop])
         lam, vec = lam[:n_modes], vec[:, :n_modes]
+    else:
+        vec = _canonical(system, lam, vec)
     # normalise each shape to unit max translation, real-valued at its largest entry
     idx = np.argmax(np.abs(vec[:system.rotor.n_dof]), axis=0)
     vec = vec / vec[idx, np.arange(vec.shape[1])]
@@ -427,7 +526,8 @@ def modal_analysis(system, spin=0.0, trial_omega=None, n_modes=None, min_frequen
     use_si = method == "shift-invert" or (method == "auto" and n_modes is not None
                                            and 2 * M.shape[0] > AUTO_SHIFT_INVERT)
     _LAST.clear()
-    found = _modes_shift_invert(system, M, C, K, n_modes, min_frequency) if use_si else None
+    # one mode more than asked, so that a double eigenvalue cut by n_modes gets its whole eigenspace
+    found = _modes_shift_invert(system, M, C, K, n_modes + 1, min_frequency) if use_si else None
     _LAST["method"] = "shift-invert" if found is not None else "dense"
     if found is None:
         found = _modes_dense(M, C, K, min_frequency)
@@ -451,12 +551,65 @@ def mac(a, b):
 
 
 TRACK_EXTRA = 4      #: modes computed beyond n_modes at each spin, so a tracked branch can leave the lowest n
-TRACK_MAC_MIN = 0.5  #: below this best MAC a spin is recomputed with a larger pool
-TRACK_DEGENERATE_RTOL = 1e-8  #: frequencies this close (relative) at a spin form a double mode for tracking
+TRACK_MAC_MIN = 0.5  #: below this best score a spin is recomputed with a larger pool
+TRACK_DEGENERATE_RTOL = CLUSTER_RTOL  #: frequencies this close (relative) at a spin form a double mode for tracking
+MAX_SPINS = 100_000  #: most spin speeds one campbell call accepts (work ~ n_spins modal analyses)
+
+
+def _orth(X):
+    """Orthonormal basis of the columns of X (one column: X / |X|)."""
+    if X.shape[1] == 1:
+        return X / max(float(np.linalg.norm(X)), 1e-300)
+    return np.linalg.qr(X)[0]
+
+
+def subspace_scores(prev, prev_groups, cur, cur_groups):
+    """Shape correlation of tracked branches with new modes that ignores the basis of a degenerate space.
+
+    A branch group g (columns of ``prev`` spanning one eigenspace, orthonormal basis P_g) and a
+    cluster h of new modes (orthonormal basis Q_h) score ||Q_h^H P_g||_F^2 / min(d_g, d_h) --
+    the mean squared cosine of their principal angles, which is the MAC (:func:`mac`) for two
+    single modes. Every column of g gets that score with every column of h, so no choice of
+    basis inside a multiple eigenvalue can move an assignment.
+
+    Parameters
+    ----------
+    prev : ndarray (n, p)
+        Shapes of the tracked branches [-].
+    prev_groups : list of sequences of int
+        Partition of 0..p-1 into eigenspaces.
+    cur : ndarray (n, q)
+        Shapes of the new modes [-].
+    cur_groups : list of sequences of int
+        Partition of 0..q-1 into eigenspaces (e.g. :func:`clusters` of the eigenvalues).
+
+    Returns
+    -------
+    ndarray (p, q)
+        Scores in [0, 1].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> e = np.eye(3)
+    >>> a = e[:, :2] @ np.array([[1.0, 1.0], [0.0, 0.1]])      # a skewed basis of span(e0, e1)
+    >>> subspace_scores(a, [[0, 1]], e, [[0], [1], [2]]).round(6).tolist()
+    [[1.0, 1.0, 0.0], [1.0, 1.0, 0.0]]
+
+    Notebook: 05_campbell.ipynb
+    """
+    S = np.zeros((prev.shape[1], cur.shape[1]))
+    Qs = [(list(h), _orth(cur[:, list(h)])) for h in cur_groups]
+    for g in prev_groups:
+        g = list(g)
+        P = _orth(prev[:, g])
+        for h, Q in Qs:
+            S[np.ix_(g, h)] = np.sum(np.abs(Q.conj().T @ P) ** 2) / min(len(g), len(h))
+    return S
 
 
 @single_threaded
-def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="auto"):
+def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="auto", progress=False):
     """Campbell diagram: damped natural frequencies [rad/s] against spin, (n_spins, n_modes).
 
     For viscous supports this is exact; for frequency-dependent supports use
@@ -466,20 +619,26 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
     ----------
     system : RotorSystem
     spins : array_like
-        Spin speeds [rad/s], >= 0 (in the order the branches are followed).
+        Spin speeds [rad/s], >= 0, at most :data:`MAX_SPINS` of them. Any order: the branches
+        are followed in increasing spin and the rows returned in the order given.
     n_modes : int
         Branches [-], >= 1.
     trial_omega : float, optional
         [rad/s], see :func:`modal_analysis`.
     track : bool
-        True (default): column j follows one branch -- the j-th lowest mode at the first spin --
-        across the spins by shape correlation (MAC, :func:`mac`) with the previous spin, so
-        that a forward and a backward branch keep their columns where they cross (a column's
-        frequency may then rise above another's). The two branches of a double mode at the
-        first spin (e.g. at rest) are ordered by their frequencies at the second. False: column j is the j-th lowest mode at
-        each spin (branches swap columns at crossings).
+        True (default): column j follows one branch -- the j-th lowest mode at the lowest spin --
+        across the spins by shape correlation with the previous spin, so that a forward and a
+        backward branch keep their columns where they cross (a column's frequency may then
+        rise above another's). Degenerate eigenspaces (a double mode at rest, a crossing
+        exactly on a grid spin) are compared as subspaces (:func:`subspace_scores`) and given a
+        basis fixed by the space (:func:`whirl_basis`), so the result does not depend on the
+        basis LAPACK happens to return; the branches of a double mode are ordered by their
+        frequencies at the next spin. False: column j is the j-th lowest mode at each spin
+        (branches swap columns at crossings).
     method : {'auto', 'dense', 'shift-invert'}
         Eigensolver of :func:`modal_analysis`.
+    progress : bool
+        Show a progress bar on stderr (tqdm if installed).
 
     Returns
     -------
@@ -497,63 +656,91 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
 
     Notebook: 05_campbell.ipynb
     """
+    from .progress import progress_bar
     spins = checks.speeds("spins", spins)
     n_modes = checks.integer("n_modes", n_modes, low=1)
     if not isinstance(track, (bool, np.bool_)):
         raise TypeError(f"track must be True or False; got {type(track).__name__}")
+    if not isinstance(progress, (bool, np.bool_)):
+        checks.fail("progress", None, "be True or False", checks.describe(progress), kind=checks.InputTypeError)
+    if len(spins) > MAX_SPINS:
+        checks.fail("spins", "rad/s", f"hold at most {MAX_SPINS} speeds (each costs one modal analysis); "
+                    "split the range into several calls", f"{len(spins)} speeds")
+    if isinstance(system, RotorSystem) and n_modes > 2 * system.n_composed:
+        checks.fail("n_modes", "-", f"be at most 2 x {system.n_composed} DOFs", repr(n_modes))
+    order = np.argsort(spins, kind="stable")
     out = np.full((len(spins), n_modes), np.nan)
     wh = np.full((len(spins), n_modes), "", dtype=object)
     n_rot = system.rotor.n_dof if isinstance(system, RotorSystem) else None
-    prev = None
-    for i, s in enumerate(spins):
+    prev, prev_groups = None, None
+    for i in progress_bar(order, progress, "campbell"):
+        s = spins[i]
         pool = n_modes + (TRACK_EXTRA if track else 0)
-        m = modal_analysis(system, s, trial_omega=trial_omega, n_modes=pool, method=method)
+        m = _basis_fixed(system, modal_analysis(system, s, trial_omega=trial_omega, n_modes=pool, method=method))
         if not track or prev is None:
             k = min(n_modes, len(m.eigenvalues))
             out[i, :k] = m.damped_frequency[:k]
             wh[i, :k] = m.whirl[:k]
             if track and k:
                 prev = m.shapes[:n_rot, :k]
+                prev_groups = [[j for j in r if j < k] for r in clusters(m.eigenvalues)]
+                prev_groups = [g for g in prev_groups if g]
+                if k < n_modes:          # fewer modes than branches: the rest stay empty
+                    prev = np.concatenate([prev, np.zeros((prev.shape[0], n_modes - k), complex)], axis=1)
+                    prev_groups += [[j] for j in range(k, n_modes)]
             continue
-        C = mac(prev, m.shapes[:n_rot])
-        rows, cols = linear_sum_assignment(-C)
-        if len(rows) and C[rows, cols].min() < TRACK_MAC_MIN and len(m.eigenvalues) == pool:
-            m = modal_analysis(system, s, trial_omega=trial_omega, n_modes=2 * pool, method=method)
-            C = mac(prev, m.shapes[:n_rot])
-            rows, cols = linear_sum_assignment(-C)
-        target = dict(zip(rows, cols))
-        f_prev = out[i - 1]
-        for group in _degenerate_groups(f_prev):
-            # columns equal in frequency at the previous spin (a double mode, e.g. at rest):
-            # their shapes are an arbitrary basis of one eigenspace, so MAC cannot order them;
-            # the lower column takes the lower frequency at this spin
-            got = [target[r] for r in group if r in target]
-            got.sort(key=lambda c: m.damped_frequency[c])
-            for r, c in zip([r for r in group if r in target], got):
-                target[r] = c
+        target, m = _track_step(system, s, trial_omega, method, m, pool, prev, prev_groups, n_rot)
         shapes = prev.copy()
         for r, c in target.items():
             out[i, r] = m.damped_frequency[c]
             wh[i, r] = m.whirl[c]
             shapes[:, r] = m.shapes[:n_rot, c]
-        prev = shapes
+        # the branches' groups at this spin: rows that landed in one degenerate eigenspace
+        member = {c: k for k, h in enumerate(clusters(m.eigenvalues)) for c in h}
+        by = {}
+        for r in range(n_modes):
+            by.setdefault(member[target[r]] if r in target else ("none", r), []).append(r)
+        prev, prev_groups = shapes, list(by.values())
     return out, wh
 
 
-def _degenerate_groups(f, rtol=TRACK_DEGENERATE_RTOL):
-    """Groups (lists of column indices) of frequencies equal to rtol (NaN never groups)."""
-    idx = [j for j in np.argsort(f) if np.isfinite(f[j])]
-    groups, cur = [], idx[:1]
-    for a, b in zip(idx[:-1], idx[1:]):
-        if abs(f[b] - f[a]) <= rtol * max(abs(f[a]), abs(f[b])):
-            cur.append(b)
-        else:
-            if len(cur) > 1:
-                groups.append(sorted(cur))
-            cur = [b]
-    if len(cur) > 1:
-        groups.append(sorted(cur))
-    return groups
+def _basis_fixed(system, m):
+    """``m`` with every degenerate eigenspace in its :func:`whirl_basis` (whatever basis ``m`` came with)."""
+    if not isinstance(system, RotorSystem) or all(len(r) == 1 for r in clusters(m.eigenvalues)):
+        return m
+    shapes = _canonical(system, m.eigenvalues, np.array(m.shapes, dtype=complex))
+    return Modes(m.spin, m.eigenvalues, shapes, _whirl(system, shapes))
+
+
+def _track_step(system, s, trial_omega, method, m, pool, prev, prev_groups, n_rot):
+    """{branch row: mode column} of the modes ``m`` at one spin; ``m`` may be recomputed with a larger pool."""
+    for attempt in range(2):
+        cur_groups = clusters(m.eigenvalues)
+        S = subspace_scores(prev, prev_groups, m.shapes[:n_rot], cur_groups)
+        rows, cols = linear_sum_assignment(-S)
+        if attempt or not len(rows) or S[rows, cols].min() >= TRACK_MAC_MIN or len(m.eigenvalues) < pool:
+            break
+        m = _basis_fixed(system, modal_analysis(system, s, trial_omega=trial_omega, n_modes=2 * pool, method=method))
+    target = dict(zip(rows.tolist(), cols.tolist()))
+    # inside a new degenerate eigenspace: the (basis-fixed) modes go to the branches they resemble most
+    for h in cur_groups:
+        if len(h) < 2:
+            continue
+        rs = [r for r, c in target.items() if c in h]
+        cs = [target[r] for r in rs]
+        if len(rs) > 1:
+            sub = mac(prev[:, rs], m.shapes[:n_rot, cs])
+            a, b = linear_sum_assignment(-sub)
+            for x, y in zip(a, b):
+                target[rs[x]] = cs[y]
+    # branches that were one degenerate eigenspace at the previous spin (e.g. a double mode at rest):
+    # their shapes cannot tell them apart, so the lower branch takes the lower frequency
+    for g in prev_groups:
+        rs = sorted(r for r in g if r in target)
+        if len(rs) > 1:
+            for r, c in zip(rs, sorted(target[r] for r in rs)):
+                target[r] = c
+    return target, m
 
 
 @single_threaded

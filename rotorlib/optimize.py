@@ -33,6 +33,16 @@ def _values(name, v, shape):
     return a.astype(float) if shape else float(a)
 
 
+def _no_nan(name, v, x, lo, span):
+    """An objective or penalty value must not be NaN (inf is allowed: it marks a design to discard)."""
+    a = np.asarray(v)
+    if np.isnan(a).any():
+        k = int(np.flatnonzero(np.isnan(a.ravel()))[0])
+        xk = x if np.ndim(x) == 1 else np.asarray(x)[:, k]
+        checks.fail(f"{name}(x)", "objective units", "return a number, not NaN (return inf to discard a design)",
+                    f"NaN at x = {np.asarray(xk).tolist()!r}")
+
+
 @dataclass
 class OptimizationResult:
     """Outcome of :func:`hybrid_minimize`.
@@ -91,7 +101,8 @@ def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, m
     Parameters
     ----------
     fun : callable
-        f(x) -> float, x in SI units.
+        f(x) -> float, x in SI units. NaN raises ValueError naming x; inf discards the design
+        (an all-inf search raises ValueError).
     bounds : sequence of (low, high)
         Box bounds in SI units, low < high.
     seed : int
@@ -101,7 +112,8 @@ def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, m
         by the global stage (``vectorized=True``).
     penalty : callable, optional
         g(x) -> float >= 0, zero where the design is feasible; the optimiser minimises
-        f (1 + 100 g). With ``batch``, g must accept (n, P) arrays too.
+        f (1 + 100 g). With ``batch``, g must accept (n, P) arrays too. A negative or NaN g
+        raises ValueError.
     popsize, maxiter, tol : DE settings.
     local_xatol, local_fatol, local_maxfev : Nelder-Mead settings (x in unit-cube coordinates,
         f relative).
@@ -129,7 +141,18 @@ def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, m
     count = [0]
 
     def pen(v, x):
-        return v if penalty is None else v * (1.0 + 100.0 * _values("penalty", penalty(x), np.shape(v)))
+        _no_nan("fun" if batch is None or np.ndim(v) == 0 else "batch", v, x, lo, span)
+        if penalty is None:
+            return v
+        g = _values("penalty", penalty(x), np.shape(v))
+        _no_nan("penalty", g, x, lo, span)
+        if np.any(np.asarray(g) < 0):
+            k = int(np.argmin(np.ravel(g)))
+            xk = x if np.ndim(x) == 1 else x[:, k]
+            checks.fail("penalty(x)", "-", "return a value >= 0 (zero where the design is feasible; the optimiser "
+                        "minimises f (1 + 100 g), so a negative g would reward infeasibility)",
+                        f"{float(np.ravel(g)[k])!r} at x = {np.asarray(xk).tolist()!r}")
+        return v * (1.0 + 100.0 * g)
 
     raised = []     # scipy's DE re-raises an objective's ValueError / TypeError as a RuntimeError: keep ours
 

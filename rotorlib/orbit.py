@@ -100,11 +100,21 @@ def orbit(u, w):
     ww = checks.finite_complex("w", w, "m")
     if uu.shape != ww.shape:
         checks.fail("w", "m", f"have the shape of u {uu.shape}", f"shape {ww.shape}")
+    # work on phasors scaled by the larger of |u|, |w| (exact in binary: a power of two), so that
+    # (w + i u) / 2 and the radii never overflow for finite inputs
+    big = np.maximum(np.abs(uu), np.abs(ww))
+    scale = np.ldexp(1.0, np.clip(np.frexp(big)[1] - 1, -1022, 1023))   # big / scale in [1, 2) (or below: subnormals)
+    uu, ww = uu / scale, ww / scale
     A = (ww + 1j * uu) / 2.0
     B = np.conj(ww - 1j * uu) / 2.0
     ra, rb = np.abs(A), np.abs(B)
     a = ra + rb
     b = np.abs(ra - rb)
+    with np.errstate(over="ignore"):
+        a_si = a * scale
+    if not np.all(np.isfinite(a_si)):
+        checks.fail("u, w", "m", "be small enough that the orbit's semi-major axis |A| + |B| stays below 1.8e308 m",
+                    f"max(|u|, |w|) = {float(np.max(big)):.3g} m")
     tol = LINEAR_RTOL * a
     whirl = np.where(ra - rb > tol, "forward", np.where(rb - ra > tol, "backward", "linear"))
     whirl = np.where(a == 0, "linear", whirl)
@@ -124,8 +134,8 @@ def orbit(u, w):
     phase = np.where(phase >= 2.0 * np.pi, 0.0, phase)
     theta = np.where(a == 0, 0.0, theta)
     phase = np.where(a == 0, 0.0, phase)
-    return Orbit(semi_major=a[()], semi_minor=b[()], whirl=whirl[()], inclination=(theta + 0.0)[()],
-                 phase=phase[()], forward_radius=ra[()], backward_radius=rb[()])
+    return Orbit(semi_major=a_si[()], semi_minor=(b * scale)[()], whirl=whirl[()], inclination=(theta + 0.0)[()],
+                 phase=phase[()], forward_radius=(ra * scale)[()], backward_radius=(rb * scale)[()])
 
 
 def orbit_points(u, w, n_points=73):

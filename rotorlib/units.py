@@ -42,13 +42,31 @@ def hz_to_rad_s(f):
 
 
 def celsius_to_kelvin(t_c):
-    """Temperature in degC -> K."""
-    return checks.real_values("t_c", t_c, "degC") + ZERO_CELSIUS
+    """Temperature in degC -> K; refuses a temperature at or below absolute zero (-273.15 degC).
+
+    >>> float(celsius_to_kelvin(25.0))
+    298.15
+    """
+    t = checks.real_values("t_c", t_c, "degC")
+    _above_absolute_zero("t_c", t, "degC", -ZERO_CELSIUS)
+    return t + ZERO_CELSIUS
 
 
 def kelvin_to_celsius(t_k):
-    """Temperature in K -> degC."""
-    return checks.real_values("t_k", t_k, "K") - ZERO_CELSIUS
+    """Temperature in K -> degC; refuses a temperature at or below 0 K.
+
+    >>> float(kelvin_to_celsius(273.15))
+    0.0
+    """
+    t = checks.real_values("t_k", t_k, "K")
+    _above_absolute_zero("t_k", t, "K", 0.0)
+    return t - ZERO_CELSIUS
+
+
+def _above_absolute_zero(name, t, unit, zero):
+    bad = np.asarray(t) <= zero            # NaN padding passes
+    if np.any(bad):
+        checks.fail(name, unit, f"be above absolute zero ({zero:g} {unit})", checks.describe(np.asarray(t)[bad].ravel()[0]))
 
 
 def m_to_mm(x):

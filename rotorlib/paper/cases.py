@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 
 from .. import checks
-from ..material import DATA_DIR, load_table4
+from ..material import DATA_DIR, FractionalMaterial, load_table4
 from ..rotor import Disc, Rotor, ShaftSection
 from ..supports import (
     ChainSupport,
@@ -237,14 +237,31 @@ def system(case, kind, design=None, temperature_K=None, material=None):
     Notebooks: 08_optimization.ipynb, 09_commercial_rotor.ipynb, 11_stability.ipynb
     """
     r = rotor(case)
-    pos = support_positions(case)
-    if temperature_K is not None:
-        checks.positive("temperature_K", temperature_K, "K")
-    T = temperature() if temperature_K is None else temperature_K
-    ubs = unbalances(case)
+    if not isinstance(kind, str) or kind not in KINDS:
+        raise ValueError(f"kind must be one of {KINDS}; got {kind!r}")
     if kind in ("journal", "journal_sensitivity", "journal_ve") and case != "commercial":
         raise ValueError(f"kind {kind!r} exists for case 'commercial' only (the paper's journal bearings); "
                          f"got case {case!r}")
+    if kind == "roller_sheet" and case != "didactic":
+        raise ValueError(f"kind 'roller_sheet' exists for case 'didactic' only (data/assumptions.csv gives the "
+                         f"sleeve thickness of the didactic rotor only); got case {case!r}")
+    uses = {"design": kind in ("ve", "journal_ve"), "sheets": kind in ("roller_sheet", "ve", "journal_ve")}
+    if design is not None and not uses["design"]:
+        raise ValueError(f"design (h1 [m], h2 [m], m [kg]) applies to kinds 've' and 'journal_ve' only; "
+                         f"got design={design!r} with kind={kind!r}")
+    if material is not None:
+        checks.instance("material", material, FractionalMaterial)
+    if temperature_K is not None:
+        temperature_K = checks.positive_scalar("temperature_K", temperature_K, "K")
+    for name, value in (("temperature_K", temperature_K), ("material", material)):
+        if value is not None and not uses["sheets"]:
+            raise ValueError(f"{name} applies to the kinds with viscoelastic sheets ('roller_sheet', 've', "
+                             f"'journal_ve') only; got {name}={value!r} with kind={kind!r}")
+    if temperature_K is not None:
+        (sheet_material(case) if material is None else material).check_temperature(temperature_K)
+    pos = support_positions(case)
+    T = temperature() if temperature_K is None else temperature_K
+    ubs = unbalances(case)
     if kind == "roller":
         kb = bearing_spring(case)
         sup = [LinearBearing(kb.Kmat[0, 0], cxx=kb.Cmat[0, 0], name="roller bearing")] * len(pos)

@@ -36,6 +36,7 @@ STRAIN_LIMIT = float(cases.assumption("common", "strain_limit"))  #: [-] linear-
 BAND_STEP = float(cases.assumption("common", "band_step"))        #: [K] largest coarse-grid spacing
 REFINE_STEPS = 6       #: exact parabolic refinement steps per candidate maximum
 HUMP_MARGIN = 0.05     #: a second coarse maximum is refined if within this fraction of the best
+MAX_BAND_TEMPERATURES = 1001   #: most temperatures of a band objective's coarse grid [-] (memory: n_T x n_speeds x 16 B)
 VARIABLES = ("h1", "h2", "m", "A")
 UNITS = ("m", "m", "kg", "m^2")
 
@@ -132,7 +133,14 @@ class BandObjective:
         step = BAND_STEP if band_step is None else checks.positive("band_step", band_step, "K")
         self.refine_steps = REFINE_STEPS if refine_steps is None else checks.integer("refine_steps", refine_steps, 0, 50)
         lo, hi = self.band
-        n = max(3, int(np.ceil((hi - lo) / step - 1e-9)) + 1)
+        n_est = (hi - lo) / step
+        if not n_est <= MAX_BAND_TEMPERATURES - 1:
+            nbytes = 16.0 * (n_est + 1) * len(f.omega)
+            checks.fail("band_step", "K", f"be >= {(hi - lo) / (MAX_BAND_TEMPERATURES - 1):.4g} K: the coarse grid "
+                        f"may hold at most {MAX_BAND_TEMPERATURES} temperatures over the {hi - lo:g} K band "
+                        f"(G A on the speed grid costs 16 bytes x n_T x {len(f.omega)} speeds; this step would need "
+                        f"{n_est + 1:.3g} temperatures, {nbytes / 2 ** 30:.3g} GiB)", repr(float(step)))
+        n = max(3, int(np.ceil(n_est - 1e-9)) + 1)
         self.temperatures = np.linspace(lo, hi, n)                                   # (nT,) K
         mat = f.material
         self._x0 = mat.b1 * (1j * f.omega) ** mat.beta                               # b1 (i Omega)^beta
@@ -178,7 +186,11 @@ class BandObjective:
         """
         X = self._design(x)
         T = checks.finite("T_K", T_K, "K")
+        if T.ndim > 1:
+            checks.fail("T_K", "K", "be a temperature or a 1-D sequence of them", f"shape {T.shape}")
         T = np.atleast_1d(T)
+        if T.size == 0:
+            checks.fail("T_K", "K", "hold at least one temperature", "an empty sequence")
         lo, hi = self.band
         if np.any(T < lo - 1e-9) or np.any(T > hi + 1e-9):
             raise ValueError(f"T_K [K] must lie in the band [{lo:g}, {hi:g}] K; got {float(T.min())!r}..{float(T.max())!r}")
@@ -289,12 +301,22 @@ def _band_key(band_K):
     return tuple(float(v) for v in np.ravel(checks.finite("band_K", band_K, "K")))
 
 
+def _keys(case, material_name):
+    """(case, material_name) checked before they key a cache: a case name and None or a Table 4 name."""
+    if not isinstance(case, str) or case not in cases.CASES:
+        raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
+    if material_name is not None and (not isinstance(material_name, str) or material_name not in MATERIALS):
+        raise ValueError(f"material_name must be None or one of the Table 4 materials {list(MATERIALS)}; "
+                         f"got {material_name!r}")
+    return case, material_name
+
+
 def band_objective(case, material_name=None, band_K=None):
     """Cached :class:`BandObjective` of a case and Table 4 material over a band (default 0-50 degC).
 
     Notebook: 12_design_for_service.ipynb
     """
-    return _band_objective(case, material_name, _band_key(band_K))
+    return _band_objective(*_keys(case, material_name), _band_key(band_K))
 
 
 @lru_cache(maxsize=64)
@@ -373,7 +395,8 @@ def robust_optimum(case, material_name=None, band_K=None, seed=results.SEED):
 
     Notebook: 12_design_for_service.ipynb
     """
-    return _robust_optimum(case, material_name, _band_key(band_K), seed)
+    seed = checks.integer("seed", seed, low=0, count=False)
+    return _robust_optimum(*_keys(case, material_name), _band_key(band_K), seed)
 
 
 @lru_cache(maxsize=None)
@@ -461,8 +484,8 @@ def area_for_sag(case, sag_limit, material_name=None):
 
     Notebook: 13_pareto_and_area.ipynb
     """
-    sag_limit = checks.positive("sag_limit", sag_limit, "m")
-    f = results.objective(case, material_name)
+    sag_limit = checks.positive_scalar("sag_limit", sag_limit, "m")
+    f = results.objective(*_keys(case, material_name))
     c0, w1, g = f.sag_terms()
     h1, h2, m = f.bounds[:, 0]
     if not sag_limit > c0:
@@ -636,8 +659,13 @@ def on_bound(x, bounds, rtol=1e-3):
 
     Notebooks: 12_design_for_service.ipynb, 14_bounds_sensitivity.ipynb
     """
-    x = np.asarray(x, dtype=float)
-    b = np.asarray(bounds, dtype=float)
+    b = check_bounds(bounds)                  # ordered, non-empty spans: a zero or reversed span has no "on"
+    x = checks.finite("x", x, "SI units of the design")
+    if x.shape != (len(b),):
+        checks.fail("x", "SI units of the design", f"have one value per bound, shape ({len(b)},)", f"shape {x.shape}")
+    if len(b) > len(VARIABLES):
+        checks.fail("bounds", "SI units of x", f"hold at most {len(VARIABLES)} pairs {VARIABLES}", f"{len(b)}")
+    rtol = checks.real_scalar("rtol", rtol, "-", low=0.0, high=0.5, high_open=True)
     z = (x - b[:, 0]) / (b[:, 1] - b[:, 0])
     out = [f"{VARIABLES[i]} {'min' if z[i] < rtol else 'max'}" for i in range(len(x)) if z[i] < rtol or z[i] > 1 - rtol]
     return ", ".join(out) if out else "-"
@@ -781,7 +809,12 @@ def orbit_semi_major(d):
 
     Notebook: 12_design_for_service.ipynb
     """
-    d = np.asarray(d, dtype=complex)
+    d = checks.finite_complex("d", d, "m")
+    if d.ndim == 0 or d.shape[-1] != 2:
+        checks.fail("d", "m", "have a last axis of 2 phasors (x, z)", f"shape {d.shape}")
     a, b = d[..., 0], d[..., 1]
-    return np.sqrt(0.5 * (np.abs(a) ** 2 + np.abs(b) ** 2 + np.abs(a * a + b * b)))
+    # scaled by the larger amplitude so that squares of huge phasors do not overflow
+    s = np.maximum(np.maximum(np.abs(a), np.abs(b)), np.finfo(float).tiny)
+    a, b = a / s, b / s
+    return s * np.sqrt(0.5 * (np.abs(a) ** 2 + np.abs(b) ** 2 + np.abs(a * a + b * b)))
 

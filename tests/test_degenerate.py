@@ -1,0 +1,210 @@
+"""Degenerate eigenspaces: results must not depend on the basis the eigensolver returns inside them.
+
+At zero spin an isotropic rotor's modes come in equal-frequency pairs; inside such a pair LAPACK
+may return any basis (which one depends on the BLAS build, the CPU kernel and the thread count).
+These tests force the worst case -- a random, non-orthogonal mix of every degenerate eigenspace --
+and check the Campbell diagram, the whirl labels and the tracked branches against an independent
+dense solve sorted per row (numpy eig of the state matrix, whirl from the orbit of each mode).
+"""
+import numpy as np
+import pytest
+import scipy.linalg as sla
+from threadpoolctl import threadpool_limits
+
+import rotorlib.modal as modal
+from rotorlib import rotor_example
+from rotorlib.threads import set_limit
+from rotorlib.paper import cases
+from rotorlib.units import rpm_to_rad_s
+
+SPINS = rpm_to_rad_s(np.linspace(0.0, 15000.0, 31))     # notebook 05's grid
+COARSE = rpm_to_rad_s(np.linspace(0.0, 15000.0, 11))    # the property tests' grid (0 rpm, where pairs are double, first)
+
+
+def _mix(lam, vec, rng):
+    """A random non-orthogonal basis of every cluster of equal eigenvalues (columns sorted by Im)."""
+    vec = np.array(vec, dtype=complex)
+    for r in modal.clusters(lam):
+        d = len(r)
+        if d > 1:
+            T = rng.standard_normal((d, d)) + 1j * rng.standard_normal((d, d))
+            T[:, 1] = T[:, 0] + 0.05 * T[:, 1]                 # nearly parallel: the reported failure
+            vec[:, r.start:r.stop] = vec[:, r.start:r.stop] @ T
+    return vec
+
+
+@pytest.fixture
+def scrambled_solver(monkeypatch):
+    """The dense and shift-invert solvers return a scrambled basis inside every degenerate eigenspace."""
+    rng = np.random.default_rng(7)
+    dense, si = modal._modes_dense, modal._modes_shift_invert
+
+    def dense_mixed(*a, **k):
+        lam, vec = dense(*a, **k)
+        o = np.argsort(lam.imag)
+        return lam[o], _mix(lam[o], vec[:, o], rng)
+
+    def si_mixed(*a, **k):
+        got = si(*a, **k)
+        if got is None:
+            return None
+        lam, vec = got
+        o = np.argsort(lam.imag)
+        return lam[o], _mix(lam[o], vec[:, o], rng)
+    monkeypatch.setattr(modal, "_modes_dense", dense_mixed)
+    monkeypatch.setattr(modal, "_modes_shift_invert", si_mixed)
+
+
+@pytest.fixture
+def scrambled_modes(monkeypatch):
+    """modal_analysis itself returns a scrambled basis inside every degenerate eigenspace (campbell's input)."""
+    rng = np.random.default_rng(11)
+    orig = modal.modal_analysis
+
+    def mixed(system, *a, **k):
+        m = orig(system, *a, **k)
+        shapes = _mix(m.eigenvalues, m.shapes, rng)
+        return modal.Modes(m.spin, m.eigenvalues, shapes, modal._whirl(system, shapes))
+    monkeypatch.setattr(modal, "modal_analysis", mixed)
+
+
+def dense_reference(system, spin, n):
+    """The n lowest positive-frequency modes from numpy eig of the state matrix: (wd [rad/s], whirl)."""
+    M, C, K = modal.system_matrices(system, spin)
+    N = M.shape[0]
+    A = np.block([[np.zeros((N, N)), np.eye(N)], [-np.linalg.solve(M, K), -np.linalg.solve(M, C)]])
+    lam, V = sla.eig(A)
+    keep = lam.imag > 1e-3
+    lam, V = lam[keep], V[:N, keep]
+    o = np.argsort(lam.imag)[:n]
+    nr = system.rotor.n_dof
+    U, W = V[0:nr:4, o], V[1:nr:4, o]
+    fwd = np.sum(np.abs(W + 1j * U) ** 2, axis=0) >= np.sum(np.abs(W - 1j * U) ** 2, axis=0)
+    return lam[o].imag, np.where(fwd, "forward", "backward")
+
+
+def branch_reference(system, spins, n):
+    """Per row, the k-th lowest forward and k-th lowest backward frequency of the dense reference."""
+    out = []
+    for s in spins:
+        f, w = dense_reference(system, s, n + 4)
+        out.append({"forward": np.sort(f[w == "forward"]), "backward": np.sort(f[w == "backward"])})
+    return out
+
+
+def _isotropic_example():
+    from rotorlib import LinearBearing, RotorSystem
+    s = rotor_example()
+    b = LinearBearing(kxx=6e7, cxx=0.0)
+    return RotorSystem(s.rotor, [(0.1, b), (1.1, b)], s.unbalances, probes=s.probes)
+
+
+SYSTEMS = {"didactic roller": lambda: cases.system("didactic", "roller"),
+           "isotropic example (undamped)": _isotropic_example,
+           "anisotropic example": rotor_example}
+
+
+@pytest.mark.parametrize("name", list(SYSTEMS))
+@pytest.mark.parametrize("method", ["dense", "shift-invert"])
+def test_campbell_ignores_the_basis_of_degenerate_eigenspaces(name, method, scrambled_solver):
+    s = SYSTEMS[name]()
+    f, w = modal.campbell(s, COARSE, n_modes=6, method=method)
+    ref = branch_reference(s, COARSE, 6)
+    for i in range(1, len(COARSE)):
+        for j in range(6):
+            # each column keeps one whirl direction and is the k-th branch of that direction
+            fr = ref[i][w[i, j]]
+            assert np.min(np.abs(fr - f[i, j])) <= 1e-9 * f[i, j], (name, i, j)
+    for j in range(6):
+        assert len(set(w[1:, j])) == 1, (name, j, w[:, j])       # a column never changes whirl
+    # row by row the tracked set is the dense set (no mode five times higher slips in)
+    for i, sp in enumerate(COARSE):
+        fd, _ = dense_reference(s, sp, 6)
+        np.testing.assert_allclose(np.sort(f[i]), fd, rtol=1e-9)
+
+
+@pytest.mark.parametrize("name", list(SYSTEMS))
+def test_campbell_tracking_is_basis_free(name, scrambled_modes):
+    s = SYSTEMS[name]()
+    f, w = modal.campbell(s, COARSE, n_modes=6, method="dense")
+    for i, sp in enumerate(COARSE):
+        fd, _ = dense_reference(s, sp, 6)
+        np.testing.assert_allclose(np.sort(f[i]), fd, rtol=1e-9)
+    for j in range(6):
+        assert len(set(w[1:, j])) == 1, (name, j, w[:, j])
+
+
+def test_reported_failure_row_one():
+    """Notebook 05's grid: row 1 (500 rpm) of the didactic rotor is 67.2, 67.2, 272.0, 280.6 Hz."""
+    s = cases.system("didactic", "roller")
+    f, w = modal.campbell(s, SPINS, n_modes=4)
+    np.testing.assert_allclose(f[1] / (2 * np.pi), [67.17, 67.28, 272.0, 280.6], atol=0.06)
+    assert list(w[1]) == ["backward", "forward", "backward", "forward"]
+
+
+def test_notebook05_branch_asserts_against_dense():
+    """Notebook 05 reads column 1 as the first forward branch and columns 2 / 3 as the conical pair."""
+    s = cases.system("didactic", "roller")
+    f, w = modal.campbell(s, SPINS, n_modes=4)
+    ref = branch_reference(s, SPINS, 4)
+    for i in range(1, len(SPINS)):
+        np.testing.assert_allclose(f[i, 1], ref[i]["forward"][0], rtol=1e-9)
+        np.testing.assert_allclose(f[i, 0], ref[i]["backward"][0], rtol=1e-9)
+        np.testing.assert_allclose(f[i, 3], ref[i]["forward"][1], rtol=1e-9)
+        np.testing.assert_allclose(f[i, 2], ref[i]["backward"][1], rtol=1e-9)
+    # the first forward critical speed from the dense reference: the crossing of the 1x line
+    d = np.array([r["forward"][0] for r in ref[1:]]) - SPINS[1:]
+    j = int(np.nonzero(np.sign(d[:-1]) != np.sign(d[1:]))[0][0])
+    d1 = f[1:, 1] - SPINS[1:]
+    assert np.nonzero(np.sign(d1[:-1]) != np.sign(d1[1:]))[0][0] == j
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_same_campbell_with_one_and_two_blas_threads(threads):
+    s = cases.system("didactic", "roller")
+    ref, wref = modal.campbell(s, COARSE, n_modes=6)
+    old = set_limit(threads)
+    try:
+        with threadpool_limits(threads):
+            f, w = modal.campbell(s, COARSE, n_modes=6)
+    finally:
+        set_limit(old)
+    np.testing.assert_allclose(f, ref, rtol=1e-9)
+    assert (w == wref).all()
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_modal_analysis_whirl_at_rest_is_basis_free(seed, monkeypatch):
+    """Whirl labels and shapes of a double mode at rest are fixed by the eigenspace, not the basis."""
+    s = cases.system("didactic", "roller")
+    ref = modal.modal_analysis(s, 0.0, n_modes=6, method="dense")
+    rng = np.random.default_rng(seed)
+    dense = modal._modes_dense
+
+    def mixed(*a, **k):
+        lam, vec = dense(*a, **k)
+        o = np.argsort(lam.imag)
+        return lam[o], _mix(lam[o], vec[:, o], rng)
+    monkeypatch.setattr(modal, "_modes_dense", mixed)
+    got = modal.modal_analysis(s, 0.0, n_modes=6, method="dense")
+    assert got.whirl == ref.whirl == ["backward", "forward"] * 3
+    assert np.all(np.diag(modal.mac(ref.shapes, got.shapes)) > 1 - 1e-8)
+
+
+def test_odd_n_modes_keeps_the_whole_pair():
+    """n_modes cutting a double eigenvalue still returns a vector of the pair's fixed basis."""
+    s = cases.system("didactic", "roller")
+    one = modal.modal_analysis(s, 0.0, n_modes=1, method="dense")
+    two = modal.modal_analysis(s, 0.0, n_modes=2, method="dense")
+    assert one.whirl == ["backward"]
+    assert modal.mac(one.shapes, two.shapes[:, :1])[0, 0] > 1 - 1e-8
+
+
+def test_unsorted_spins_give_the_sorted_rows():
+    s = cases.system("didactic", "roller")
+    rng = np.random.default_rng(3)
+    perm = rng.permutation(len(COARSE))
+    f, w = modal.campbell(s, COARSE, n_modes=4)
+    fp, wp = modal.campbell(s, COARSE[perm], n_modes=4)
+    np.testing.assert_allclose(fp, f[perm], rtol=1e-12)
+    assert (wp == w[perm]).all()
