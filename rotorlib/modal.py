@@ -34,6 +34,11 @@ class Modes:
         Right eigenvectors on the composed system's DOFs (rotor DOFs first).
     whirl : list of str
         'forward' or 'backward' (from the rotor nodes' orbits).
+    n_rigid : int
+        Rigid-body modes [-] found and left out of the modes: zero eigenvalue pairs of the state
+        matrix (|s| <= :data:`RIGID_RTOL` x sqrt(||K|| / ||M||), a scale-aware test), e.g. 4 for
+        a free-free rotor at rest, 2 for a rotor pivoting on one bearing. Their computed
+        frequencies and damping ratios are rounding noise, so they are counted, not reported.
 
     Notebook: 05_campbell.ipynb
     """
@@ -42,6 +47,7 @@ class Modes:
     eigenvalues: np.ndarray
     shapes: np.ndarray
     whirl: list
+    n_rigid: int = 0
 
     @property
     def damped_frequency(self):
@@ -213,7 +219,7 @@ def _canonical(system, lam, vec):
     return vec
 
 
-def _finish(system, spin, lam, vec, n_modes):
+def _finish(system, spin, lam, vec, n_modes, n_rigid=0):
     """Sort by damped frequency, keep n_modes, fix the basis of degenerate eigenspaces, normalise
     the shapes, label the whirl."""
     order = np.argsort(lam.imag)
@@ -229,11 +235,45 @@ def _finish(system, spin, lam, vec, n_modes):
     # normalise each shape to unit max translation, real-valued at its largest entry
     idx = np.argmax(np.abs(vec[:system.rotor.n_dof]), axis=0)
     vec = vec / vec[idx, np.arange(vec.shape[1])]
-    return Modes(spin, lam, vec, _whirl(system, vec))
+    return Modes(spin, lam, vec, _whirl(system, vec), n_rigid=int(n_rigid))
+
+
+RIGID_RTOL = 1e-6   #: |s| below this x sqrt(||K||_1 / ||M||_1) is a rigid-body (zero) eigenvalue [-]
+
+
+def rigid_tolerance(M, K):
+    """|s| [1/s] at or below which an eigenvalue of (M, C, K) is a rigid-body zero eigenvalue.
+
+    A zero eigenvalue of the state matrix (a Jordan block for a rigid-body motion) comes out of
+    the eigensolver as rounding noise of size ~ sqrt(eps) x the spectrum's scale
+    sqrt(||K|| / ||M||) (1.5e-3 rad/s for a 1.2 m free steel rotor, with a random damping
+    ratio up to 0.71); the tolerance is :data:`RIGID_RTOL` (70 x that noise) times the scale.
+
+    Parameters
+    ----------
+    M, K : ndarray (N, N)
+        Mass [kg] and stiffness [N/m] matrices.
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> round(rigid_tolerance(np.eye(2), 1e10 * np.eye(2)), 12)    # 1e-6 x 1e5 rad/s
+    0.1
+
+    Notebook: 05_campbell.ipynb
+    """
+    nM = float(np.abs(M).sum(axis=0).max())
+    nK = float(np.abs(K).sum(axis=0).max())
+    return RIGID_RTOL * float(np.sqrt(nK / nM)) if nM > 0 else 0.0
 
 
 def _modes_dense(M, C, K, min_frequency):
-    """Every mode with wd > min_frequency: dense eig of the (2N, 2N) state matrix."""
+    """Every mode with wd > min_frequency: dense eig of the (2N, 2N) state matrix, and the number
+    of rigid-body modes (zero eigenvalue pairs, :func:`rigid_tolerance`), which are left out."""
     n = M.shape[0]
     Minv = np.linalg.inv(M)
     Asys = np.zeros((2 * n, 2 * n), dtype=complex)
@@ -241,8 +281,9 @@ def _modes_dense(M, C, K, min_frequency):
     Asys[n:, :n] = -Minv @ K
     Asys[n:, n:] = -Minv @ C
     lam, vec = np.linalg.eig(Asys)
-    keep = lam.imag > min_frequency
-    return lam[keep], vec[:n, keep]
+    rigid = np.abs(lam) <= rigid_tolerance(M, K)
+    keep = (lam.imag > min_frequency) & ~rigid
+    return lam[keep], vec[:n, keep], int(rigid.sum()) // 2
 
 
 class _ShiftInvert:
@@ -412,6 +453,9 @@ def _krylov(op, n_modes, min_frequency, rng):
         if j == 0:
             continue
         lam = lam_all[:j]
+        if np.any(np.abs(lam) <= getattr(op, "rigid_tol", 0.0)):
+            _LAST["doubt"] = "rigid-body mode"           # zero eigenvalues: counted by the dense solver
+            return None, None
         radius = float(np.abs(lam[-1] - op.sigma))
         pos = np.nonzero(lam.imag > min_frequency)[0]
         if len(pos) < n_modes:
@@ -450,6 +494,7 @@ def _modes_shift_invert(system, M, C, K, n_modes, min_frequency, seed=0):
     lay = banded_layout(system)
     rng = np.random.default_rng(seed)
     op = _ShiftInvert(lay, M, C, K)
+    op.rigid_tol = rigid_tolerance(M, K)
     op.ws = op.frequency_scale(n_modes, rng)
     _LAST["ws"] = op.ws
     found, estimate = _krylov(op, n_modes, min_frequency, rng)
@@ -463,7 +508,7 @@ def _modes_shift_invert(system, M, C, K, n_modes, min_frequency, seed=0):
     lam, shapes = found
     if np.max(op.backward_error(lam, shapes)) > BACKWARD_TOL:
         return None
-    return lam, shapes[lay.position]
+    return lam, shapes[lay.position], 0
 
 
 @single_threaded
@@ -531,7 +576,8 @@ def modal_analysis(system, spin=0.0, trial_omega=None, n_modes=None, min_frequen
     _LAST["method"] = "shift-invert" if found is not None else "dense"
     if found is None:
         found = _modes_dense(M, C, K, min_frequency)
-    return _finish(system, spin, *found, n_modes)
+    lam, vec, n_rigid = found
+    return _finish(system, spin, lam, vec, n_modes, n_rigid)
 
 
 def mac(a, b):

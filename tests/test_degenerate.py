@@ -40,17 +40,17 @@ def scrambled_solver(monkeypatch):
     dense, si = modal._modes_dense, modal._modes_shift_invert
 
     def dense_mixed(*a, **k):
-        lam, vec = dense(*a, **k)
+        lam, vec, n_rigid = dense(*a, **k)
         o = np.argsort(lam.imag)
-        return lam[o], _mix(lam[o], vec[:, o], rng)
+        return lam[o], _mix(lam[o], vec[:, o], rng), n_rigid
 
     def si_mixed(*a, **k):
         got = si(*a, **k)
         if got is None:
             return None
-        lam, vec = got
+        lam, vec, n_rigid = got
         o = np.argsort(lam.imag)
-        return lam[o], _mix(lam[o], vec[:, o], rng)
+        return lam[o], _mix(lam[o], vec[:, o], rng), n_rigid
     monkeypatch.setattr(modal, "_modes_dense", dense_mixed)
     monkeypatch.setattr(modal, "_modes_shift_invert", si_mixed)
 
@@ -182,9 +182,9 @@ def test_modal_analysis_whirl_at_rest_is_basis_free(seed, monkeypatch):
     dense = modal._modes_dense
 
     def mixed(*a, **k):
-        lam, vec = dense(*a, **k)
+        lam, vec, n_rigid = dense(*a, **k)
         o = np.argsort(lam.imag)
-        return lam[o], _mix(lam[o], vec[:, o], rng)
+        return lam[o], _mix(lam[o], vec[:, o], rng), n_rigid
     monkeypatch.setattr(modal, "_modes_dense", mixed)
     got = modal.modal_analysis(s, 0.0, n_modes=6, method="dense")
     assert got.whirl == ref.whirl == ["backward", "forward"] * 3
