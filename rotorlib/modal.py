@@ -123,7 +123,7 @@ LOCATE_TOL = 1e-6         #: relative residual of a Ritz pair that only bounds t
 BACKWARD_TOL = 1e-9       #: backward error of a returned mode on (K + s C + s^2 M) q = 0
 TRUST_RATIO = 3.0         #: a mode missed below the k-th frequency wd_k would need |Re s| >= TRUST_RATIO wd_k
 KRYLOV_MAX = 600          #: largest Krylov space before falling back to the dense eigensolver
-KRYLOV_SHARE = 0.4        #: ... or share of the state-space size 2 N (beyond it dense eig is cheaper)
+KRYLOV_SHARE = 0.6        #: ... or share of the state-space size 2 N (beyond it dense eig is cheaper)
 DOUBT_ZETA = 0.9          #: a heavily damped mode (zeta >= this) near the shift sends the analysis to dense
 
 
@@ -655,7 +655,7 @@ def subspace_scores(prev, prev_groups, cur, cur_groups):
 
 
 @single_threaded
-def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="auto", progress=False):
+def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="auto", progress=False, warm=True):
     """Campbell diagram: damped natural frequencies [rad/s] against spin, (n_spins, n_modes).
 
     For viscous supports this is exact; for frequency-dependent supports use
@@ -682,9 +682,15 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
         frequencies at the next spin. False: column j is the j-th lowest mode at each spin
         (branches swap columns at crossings).
     method : {'auto', 'dense', 'shift-invert'}
-        Eigensolver of :func:`modal_analysis`.
+        Eigensolver of :func:`modal_analysis` (first spin, and wherever the warm start fails).
     progress : bool
         Show a progress bar on stderr (tqdm if installed).
+    warm : bool
+        With ``track``: start each spin from the branches' modes at the previous spins
+        (:func:`rotorlib.continuation.warm_modes`: a projected problem plus Newton corrections,
+        every pair's backward error <= 1e-12), falling back to the exact ``method`` when a pair
+        does not converge, two branches meet, or a shape moves too much. False: the exact
+        solver at every spin.
 
     Returns
     -------
@@ -719,8 +725,25 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
     wh = np.full((len(spins), n_modes), "", dtype=object)
     n_rot = system.rotor.n_dof if isinstance(system, RotorSystem) else None
     prev, prev_groups = None, None
+    hist = []                 # (spin, eigenvalues, composed shapes) of the branches at the last two spins
+    use_warm = bool(warm) and track and isinstance(system, RotorSystem)
+    lay = None
+    if use_warm:
+        from .response import banded_layout
+        lay = banded_layout(system)
     for i in progress_bar(order, progress, "campbell"):
         s = spins[i]
+        if use_warm and len(hist) and len(hist[-1][1]) == n_modes:
+            got = _warm_row(system, lay, s, trial_omega, hist, prev, n_rot)
+            if got is not None:
+                lam, X, whirl = got
+                out[i], wh[i, :] = lam.imag, whirl
+                prev = X[:n_rot]
+                prev_groups = [[j] for j in range(n_modes)]
+                hist = (hist + [(s, lam, X)])[-2:]
+                _LAST_CAMPBELL["warm"] += 1
+                continue
+        _LAST_CAMPBELL["exact"] += 1
         pool = n_modes + (TRACK_EXTRA if track else 0)
         m = _basis_fixed(system, modal_analysis(system, s, trial_omega=trial_omega, n_modes=pool, method=method))
         if not track or prev is None:
@@ -734,6 +757,7 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
                 if k < n_modes:          # fewer modes than branches: the rest stay empty
                     prev = np.concatenate([prev, np.zeros((prev.shape[0], n_modes - k), complex)], axis=1)
                     prev_groups += [[j] for j in range(k, n_modes)]
+                hist = [(s, m.eigenvalues[:k], m.shapes[:, :k])]
             continue
         target, m = _track_step(system, s, trial_omega, method, m, pool, prev, prev_groups, n_rot)
         shapes = prev.copy()
@@ -747,7 +771,47 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
         for r in range(n_modes):
             by.setdefault(member[target[r]] if r in target else ("none", r), []).append(r)
         prev, prev_groups = shapes, list(by.values())
+        if len(target) == n_modes and all(len(g) == 1 for g in prev_groups):
+            cols = [target[r] for r in range(n_modes)]
+            hist = (hist + [(s, m.eigenvalues[cols], m.shapes[:, cols])])[-2:]
+        else:
+            hist = []             # a branch missing or a degenerate space: the next spin is solved exactly
     return out, wh
+
+
+_PENCILS = {}   #: {id(system): (system, PencilFamily)} of the last systems (one entry kept)
+_LAST_CAMPBELL = {"warm": 0, "exact": 0}   #: spins of the last campbell calls solved warm / exactly (diagnostics)
+
+
+def _warm_row(system, lay, s, trial_omega, hist, prev, n_rot):
+    """(eigenvalues, composed shapes, whirl) of the tracked branches at spin s from the last spins, or None."""
+    from .continuation import Pencil, PencilFamily, warm_modes
+    s1, lam1, X1 = hist[-1]
+    pred = lam1
+    V = X1
+    if len(hist) == 2 and hist[0][0] != s1:
+        s0, lam0, X0 = hist[0]
+        pred = lam1 + (lam1 - lam0) * (s - s1) / (s1 - s0)     # secant prediction of the eigenvalues
+        V = np.column_stack([X1, X0])
+    fam = _PENCILS.get(id(system))
+    if trial_omega is None and all(sup.viscous for _, sup in system.supports):
+        if fam is None or fam[0] is not system:
+            _PENCILS.clear()
+            fam = _PENCILS[id(system)] = (system, PencilFamily(system, lay))
+        pencil = fam[1].at(s)
+    else:
+        pencil = Pencil(lay, *system_matrices(system, s, trial_omega))
+    got = warm_modes(pencil, pred, V)
+    if got is None:
+        return None
+    lam, X = got
+    if any(len(r) > 1 for r in clusters(lam[np.argsort(lam.imag)])) or np.any(lam.imag <= 0):
+        return None               # branches meet at this spin: let the exact solver split the space
+    idx = np.argmax(np.abs(X[:n_rot]), axis=0)
+    X = X / X[idx, np.arange(X.shape[1])]
+    if np.min(np.diag(mac(prev, X[:n_rot]))) < TRACK_MAC_MIN:
+        return None
+    return lam, X, _whirl(system, X)
 
 
 def _basis_fixed(system, m):

@@ -131,6 +131,7 @@ INDEPENDENT = 1e-3     #: eigenvector part outside the cluster's span that makes
 N_CAUCHY = 8           #: points of the Cauchy-integral derivative of the springs
 R_CAUCHY = 0.02        #: its radius relative to |s| (truncation ~ R_CAUCHY^N_CAUCHY, rounding ~ eps / R_CAUCHY)
 SEED = 20150508        #: seed of the Newton start vectors (results are deterministic)
+MAX_COUNT_POINTS = 500_000  #: most phase samples the count of one region may need (~0.5 kB each: ~0.25 GB, ~3 s)
 
 
 # ====================================================================== result
@@ -863,6 +864,38 @@ def _levels(y_lo, y_hi, t, avoid):
 
 # ====================================================================== public API
 @single_threaded
+def count_points_estimate(f_min_hz, f_max_hz, zeta_max):
+    """Phase samples [-] the argument-principle count of :func:`complex_modes` needs, before bisection.
+
+    Along each slanted edge |Re s| = t Im s the samples are spaced geometrically, about
+    ``2 N_COUNT`` per local width 2 zeta_max |s| (the second pass's density), so their number is
+    log(f_max / f_min) / log(1 + zeta_max / N_COUNT) per edge: it grows as 1 / zeta_max.
+
+    Parameters
+    ----------
+    f_min_hz, f_max_hz : float
+        Band [Hz], 0 < f_min_hz < f_max_hz.
+    zeta_max : float
+        Largest |damping ratio| [-], in (0, 1).
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> round(count_points_estimate(1.0, 500.0, 0.5))
+    472
+    >>> count_points_estimate(1.0, 500.0, 1e-5) > MAX_COUNT_POINTS      # refused by complex_modes
+    True
+
+    Notebook: 11_stability.ipynb
+    """
+    y_lo, y_hi = f_min_hz * (1 - MARGIN_F), f_max_hz * (1 + MARGIN_F)
+    per_edge = math.log(y_hi / y_lo) / math.log1p(zeta_max / N_COUNT)
+    return 2.0 * per_edge + 4.0 * N_COUNT
+
+
 def complex_modes(system, spin, f_max_hz, zeta_max=0.5, f_min_hz=1.0):
     """Every eigenvalue of the free vibration with f_min <= Im s / 2 pi <= f_max and |zeta| <= zeta_max.
 
@@ -926,6 +959,12 @@ def complex_modes(system, spin, f_max_hz, zeta_max=0.5, f_min_hz=1.0):
     theta_c = min(theta + MARGIN_ANGLE, theta + 0.5 * (np.pi / 2 - theta))
     t_c = math.tan(theta_c)
     y_min, y_max = 2 * np.pi * f_min_hz, 2 * np.pi * f_max_hz
+    n_est = count_points_estimate(f_min_hz, f_max_hz, zeta_max)
+    if n_est > MAX_COUNT_POINTS:
+        checks.fail("zeta_max", "-", f"be large enough for the band {f_min_hz:g}-{f_max_hz:g} Hz: the count along the "
+                    f"slanted edges |Re s| = zeta_max |s| samples about n_edge ~ 1 / zeta_max points, here "
+                    f"{n_est:.3g} (limit MAX_COUNT_POINTS = {MAX_COUNT_POINTS}, ~0.5 kB each); raise zeta_max or "
+                    "narrow the band (f_max_hz / f_min_hz)", repr(zeta_max))
     y_lo, y_hi = y_min * (1 - MARGIN_F), y_max * (1 + MARGIN_F)
     solver = _Solver(system, spin, y_lo, y_hi, t_c)
 

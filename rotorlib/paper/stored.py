@@ -1,0 +1,241 @@
+"""Heavy paper results kept in a file, so that the notebooks stay within their 20 s budget.
+
+The stability maps of notebook 11, its stability-optimised journal-in-VE support (an optimisation of
+complex-mode evaluations) and the bounds-sensitivity table of notebook 14 (fourteen re-runs of the
+hybrid optimiser) take minutes. They are computed by the model, written to
+``data/stored_results.json`` by :func:`refresh` (``python -m rotorlib.paper.stored``), and read back
+by :func:`get`. Each entry carries a fingerprint of the inputs it depends on (the data tables and
+the settings named in :data:`ENTRIES`); when the fingerprint does not match -- a data table was
+edited -- :func:`get` recomputes the entry instead of returning a stale value.
+``tests/test_stored_results.py`` recomputes every entry and compares it with the file, so the file
+cannot drift from the model.
+
+Notebooks: 11_stability.ipynb, 14_bounds_sensitivity.ipynb
+"""
+import dataclasses
+import hashlib
+import importlib
+import json
+import math
+
+import numpy as np
+
+from ..material import DATA_DIR
+
+STORE_FILE = DATA_DIR / "stored_results.json"   #: where :func:`refresh` writes and :func:`get` reads
+
+
+def _bounds_table(case):
+    from . import design
+    return design.bounds_table(case)
+
+
+def _robust(case, mat):
+    from . import design
+    return design.robust_optimum(case, mat)
+
+
+def _map(case, kind):
+    from . import stability_maps as sm
+    return sm.stability_map(case, kind)
+
+
+def _journal_ve():
+    from . import stability_maps as sm
+    return sm.journal_ve_stability_optimum()
+
+
+def _entries():
+    from . import cases, design, results, stability_maps as sm
+    out = {}
+    settings = {"seed": results.SEED, "bounds_tol": design.BOUNDS_TOL, "band_step": design.BAND_STEP}
+    for case in cases.CASES:
+        out[f"bounds_table.{case}"] = (lambda c=case: _bounds_table(c), settings)
+        for mat in design.MATERIALS:
+            out[f"robust_optimum.{case}.{mat}"] = (lambda c=case, m=mat: _robust(c, m), settings)
+        for kind in sm.MAP_KINDS[case]:
+            out[f"stability_map.{case}.{kind}"] = (lambda c=case, k=kind: _map(c, k), {"seed": results.SEED})
+    out["journal_ve_stability_optimum"] = (_journal_ve, {"seed": results.SEED, "opt": repr(sm.OPT_SETTINGS),
+                                                         "speeds": repr(sm.OPT_SPEEDS_RPM)})
+    return out
+
+
+def names():
+    """Names of the stored entries.
+
+    Returns
+    -------
+    list of str
+
+    Examples
+    --------
+    >>> "bounds_table.didactic" in names()
+    True
+
+    Notebooks: 11_stability.ipynb, 14_bounds_sensitivity.ipynb
+    """
+    return list(_entries())
+
+
+def fingerprint(name):
+    """SHA-256 (hex, 16 characters) of every data table and the settings entry ``name`` depends on.
+
+    Parameters
+    ----------
+    name : str
+        One of :func:`names`.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> len(fingerprint("bounds_table.didactic"))
+    16
+
+    Notebooks: 11_stability.ipynb, 14_bounds_sensitivity.ipynb
+    """
+    entries = _entries()
+    if name not in entries:
+        raise ValueError(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
+    h = hashlib.sha256()
+    for p in sorted(DATA_DIR.glob("*.csv")):
+        h.update(p.name.encode())
+        h.update(p.read_bytes().replace(b"\r\n", b"\n"))
+    h.update(json.dumps(entries[name][1], sort_keys=True).encode())
+    return h.hexdigest()[:16]
+
+
+# ---------------------------------------------------------------------------------------- encoding
+def _encode(v):
+    if dataclasses.is_dataclass(v) and not isinstance(v, type):
+        cls = type(v)
+        return {"__dataclass__": f"{cls.__module__}:{cls.__qualname__}",
+                "fields": {f.name: _encode(getattr(v, f.name)) for f in dataclasses.fields(v)}}
+    if isinstance(v, np.ndarray):
+        return {"__ndarray__": _encode(v.tolist()), "dtype": "object" if v.dtype.kind in "OU" else str(v.dtype)}
+    if isinstance(v, tuple):
+        return {"__tuple__": [_encode(x) for x in v]}
+    if isinstance(v, list):
+        return [_encode(x) for x in v]
+    if isinstance(v, dict):
+        return {str(k): _encode(x) for k, x in v.items()}
+    if isinstance(v, (np.floating, float)):
+        v = float(v)
+        return v if math.isfinite(v) else {"__float__": repr(v)}
+    if isinstance(v, (np.integer,)):
+        return int(v)
+    if isinstance(v, (np.bool_,)):
+        return bool(v)
+    return v
+
+
+def _decode(v):
+    if isinstance(v, list):
+        return [_decode(x) for x in v]
+    if not isinstance(v, dict):
+        return v
+    if "__float__" in v:
+        return float(v["__float__"])
+    if "__tuple__" in v:
+        return tuple(_decode(x) for x in v["__tuple__"])
+    if "__ndarray__" in v:
+        return np.array(_decode(v["__ndarray__"]), dtype=object if v["dtype"] == "object" else v["dtype"])
+    if "__dataclass__" in v:
+        mod, qual = v["__dataclass__"].split(":")
+        if not mod.startswith("rotorlib."):
+            raise ValueError(f"stored results: class {v['__dataclass__']!r} is not a rotorlib class")
+        cls = getattr(importlib.import_module(mod), qual)
+        return cls(**{k: _decode(x) for k, x in v["fields"].items()})
+    return {k: _decode(x) for k, x in v.items()}
+
+
+def _read():
+    try:
+        return json.loads(STORE_FILE.read_text())
+    except (OSError, ValueError):
+        return {}
+
+
+def get(name):
+    """The stored value of entry ``name`` if its fingerprint matches the inputs, else computed now.
+
+    Parameters
+    ----------
+    name : str
+        One of :func:`names` (e.g. ``'bounds_table.didactic'``).
+
+    Returns
+    -------
+    The entry's value, of the type the computing function returns (e.g. a list of dict for
+    ``bounds_table.*``, a :class:`rotorlib.paper.stability_maps.StabilityMap` for
+    ``stability_map.*``).
+
+    Examples
+    --------
+    >>> rows = get("bounds_table.didactic")
+    >>> sorted(rows[0])[:3]
+    ['bound', 'max_move_pct', 'new_bound']
+
+    Notebooks: 11_stability.ipynb, 14_bounds_sensitivity.ipynb
+    """
+    entries = _entries()
+    if name not in entries:
+        raise ValueError(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
+    item = _read().get(name)
+    if item is not None and item.get("fingerprint") == fingerprint(name):
+        return _decode(item["value"])
+    return entries[name][0]()
+
+
+def compute(name):
+    """Entry ``name`` computed by the model now (what :func:`refresh` stores).
+
+    Parameters
+    ----------
+    name : str
+        One of :func:`names`.
+
+    Returns
+    -------
+    The entry's value.
+
+    Notebooks: 11_stability.ipynb, 14_bounds_sensitivity.ipynb
+    """
+    entries = _entries()
+    if name not in entries:
+        raise ValueError(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
+    return entries[name][0]()
+
+
+def refresh(which=None, progress=True):
+    """Recompute entries (default all) and write them to :data:`STORE_FILE`.
+
+    Parameters
+    ----------
+    which : sequence of str, optional
+        Entry names (default :func:`names`).
+    progress : bool
+        Show a progress bar on stderr.
+
+    Returns
+    -------
+    dict
+        {name: fingerprint} of the entries written.
+
+    Notebooks: 11_stability.ipynb, 14_bounds_sensitivity.ipynb
+    """
+    from ..progress import progress_bar
+    store = _read()
+    done = {}
+    for name in progress_bar(list(names() if which is None else which), progress, "stored results"):
+        store[name] = {"fingerprint": fingerprint(name), "value": _encode(compute(name))}
+        done[name] = store[name]["fingerprint"]
+    STORE_FILE.write_text(json.dumps(store, indent=1, sort_keys=True) + "\n")
+    return done
+
+
+if __name__ == "__main__":  # pragma: no cover - maintenance: python -m rotorlib.paper.stored [names...]
+    import sys
+    print(refresh(sys.argv[1:] or None))
