@@ -131,6 +131,7 @@ INDEPENDENT = 1e-3     #: eigenvector part outside the cluster's span that makes
 N_CAUCHY = 8           #: points of the Cauchy-integral derivative of the springs
 R_CAUCHY = 0.02        #: its radius relative to |s| (truncation ~ R_CAUCHY^N_CAUCHY, rounding ~ eps / R_CAUCHY)
 SEED = 20150508        #: seed of the Newton start vectors (results are deterministic)
+ENERGY_CHECK = 1e-8     #: largest backward error of a mode handed to energy_balance on its system [-]
 MAX_COUNT_POINTS = 500_000  #: most phase samples the count of one region may need (~0.5 kB each: ~0.25 GB, ~3 s)
 
 
@@ -1090,8 +1091,21 @@ def energy_balance(system, modes):
     if not isinstance(modes, ComplexModes):
         raise ValueError(f"modes must be a ComplexModes (from complex_modes); got {type(modes).__name__}")
     s = modes.eigenvalues
+    if modes.shapes.shape != (system.n_composed, len(s)):
+        raise ValueError(f"modes must be complex_modes of this system: their shapes have {modes.shapes.shape[0]} DOFs, "
+                         f"the system has {system.n_composed}")
     Mc, Gc, Kc = system.composed_laplace(s, modes.spin)
     n = system.n
+    # the modes must be eigenpairs of this system at modes.spin (not of another design or spin)
+    for i, q in enumerate(modes.shapes.T):
+        T = s[i] ** 2 * Mc + s[i] * modes.spin * Gc + Kc[i]
+        be = np.linalg.norm(T @ q, 1) / ((np.abs(s[i]) ** 2 * np.abs(Mc).sum(0).max()
+                                          + np.abs(s[i]) * modes.spin * np.abs(Gc).sum(0).max()
+                                          + np.abs(Kc[i]).sum(0).max()) * np.linalg.norm(q, 1))
+        if not be <= ENERGY_CHECK:
+            raise ValueError(f"modes must be complex_modes of this system at spin {modes.spin!r} rad/s: mode {i} "
+                             f"({s[i].imag / (2 * np.pi):.4g} Hz) has a backward error {be:.1e} on it "
+                             f"(> {ENERGY_CHECK:g}); were they computed for another system, design or spin?")
     Kr = np.zeros_like(Mc)
     Kr[:n, :n] = system.rotor.K
     E = np.empty(len(s))

@@ -12,7 +12,8 @@ medians are compared:
 * modal analysis at one speed, 6 modes: :func:`~rotorlib.modal.modal_analysis`
   ``method="dense"`` (full eig of the 648 x 648 state matrix) against ``"shift-invert"``;
 * Campbell diagram, 61 speeds, 6 modes: :func:`~rotorlib.modal.campbell` dense and
-  untracked (today's) against shift-invert with MAC tracking;
+  untracked (today's) against the tracked, warm-started continuation
+  (:mod:`rotorlib.continuation`), on the 40-element mesh and on a 20-element one;
 * ``import rotorlib`` in a fresh interpreter.
 
 Accuracy of each new route against the dense one is reported with the times
@@ -186,10 +187,29 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
     t_new, (f_new, _) = _timed(camp("shift-invert", True), runs)
     t_old, (f_old, _) = _timed(camp("dense", False), runs)
     same_set = float(np.max(np.abs(np.sort(f_new, axis=1) / f_old - 1)))
+    f_exact, _ = campbell(s, spins, n_modes=n_modes, method="shift-invert", track=True, warm=False)
     res["tasks"]["campbell"] = {
         "label": f"Campbell, {n_spins} speeds, {n_modes} modes", "today": _stats(t_old), "new": _stats(t_new),
-        "accuracy": {"max_rel_diff_sorted_frequencies": same_set},
-        "note": "today: dense eig, columns sorted by frequency; new: shift-invert, columns tracked by MAC"}
+        "accuracy": {"max_rel_diff_sorted_frequencies": same_set,
+                     "max_rel_diff_warm_vs_exact_tracked": float(np.max(np.abs(f_new / f_exact - 1)))},
+        "note": "today: dense eig, columns sorted by frequency; new: warm-started continuation from the previous "
+                "spins (rotorlib.continuation, exact shift-invert at the first spin and as fallback), tracked"}
+
+    # ---------------------------------------------------------------- Campbell on a coarser mesh
+    # (a smaller rotor must never be slower than a larger one: the warm start has no size cliff)
+    s_half = general_system(max(4, n_elements // 2))
+
+    def camp_half(method, track, warm=True):
+        return lambda: campbell(s_half, spins, n_modes=n_modes, method=method, track=track, warm=warm)
+    t_new, (f_new, _) = _timed(camp_half("shift-invert", True), runs)
+    t_old, (f_old, _) = _timed(camp_half("dense", False), runs)
+    _, (f_exact, _) = _timed(camp_half("shift-invert", True, warm=False), 1)
+    res["tasks"]["campbell_coarse"] = {
+        "label": f"Campbell, {n_spins} speeds, {n_modes} modes, {s_half.rotor.n_elements} elements "
+                 f"({s_half.n_composed} DOFs)", "today": _stats(t_old), "new": _stats(t_new),
+        "accuracy": {"max_rel_diff_sorted_frequencies": float(np.max(np.abs(np.sort(f_new, axis=1) / f_old - 1))),
+                     "max_rel_diff_warm_vs_exact_tracked": float(np.max(np.abs(f_new / f_exact - 1)))},
+        "note": "today: dense eig, columns sorted; new: warm-started continuation (rotorlib.continuation), tracked"}
 
     for v in res["tasks"].values():
         v["ratio"] = v["today"]["median_s"] / v["new"]["median_s"]

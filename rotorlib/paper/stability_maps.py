@@ -255,17 +255,21 @@ def onset_rpm(case, kind):
     return stability_map(case, kind).onset_rpm
 
 
-def summary(case):
+def summary(case, maps=None):
     """{kind: {'onset_rpm', 'onset_frequency_hz', 'onset_whirl', 'min_log_decrement', 'max_rpm',
     'f_max_hz', 'complete'}} for summary.json (``<case>.stability.<kind>.*``).
+
+    ``maps`` ({kind: StabilityMap}, optional) supplies precomputed default maps (e.g. those stored
+    by :mod:`rotorlib.paper.stored`); the other kinds are computed.
 
     Notebook: 11_stability.ipynb
     """
     if case not in SUMMARY_KINDS:
         raise ValueError(f"case must be one of {tuple(SUMMARY_KINDS)}; got {case!r}")
+    maps = {} if maps is None else dict(maps)
     out = {}
     for kind in SUMMARY_KINDS[case]:
-        m = stability_map(case, kind)
+        m = maps[kind] if kind in maps else stability_map(case, kind)
         out[kind] = {"onset_rpm": m.onset_rpm, "onset_frequency_hz": m.onset_frequency_hz,
                      "onset_whirl": m.onset_whirl, "min_log_decrement": m.min_log_decrement,
                      "max_rpm": m.max_rpm, "f_max_hz": m.f_max_hz, "complete": bool(m.complete.all())}

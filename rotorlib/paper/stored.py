@@ -53,7 +53,7 @@ def _entries():
         out[f"bounds_table.{case}"] = (lambda c=case: _bounds_table(c), settings)
         for mat in design.MATERIALS:
             out[f"robust_optimum.{case}.{mat}"] = (lambda c=case, m=mat: _robust(c, m), settings)
-        for kind in sm.MAP_KINDS[case]:
+        for kind in sm.SUMMARY_KINDS[case]:
             out[f"stability_map.{case}.{kind}"] = (lambda c=case, k=kind: _map(c, k), {"seed": results.SEED})
     out["journal_ve_stability_optimum"] = (_journal_ve, {"seed": results.SEED, "opt": repr(sm.OPT_SETTINGS),
                                                          "speeds": repr(sm.OPT_SPEEDS_RPM)})
