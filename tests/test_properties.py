@@ -319,13 +319,15 @@ def test_extreme_designs_give_finite_objectives(case, x):
 
 @pytest.mark.parametrize("dT", [1e-9, 1e-3, 3.0, 10.0])
 def test_temperature_next_to_wlf_pole_is_finite(dT):
-    """Within a few K of T0 - phi2 the shift factor overflows; G must still be finite (glassy limit)."""
-    mat = TABLE4["Butylic"]
+    """Within a few K of T0 - phi2 the shift factor overflows; G must still be finite (glassy limit).
+    (Butylic's constants without its stated validity range, which refuses temperatures so far below it.)"""
+    import dataclasses
+    mat = dataclasses.replace(TABLE4["Butylic"], T_valid=None)
     T = mat.T_min + dT
     G = mat.shear_modulus(np.array([0.0, 1e-6, 1.0, 1e4]), T)
     assert np.all(np.isfinite(G)) and np.all(G.imag >= 0)
     assert G[0] == mat.G0                                   # Omega = 0: rubbery, whatever alpha
     np.testing.assert_allclose(G[1:].real, mat.G1, rtol=1e-9)
     assert np.all(np.isfinite(mat.reduced_frequency([0.0], T)))
-    f = paper.didactic_objective(temperature_K=T)
-    assert math.isfinite(f((5e-3, 5e-3, 5.0)))
+    with pytest.raises(ValueError, match=r"validity range of the Butylic fit"):   # the paper's material: refused
+        paper.didactic_objective(temperature_K=T)

@@ -22,7 +22,14 @@ import numpy as np
 
 from ..material import DATA_DIR
 
-STORE_FILE = DATA_DIR / "stored_results.json"   #: where :func:`refresh` writes and :func:`get` reads
+def _store_dir():
+    """data/ of the checkout this module sits in (a repository or worktree), else the installed rotorlib.data."""
+    from pathlib import Path
+    here = Path(__file__).resolve().parents[2] / "data"
+    return here if (here / "table4_vem.csv").is_file() else DATA_DIR
+
+
+STORE_FILE = _store_dir() / "stored_results.json"   #: where :func:`refresh` writes and :func:`get` reads
 
 
 def _bounds_table(case):
