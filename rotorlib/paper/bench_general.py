@@ -197,7 +197,7 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
 
     # ---------------------------------------------------------------- Campbell on a coarser mesh
     # (a smaller rotor must never be slower than a larger one: the warm start has no size cliff)
-    s_half = general_system(max(4, n_elements // 2))
+    s_half = general_system(max(6, n_elements // 2))
 
     def camp_half(method, track, warm=True):
         return lambda: campbell(s_half, spins, n_modes=n_modes, method=method, track=track, warm=warm)

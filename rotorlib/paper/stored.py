@@ -32,6 +32,11 @@ def _store_dir():
 STORE_FILE = _store_dir() / "stored_results.json"   #: where :func:`refresh` writes and :func:`get` reads
 
 
+TABLES = ("assumptions.csv", "table1_shaft_didactic.csv", "table2_disc_didactic.csv", "table3_loads_didactic.csv",
+          "table4_vem.csv", "table5_shaft_commercial.csv", "table6_discs_commercial.csv",
+          "table7_loads_commercial.csv")   #: the data tables the stored results depend on (their fingerprint)
+
+
 def _bounds_table(case):
     from . import design
     return design.bounds_table(case)
@@ -85,7 +90,8 @@ def names():
 
 
 def fingerprint(name):
-    """SHA-256 (hex, 16 characters) of every data table and the settings entry ``name`` depends on.
+    """SHA-256 (hex, 16 characters) of the data tables :data:`TABLES` (next to the store) and the
+    settings entry ``name`` depends on.
 
     Parameters
     ----------
@@ -107,7 +113,7 @@ def fingerprint(name):
     if name not in entries:
         raise ValueError(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
     h = hashlib.sha256()
-    for p in sorted(DATA_DIR.glob("*.csv")):
+    for p in sorted(p for p in _store_dir().glob("*.csv") if p.name in TABLES):
         h.update(p.name.encode())
         h.update(p.read_bytes().replace(b"\r\n", b"\n"))
     h.update(json.dumps(entries[name][1], sort_keys=True).encode())
