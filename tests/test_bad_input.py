@@ -553,7 +553,7 @@ OPT_CASES = {
     "local_maxfev": (lambda: hybrid_minimize(lambda x: 0.0, [(0.0, 1.0)], local_maxfev=0),
                      r"local_maxfev \[-\] must be an integer in \[1, 100000\]"),
     "nan objective": (lambda: hybrid_minimize(lambda x: NAN, [(0.0, 1.0)], maxiter=2),
-                      r"fun returned a non-finite value \(nan\)"),
+                      r"fun\(x\) \[objective units\] must return a number, not NaN .* got NaN at x = "),
 }
 
 

@@ -172,7 +172,8 @@ def test_free_free_rotor(general, spin):
     ~1e-2 rad/s in their imaginary part (it would list them as 'modes')."""
     ff = RotorSystem(general.rotor, [])
     a = modal_analysis(ff, spin, n_modes=6, min_frequency=1.0, method="shift-invert")
-    assert modal._LAST["method"] == "shift-invert"
+    assert modal._LAST["method"] == "dense" and modal._LAST["doubt"] == "rigid-body mode"   # counted by dense
+    assert a.n_rigid == (4 if spin == 0 else 3)
     b = modal_analysis(ff, spin, n_modes=6, min_frequency=1.0, method="dense")
     assert_same_modes(a, b, rtol=1e-7, shapes=spin > 0)
     if spin > 0:   # forward conical rigid mode at ~ (Ip / Id) spin, far below the first bending mode
@@ -257,7 +258,7 @@ def test_tracked_campbell_keeps_branches(crossing_rotor):
         d = np.diff(f[:, j])
         assert np.all(d > 0) if wh[0, j] == "forward" else np.all(d < 0), (j, f[:, j])
     # the same frequencies at every spin, only assigned to branches
-    np.testing.assert_allclose(np.sort(f, axis=1), f_sorted, rtol=1e-12)
+    np.testing.assert_allclose(np.sort(f, axis=1), f_sorted, rtol=1e-9)   # warm-started spins: backward error 1e-12
     # the columns that swap when sorted really cross: their order flips along the spins
     j3, j4 = 3, 4
     assert (f[0, j3] - f[0, j4]) * (f[-1, j3] - f[-1, j4]) < 0
@@ -272,7 +273,7 @@ def test_tracking_from_rest_orders_double_modes_by_the_next_spin(crossing_rotor)
     for j in range(6):
         assert len(set(wh[1:, j])) == 1, (j, wh[:, j])
     assert np.all(f[1, 0::2] < f[1, 1::2])                            # lower column = lower at spin 1
-    np.testing.assert_allclose(f[1:], campbell(crossing_rotor, SPINS, n_modes=6)[0], rtol=1e-12)
+    np.testing.assert_allclose(f[1:], campbell(crossing_rotor, SPINS, n_modes=6)[0], rtol=1e-9)   # warm-started spins
 
 
 def test_campbell_dense_and_shift_invert_agree(general):
@@ -286,7 +287,9 @@ def test_campbell_dense_and_shift_invert_agree(general):
 # ------------------------------------------------------------------ the bench runs
 def test_bench_general_runs_on_a_small_rotor():
     res = bench_general.run_general(runs=1, n_elements=8, n_speeds=20, n_spins=3, n_modes=2, import_runs=0)
-    assert set(res["tasks"]) == {"response", "modal", "campbell"}
+    assert set(res["tasks"]) == {"response", "modal", "campbell", "campbell_coarse"}
+    for k in ("campbell", "campbell_coarse"):                        # warm start = exact tracked solve
+        assert res["tasks"][k]["accuracy"]["max_rel_diff_warm_vs_exact_tracked"] < 1e-9
     for v in res["tasks"].values():
         assert v["today"]["median_s"] > 0 and v["new"]["median_s"] > 0 and np.isfinite(v["ratio"])
     assert res["tasks"]["response"]["accuracy"]["max_rel_diff"] < 1e-9
