@@ -9,6 +9,7 @@
 * uniform mesh refinement moves the first natural frequency monotonically, by less each time;
 * extreme but valid inputs give finite answers or a clear ValueError, never NaN.
 """
+import dataclasses
 import math
 from functools import lru_cache
 
@@ -72,6 +73,8 @@ def material_and_temperature(draw, representable=False):
     """A material and a valid temperature 5 .. 300 K above its WLF pole T0 - phi2 (with
     ``representable``: far enough above it that the shift factor alpha <= 1e200 is a float)."""
     mat = draw(fractional_materials())
+    if mat.T_valid is not None:          # a Table 4 fit: only inside its stated validity range
+        return mat, draw(st.floats(*mat.T_valid))
     lo = max(5.0, mat.phi1 * mat.phi2 / 200.0) if representable else 5.0
     T = mat.T_min + draw(st.floats(lo, lo + 300.0))
     return mat, T
@@ -260,6 +263,7 @@ EXTREME_OMEGA = np.array([1e-6, 1e-3, 1.0, 1e3, 1e5])
 @st.composite
 def extreme_systems(draw):
     mat, _ = draw(material_and_temperature())
+    mat = dataclasses.replace(mat, T_valid=None)          # the pole's neighbourhood, outside any stated fit range
     T = mat.T_min + draw(st.sampled_from([1e-6, 1.0, 5.0, 50.0, 500.0]))     # down to the edge of the pole
     kb = draw(st.sampled_from([1e3, 1e7, 1e12]))
     h = draw(st.sampled_from([1e-6, 1e-3, 1.0]))                            # very thin .. very thick sheets
