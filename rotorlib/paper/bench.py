@@ -450,7 +450,8 @@ def format_table(results):
             for k, v in results["targets"].items()))
         lines.append("")
     notes = [f"Route (3) keeps the primary modes with sqrt|λ| ≤ {s['truncation_factor']:g} × top speed; "
-             "(3r) adds the dropped modes' static residual flexibility; (3b) keeps all. Setup of (3): primary system + its modes; of (4): the objective "
+             "(3r) adds the dropped modes' static residual flexibility; (3b) keeps all. "
+             "Setup of (3): primary system + its modes; of (4): the objective "
              "(primary receptances on the grid). Runs of (1)-(3) include building the system and the peak."]
     if s["quick"]:
         notes.append(f"--quick: route (1) ran on every {s['quick_stride']}th speed; its full-grid time is "
@@ -459,7 +460,7 @@ def format_table(results):
     return "\n".join(lines)
 
 
-SECTIONS = ("paper", "general", "stability", "service", "browser")  #: sections of ``python -m rotorlib.bench``, in order
+SECTIONS = ("paper", "general", "stability", "service", "fit", "time", "browser")  #: sections of ``python -m rotorlib.bench``, in order
 
 
 def _section_general(runs):
@@ -481,6 +482,18 @@ def _section_service(runs):
     return res, format_service(res)
 
 
+def _section_fit(runs):
+    from .bench_fit import format_fit, run_fit
+    res = run_fit(runs=min(runs, 3))
+    return res, format_fit(res)
+
+
+def _section_time(runs):
+    from .bench_time import format_time, run_time
+    res = run_time(runs=min(runs, 3))
+    return res, format_time(res)
+
+
 def _section_browser():
     """The in-browser slider latency, read from the file ``pytest -m browser`` writes (no browser is
     started here): (dict or None, text)."""
@@ -499,7 +512,7 @@ def main(argv=None):
     ``general`` (a 324-DOF rotor that is not the paper's: today's dense paths against the banded
     response and shift-invert modes), ``stability`` (:func:`rotorlib.complex_modes` on the paper
     rotors), ``service`` (the robust objective over 0-50 degC, a robust optimum, a 40-point Pareto
-    front). Every time is a median of ``--runs`` runs in this process; ratios compare routes
+    front), ``fit`` (fitting the fractional model to the 210-point public DMA data set, notebook 17). Every time is a median of ``--runs`` runs in this process; ratios compare routes
     timed in the same run.
 
     Notebook: 07_gep_response.ipynb
@@ -536,6 +549,10 @@ def main(argv=None):
             res, text = _section_stability(a.runs)
         elif name == "service":
             res, text = _section_service(a.runs)
+        elif name == "fit":
+            res, text = _section_fit(a.runs)
+        elif name == "time":
+            res, text = _section_time(a.runs)
         else:
             res, text = _section_browser()
         out[name] = res

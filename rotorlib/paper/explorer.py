@@ -58,11 +58,54 @@ def _materials():
     return load_table4()
 
 
+_USER_MATERIALS = {}   #: materials added to the menu by :func:`register_material` (e.g. fitted from DMA data)
+
+
+def register_material(mat):
+    """Add a material of your own (e.g. ``fit_fractional_material(...).material``) to the explorer's
+    menu under its name; returns the name. Its validity range limits the T control, and the band
+    readout covers the part of 0-50 degC inside it.
+
+    Examples
+    --------
+    >>> from rotorlib.material import material_example
+    >>> from dataclasses import replace
+    >>> register_material(replace(material_example(), name="my rubber"))
+    'my rubber'
+    >>> "my rubber" in material_names()
+    True
+    >>> del _USER_MATERIALS["my rubber"]          # (keep the doctest's menu entry out of other tests)
+
+    Notebook: 17_your_material.ipynb
+    """
+    from ..material import FractionalMaterial
+    if not isinstance(mat, FractionalMaterial):
+        raise ValueError(f"material must be a FractionalMaterial; got {type(mat).__name__}")
+    if mat.name in MATERIALS:
+        raise ValueError(f"material.name must differ from the Table 4 names {MATERIALS}; got {mat.name!r}")
+    _USER_MATERIALS[mat.name] = mat
+    return mat.name
+
+
+def material_names():
+    """The explorer's menu: the Table 4 materials, then the registered ones.
+
+    >>> material_names()[:2]
+    ['Butylic', 'Neoprene']
+
+    Notebook: 17_your_material.ipynb
+    """
+    return list(MATERIALS) + [k for k in _USER_MATERIALS if k not in MATERIALS]
+
+
 def material(name):
-    """The Table 4 material called ``name`` ('Butylic' or 'Neoprene').
+    """The Table 4 material called ``name`` ('Butylic' or 'Neoprene'), or one added by
+    :func:`register_material`.
 
     Notebook: 10_explorer.ipynb
     """
+    if name in _USER_MATERIALS:
+        return _USER_MATERIALS[name]
     mats = _materials()
     if name not in mats:
         raise ValueError(f"material_name must be one of {sorted(mats)}; got {name!r}")
@@ -333,17 +376,26 @@ def band_peak(state):
     from . import design
     x = (mm_to_m(state["h1_mm"]), mm_to_m(state["h2_mm"]), state["m_kg"])
     band_K = tuple(celsius_to_kelvin(t) for t in BAND_C)
+    if state["material"] in _USER_MATERIALS:      # a registered material: the band inside its validity range
+        mat = _USER_MATERIALS[state["material"]]
+        lo, hi = mat.validity_range()
+        band_K = (max(band_K[0], lo), min(band_K[1], hi))
+        F = design.BandObjective(results.objective(state["case"]).at(None, mat), band_K)
+        peak, T = F.worst(np.asarray(x, dtype=float))
+        return float(m_to_um(np.ravel(peak)[0])), float(kelvin_to_celsius(np.ravel(T)[0]))
     peak, T = design.band_worst(state["case"], x, state["material"], band_K)
     return float(m_to_um(np.ravel(peak)[0])), float(kelvin_to_celsius(np.ravel(T)[0]))
 
 
-def explorer(case="didactic", band_peak=band_peak):
+def explorer(case="didactic", band_peak=band_peak, material=None):
     """The live explorer: h1, h2 [mm], m [kg], T [degC] and the sheet material.
 
     Each number has a slider (inside the case's design bounds; T inside the material's validity
     range, whose source is shown) and a text box beside it: a typed value outside the range or
-    not a number is rejected with a message under the controls, and nothing is redrawn. A
-    slider updates on release (``continuous_update=False``), a text box on Enter or leaving it.
+    not a number is refused -- nothing is redrawn, the box goes back to the value in use (so boxes
+    and plot always agree), and a line under the controls, one per refused box, says why; that
+    message area has a fixed height, so the plot never moves. A slider updates on release
+    (``continuous_update=False``), a text box on Enter or leaving it.
 
     The plot is one matplotlib figure on an ipympl canvas, kept for the life of the UI: an
     update sets the artists' data (and the axis limits, when the curves leave them), renders
@@ -351,8 +403,10 @@ def explorer(case="didactic", band_peak=band_peak):
     (:meth:`ExplorerFigure.render`) -- and sends the changed pixels (``canvas.blit()``; going
     through ``draw_idle`` would add a browser round trip and a full redraw per move). The
     paper-style optimum is drawn for reference. Displayed, the UI also emits a still of its
-    figure with a note that the controls need a live kernel: static renderings (nbconvert HTML)
-    show it, JupyterLab and voila hide it by CSS once the live canvas renders.
+    figure with a one-line hint that the controls need a live kernel: static renderings (nbconvert
+    HTML) and a notebook reopened after JupyterLab saved its outputs show it (and CSS hides the dead
+    widget view there); JupyterLab and voila hide the still once the live canvas renders.
+    :meth:`display_live` shows the widget alone (the dashboard, ``rotorlib.paper.dashboard``).
 
     Parameters
     ----------
@@ -360,22 +414,43 @@ def explorer(case="didactic", band_peak=band_peak):
     band_peak : callable or None, optional
         ``band_peak(state) -> (peak [um], T [degC])``: the worst peak over the 0-50 degC band
         (robust objective), shown as a readout line; default :func:`band_peak`; None: no line.
+    material : FractionalMaterial, optional
+        A material of your own added to the menu (:func:`register_material`), e.g. fitted from DMA data.
 
     Returns
     -------
     ExplorerUI (an ipywidgets.VBox)
         ``.state`` the last state shown; ``.rejection`` the message of the last rejected input
-        (None after an accepted one); ``.last_error`` the last exception raised inside a callback
+        (None after an accepted one); ``.rejections`` {control: message} of the boxes whose last
+        typed value was refused (cleared when that control takes a value); ``.last_error`` the last exception raised inside a callback
         (never cleared: any one is a bug) with ``.last_traceback``; ``.errors`` all of them;
         ``.set(name, value)`` acts as a user typing ``value`` into a control.
 
     Notebook: 10_explorer.ipynb
     """
+    if material is not None:
+        register_material(material)
     return _ui_class()(case, band_peak=band_peak)
 
 
+#: the message area: one fixed line per number control, so a message never moves what is below
+_MESSAGE_STYLE = "color:#b00;font-size:85%;line-height:1.35;height:5.4em;overflow:hidden"
+#: where the live canvas renders, the still is hidden; where it cannot (a notebook reopened after
+#: JupyterLab saved its outputs: no widget model any more), the dead widget view -- "Loading widget..."
+#: or "Error displaying widget: model not found", an output marked jupyter-widgets (JupyterLab 4.7) or
+#: by the widget mime type -- is hidden and the still shows instead
+_WIDGET_VIEW = (".jp-OutputArea-child:has(> .jp-OutputArea-output.jupyter-widgets, "
+                "> .jp-OutputArea-output[data-mime-type='application/vnd.jupyter.widget-view+json'])")
 _STILL_CSS = ("<style>.jp-OutputArea:has(.jupyter-matplotlib) .rotorlib-explorer-still, "
-              ".output_area:has(.jupyter-matplotlib) .rotorlib-explorer-still {display: none}</style>")
+              ".output_area:has(.jupyter-matplotlib) .rotorlib-explorer-still {display: none} "
+              f".jp-OutputArea:has(.rotorlib-explorer-still):not(:has(.jupyter-matplotlib)) "
+              f"{_WIDGET_VIEW}:not(:has(.widget-box)) {{display: none}}</style>")
+#: shown in the message area while no typed value is refused
+TYPING_HINT = ("Type a value into a box and press Enter; a value outside its range is refused here, one line "
+               "per box, and the box goes back to the value in use.")
+#: the one-line hint above the still
+STILL_HINT = ("Still image of the {case} explorer: its sliders need a running kernel (Run ▸ Run All Cells, or "
+              "python -m rotorlib.paper.dashboard).")
 
 
 def still_html(fig, note):
@@ -390,7 +465,7 @@ def still_html(fig, note):
     buf = io.BytesIO()
     fig.savefig(buf, format="png")
     data = base64.b64encode(buf.getvalue()).decode("ascii")
-    return (f"{_STILL_CSS}<div class='rotorlib-explorer-still'><p><i>{html.escape(note)}</i></p>"
+    return (f"{_STILL_CSS}<div class='rotorlib-explorer-still'><p style='margin:0 0 4px 0'><i>{html.escape(note)}</i></p>"
             f"<img src='data:image/png;base64,{data}' style='max-width:100%'/></div>")
 
 
@@ -405,7 +480,7 @@ def _make_ui_class():
             if case not in cases.CASES:
                 raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
             self.case, self.band_peak = case, band_peak
-            self.state, self.rejection, self.errors = None, None, []
+            self.state, self.rejection, self.errors, self.rejections = None, None, [], {}
             self.compute_ms, self.last_render = None, None
             self.reference = r = reference_state(case)
             b = design_bounds_display(case)
@@ -432,12 +507,12 @@ def _make_ui_class():
                 rows.append(w.HBox([s, t, w.HTML(f"<span style='font-size:85%;white-space:nowrap'>&nbsp;{vlo:g} … "
                                                  f"{vhi:g} {shown_unit}</span>")]))
             self.h1, self.h2, self.m, self.T = (self.sliders[k] for k in ("h1", "h2", "m", "T"))
-            self.material = w.Dropdown(options=list(MATERIALS), value=r["material"], description="material",
+            self.material = w.Dropdown(options=material_names(), value=r["material"], description="material",
                                        style={"description_width": "60px"}, layout=w.Layout(width="220px"))
             self.material.add_class("rotorlib-material")
             self.material.observe(self._guard(self._on_material, "material"), names="value")
             self.t_source = w.HTML(layout=w.Layout(width="360px"))
-            self.message = w.HTML()
+            self.message = w.HTML(f"<div style='{_MESSAGE_STYLE}'></div>")
             self.message.add_class("rotorlib-message")
             self.summary = w.HTML()
             self.summary.add_class("rotorlib-readout")
@@ -472,19 +547,40 @@ def _make_ui_class():
 
         def _record_error(self, e, name):
             self.errors.append((e, traceback.format_exc()))
-            self.message.value = (f"<span style='color:#b00'><b>Internal error</b> in the {name} callback: "
-                                  f"{html.escape(type(e).__name__)}: {html.escape(str(e))} "
-                                  "(recorded in ui.last_error)</span>")
+            self.message.value = (f"<div style='{_MESSAGE_STYLE};overflow-y:auto'><b>Internal error</b> in the "
+                                  f"{name} callback: {html.escape(type(e).__name__)}: {html.escape(str(e))} "
+                                  "(recorded in ui.last_error)</div>")
 
         def _reject(self, name, message):
+            """Refuse a typed value: the box goes back to the value in use (the slider's, which the
+            plot shows) and the control's own line of the message area explains why."""
             self.rejection = message
-            cur = self.state[{"h1": "h1_mm", "h2": "h2_mm", "m": "m_kg", "T": "T_C"}[name]] if self.state else None
-            unit = self.spec[name][0]
-            shown_unit = "°C" if unit == "degC" else unit
-            kept = (f" The plot still shows {name} = {format(cur, self.spec[name][3])} {shown_unit}."
-                    if cur is not None else "")
-            self.message.value = (f"<span style='color:#b00'><b>Not updated:</b> {html.escape(message)}."
-                                  f"{html.escape(kept)}</span>")
+            self.rejections[name] = message
+            if name in self.boxes:
+                self._sync_box(name)
+            self._show_messages()
+
+        def _show_messages(self):
+            """One line per control holding a refused value, in control order (or the typing hint when
+            there is none), in an area of fixed height: a message never moves the plot. Each line
+            is the refusal without the range's source (shown beside the T control); the full text
+            is its tooltip and stays in ``rejections``."""
+            lines = []
+            if not self.rejections:
+                lines.append(f"<div style='color:#666'>{html.escape(TYPING_HINT)}</div>")
+            for name in self.boxes:
+                msg = self.rejections.get(name)
+                if msg is None:
+                    continue
+                unit = self.spec[name][0]
+                shown_unit = "°C" if unit == "degC" else unit
+                cur = format(self.sliders[name].value, self.spec[name][3])
+                text = (f"Not updated: {msg.replace(f' ({VALIDITY_SOURCE})', '')} — the box is back at {cur} "
+                        f"{shown_unit}, the value in use.")
+                lines.append(f"<div class='rotorlib-message-{name}' title='{html.escape(msg, quote=True)}' "
+                             f"style='white-space:nowrap;overflow:hidden;text-overflow:ellipsis'>"
+                             f"{html.escape(text)}</div>")
+            self.message.value = (f"<div style='{_MESSAGE_STYLE}'>" + "".join(lines) + "</div>")
 
         def _set_t_source(self):
             lo, hi = temperature_range_c(self.material.value)
@@ -496,6 +592,7 @@ def _make_ui_class():
         def _on_slider(self, name, change):
             if self._hold:
                 return
+            self.rejections.pop(name, None)
             self._sync_box(name)
             self.update()
 
@@ -512,6 +609,7 @@ def _make_ui_class():
             except ValueError as e:
                 self._reject(name, str(e))
                 return
+            self.rejections.pop(name, None)
             self._hold = True
             try:
                 self.sliders[name].value = v      # inside the slider's range: no clamping
@@ -520,6 +618,7 @@ def _make_ui_class():
             self.update()
 
         def _on_material(self, name, change):
+            self.rejections.pop("T", None)        # the T range changed with the material
             lo, hi = temperature_range_c(change["new"])
             self._set_t_source()
             self._hold = True
@@ -566,7 +665,8 @@ def _make_ui_class():
             try:
                 v = check_inputs(**self.values(), case=self.case)
             except ValueError as e:   # unreachable from the widgets (they stay inside the ranges)
-                self._reject("T", str(e))
+                self.rejection = str(e)
+                self.message.value = f"<div style='{_MESSAGE_STYLE}'>Not updated: {html.escape(str(e))}</div>"
                 return None
             t0 = time.perf_counter()
             st = explorer_state(*v, self.material.value, self.case)
@@ -581,25 +681,26 @@ def _make_ui_class():
                 # store the image as a bare base64 string the browser cannot load -- and the view asks
                 # for a full draw when it initialises.
                 self.canvas.blit()
-            self.message.value = ""
-            for name in self.boxes:               # a box left holding a refused text shows the value again
+            for name in self.boxes:               # every box shows the value in use
                 self._sync_box(name)
+            self._show_messages()
             band = self.band_peak(st) if self.band_peak is not None else None
             self.summary.value = readout_html(st, self.reference, self.compute_ms, band)
             return st
 
         def still(self):
-            """Display a still of the current figure with a note that the controls need a live
-            kernel (shown by static renderings such as nbconvert HTML; hidden by CSS where the live
-            canvas renders)."""
-            note = (f"A still of the {self.case} explorer's default state. This is a static rendering: the "
-                    "sliders and text boxes need a live kernel (open the notebook in JupyterLab, or run "
-                    "voila notebooks/10_explorer.ipynb from the repository root).")
-            display(HTML(still_html(self.fig, note)))
+            """Display a still of the current figure with a one-line hint that the controls need a
+            live kernel (:data:`STILL_HINT`; shown by static renderings and reopened notebooks, hidden
+            by CSS where the live canvas renders)."""
+            display(HTML(still_html(self.fig, STILL_HINT.format(case=self.case))))
 
         def _ipython_display_(self, **kwargs):
-            display(w.VBox._repr_mimebundle_(self, **kwargs), raw=True)   # the live widget
-            self.still()                                                   # its static stand-in
+            self.display_live(**kwargs)   # the live widget
+            self.still()                  # its static stand-in
+
+        def display_live(self, **kwargs):
+            """Display the live widget alone, without the still (the dashboard: always live)."""
+            display(w.VBox._repr_mimebundle_(self, **kwargs), raw=True)
 
     return ExplorerUI
 

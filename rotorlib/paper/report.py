@@ -20,7 +20,7 @@ FIGURES = [  #: (function name in rotorlib.paper.figures, output file stem) in t
     "fig05a_campbell", "fig05b_auxiliary_campbell", "fig05c_campbell_3d", "fig06_primary_vs_compound",
     "fig07_dof_vs_gep", "fig08_didactic_mesh", "fig09_bearing_comparison", "fig10_transmissibility",
     "fig11_commercial_mesh", "fig12a_commercial_z", "fig12b_commercial_x",
-    # not in the paper (issue 8): stability
+    # not in the paper: stability (notebook 11)
     "fig13a_stability_didactic", "fig13b_stability_commercial", "fig13c_campbell_commercial",
     "fig14a_campbell_damping", "fig14b_root_locus_commercial",
 ]
@@ -121,11 +121,21 @@ def summary():
     c["rotor_mass_kg"] = float(cases.rotor("commercial").mass)
     d["rotor_mass_kg"] = float(cases.rotor("didactic").mass)
     _service_summary(out)
+    _time_summary(out)
     return _round(out)
 
 
+def _time_summary(out):
+    """The rotor in time (notebooks 15, 16): run-up peaks and the nonlinear oil-whip threshold, from
+    the cached runs of :mod:`rotorlib.paper.time_cases` (tests/test_time_cases.py checks the cache)."""
+    from . import time_cases
+    t = time_cases.summary()
+    out["didactic"]["runup"] = t["didactic"]["runup"]
+    out["commercial"]["whip"] = t["commercial"]["whip"]
+
+
 def _service_summary(out):
-    """Design for service (issue 9, notebook 12): robust optima over the temperature band, the
+    """Design for service (notebook 12): robust optima over the temperature band, the
     nominal optimum's band-worst peak, bounds flags, sheet strain and the commercial area for 1 mm sag."""
     from . import design
     for case in cases.CASES:
@@ -304,6 +314,26 @@ def _stability_rows(d, c):
     return rows
 
 
+def _time_rows(d, c):
+    """claims.md rows on the rotor in time (notebooks 15, 16), from summary.json."""
+    if "runup" not in d or "whip" not in c:
+        return []
+    w = c["whip"]
+    rows = [("Oil whip (Sec. 6: journal bearing unstable 'above 10 000 rpm'): threshold of the nonlinear "
+             "(Ocvirk) film in time, commercial rotor, calibrated bearing (not in the paper)", "10000 rpm",
+             f"{w['nonlinear_onset_rpm']:.0f} rpm (linear onset, complex modes: {w['linear_onset_rpm']:.0f} rpm)",
+             w["nonlinear_onset_rpm"] / 10000.0),
+            ("... the linear onset itself, complex modes", "10000 rpm", f"{w['linear_onset_rpm']:.0f} rpm",
+             w["linear_onset_rpm"] / 10000.0)]
+    for kind, lab in (("roller", "roller bearing"), ("ve", "VE optimum")):
+        ru = d["runup"][kind]
+        txt = "; ".join(f"{a} rad/s^2: {v['peak_m'] / v['steady_peak_m']:.3f} at {v['peak_rpm']:.0f} rpm"
+                        for a, v in ru.items())
+        rows.append((f"Run-up through the first critical, {lab}, 300-6000 rpm: peak / steady-state peak "
+                     "(not in the paper)", "-", txt, float("nan")))
+    return rows
+
+
 def claims_markdown(s, t=None):
     """claims.md: each claim of the paper, our value and the ratio ours / paper (only where the
     paper gives a number). ``t``: :func:`timings` (optional)."""
@@ -337,7 +367,7 @@ def claims_markdown(s, t=None):
         ("... the robust (worst-over-band) Butylic optimum: its worst peak / the 25 °C optimum's, didactic; commercial", "-",
          f"{d['robust']['Butylic']['worst_peak_m'] / d['ve']['band_worst_peak_m']:.3f}; "
          f"{c['robust']['Butylic']['worst_peak_m'] / c['ve']['band_worst_peak_m']:.3f}", float("nan")),
-    ] + _stability_rows(d, c) + [
+    ] + _stability_rows(d, c) + _time_rows(d, c) + [
         ("Transmissibility also reduced (Fig. 10): peak, roller bearing -> VE support (the paper gives no number)",
          "reduced",
          f"{d['roller']['transmissibility_peak']:.3g} -> {d['ve']['transmissibility_peak']:.3g} "
