@@ -85,7 +85,7 @@ def system_matrices(system, spin, trial_omega=None):
     """
     r = system.rotor
     if trial_omega is None:
-        if not all(s.viscous for _, s in system.supports):
+        if not all(getattr(s, "viscous", False) is True for _, s in system.supports):
             raise ValueError("trial_omega [rad/s] is needed: some supports depend on frequency "
                              "(use auxiliary_campbell or natural_frequencies_fd)")
         M, K, C = r.M.copy(), r.K.astype(complex), spin * r.G
@@ -794,7 +794,7 @@ def _warm_row(system, lay, s, trial_omega, hist, prev, n_rot):
         pred = lam1 + (lam1 - lam0) * (s - s1) / (s1 - s0)     # secant prediction of the eigenvalues
         V = np.column_stack([X1, X0])
     fam = _PENCILS.get(id(system))
-    if trial_omega is None and all(sup.viscous for _, sup in system.supports):
+    if trial_omega is None and all(getattr(sup, "viscous", False) is True for _, sup in system.supports):
         if fam is None or fam[0] is not system:
             _PENCILS.clear()
             fam = _PENCILS[id(system)] = (system, PencilFamily(system, lay))

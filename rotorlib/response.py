@@ -296,6 +296,7 @@ def response_direct(system, omega, probe=None, dofs=None, method="banded"):
     """
     _check_system(system)
     omega = checks.speeds("omega", omega)
+    system.check_restrained(omega, "the response")
     if method not in ("banded", "dense"):
         raise ValueError(f"method must be 'banded' or 'dense'; got {method!r}")
     out = _outputs(system, probe, dofs, n_max=system.n_composed)
@@ -345,6 +346,7 @@ def response_modal_dof(system, omega, probe=None, dofs=None):
     """
     _check_system(system)
     omega = checks.speeds("omega", omega)
+    system.check_restrained(omega, "the response")
     out = _outputs(system, probe, dofs, n_max=system.n_composed)
     Mc, Gc, Kc = system.composed_matrices(omega)
     Mhat = Mc - 1j * Gc
@@ -471,6 +473,7 @@ def response_gep_modal(system, omega, probe=None, dofs=None, n_modes=None, max_f
     """
     _check_system(system)
     omega = checks.speeds("omega", omega)
+    system.check_restrained(omega, "the response")
     out = _outputs(system, probe, dofs)
     if primary is not None and not (isinstance(primary, PrimarySystem) and _compatible(primary.system, system)):
         raise ValueError("primary must be a PrimarySystem built on the same rotor and support nodes as system")
@@ -568,6 +571,8 @@ class LowRankGEP:
     def __init__(self, system, omega, probe=None, dofs=None, reference_stiffness=DEFAULT_REFERENCE):
         self.system = system
         self.omega = checks.speeds("omega", omega)
+        if isinstance(system, RotorSystem) and system.supports:
+            system.check_restrained(self.omega, "the response")
         self.primary = PrimarySystem(system, reference_stiffness)
         self.k_ref = self.primary.k_ref
         self.out = _outputs(system, probe, dofs)

@@ -238,7 +238,8 @@ class ChainSupport:
     @property
     def viscous(self):
         """True when the dynamic stiffness is exactly K(spin) + i omega C(spin)."""
-        return self.n_internal == 0 and all(s.viscous for s in self.springs)
+        # a user spring that does not say it is viscous (no ``viscous`` attribute) is treated as not viscous
+        return self.n_internal == 0 and all(getattr(s, "viscous", False) is True for s in self.springs)
 
     @property
     def isotropic(self):

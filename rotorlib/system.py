@@ -10,6 +10,8 @@ from . import checks
 from .rotor import Rotor
 from .supports import ChainSupport
 
+RESTRAINT_RTOL = 1e-10   #: least rigid-block dynamic stiffness, relative to ||K||_1 / ||M||_1 [-] (check_restrained)
+
 
 @dataclass(frozen=True)
 class Unbalance:
@@ -131,6 +133,78 @@ class RotorSystem:
                                       np.zeros((0, 2), dtype=int))
             nxt += 2 * s.n_internal
         self.n_composed = nxt
+
+    # ------------------------------------------------------------------ rigid-body freedom
+    def rigid_body_basis(self):
+        """The rotor's four rigid-body motions (two translations, two tilts), M-orthonormal, (n, 4).
+
+        The eigenvectors of the free shaft's (K, M) with the four least eigenvalues (zero up to
+        rounding); computed once per system.
+
+        Notebook: 05_campbell.ipynb
+        """
+        if getattr(self, "_rigid_basis", None) is None:
+            import scipy.linalg
+            M, K = self.rotor.M, self.rotor.K
+            _, vec = scipy.linalg.eigh(K, M, subset_by_index=[0, 3])
+            self._rigid_basis = vec
+        return self._rigid_basis
+
+    def check_restrained(self, omega, what="the response"):
+        """Refuse speeds at which the supports leave a rigid-body motion unrestrained to rounding.
+
+        A free rotor, one on a single support (it pivots) or one on supports of negligible
+        stiffness has rigid-body motions that only its inertia resists. With R the rotor's
+        rigid-body basis (:meth:`rigid_body_basis`, R^T M R = I), the rigid block of the dynamic
+        stiffness is D(Omega) = R^T K_eq(Omega) R - Omega^2 R^T (M - i G1) R [rad^2/s^2]; when its
+        least singular value is below ``RESTRAINT_RTOL`` x ||K||_1 / ||M||_1 the composed system is
+        singular to rounding at that speed (a condition number above ~1e10), and the solution would
+        be noise, so a ValueError names the speed and the least speed that can be computed.
+
+        Parameters
+        ----------
+        omega : array_like
+            Speeds [rad/s].
+        what : str
+            What is being computed (for the message).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from rotorlib import rotor_example, RotorSystem
+        >>> s = rotor_example()
+        >>> s.check_restrained(np.array([10.0, 100.0]))       # two bearings: restrained
+        >>> free = RotorSystem(s.rotor, [])
+        >>> try:
+        ...     free.check_restrained(np.array([1e-3]))
+        ... except ValueError as e:
+        ...     print(str(e).split(" for ")[0])
+        omega [rad/s] must be >= 0.403 rad/s
+
+        Notebook: 05_campbell.ipynb
+        """
+        omega = checks.speeds("omega", omega)
+        R = self.rigid_body_basis()
+        M, K, G = self.rotor.M, self.rotor.K, self.rotor.G
+        scale = float(np.abs(K).sum(axis=0).max()) / float(np.abs(M).sum(axis=0).max())
+        tol = RESTRAINT_RTOL * scale
+        D = np.zeros((len(omega), 4, 4), dtype=complex)
+        if self.supports:
+            blocks = self.support_stiffness_blocks(omega)
+            for j, (node, _) in enumerate(self.supports):
+                r = R[4 * node:4 * node + 2]
+                D += np.einsum("ia,fij,jb->fab", r, blocks[:, j], r)
+        D -= (omega ** 2)[:, None, None] * (np.eye(4) - 1j * (R.T @ G @ R))[None]
+        smin = np.linalg.svd(D, compute_uv=False)[:, -1]
+        bad = np.flatnonzero(smin <= tol)
+        if bad.size:
+            i = int(bad[0])
+            free = int(np.sum(np.linalg.svd(D[i] + (omega[i] ** 2) * np.eye(4), compute_uv=False) <= tol))
+            checks.error(f"omega [rad/s] must be >= {np.sqrt(tol):.3g} rad/s for {what} of a rotor whose supports "
+                         f"leave {free} of its 4 rigid-body motions unrestrained (a free rotor, or one pivoting on a "
+                         f"single support): below that speed its dynamic stiffness is singular to rounding "
+                         f"(rigid block {smin[i]:.3g} rad^2/s^2 against the tolerance {tol:.3g}); got {omega[i]!r} "
+                         f"(at index {i}). Support the rotor at two or more places, or ask for higher speeds")
 
     def __repr__(self):
         return (f"RotorSystem({self.rotor!r}, {len(self.supports)} supports, {len(self.unbalances)} unbalances, "

@@ -57,3 +57,49 @@ def test_rigid_tolerance_is_relative():
     for f in (1e-6, 1.0, 1e6):
         lam, _, n_rigid = modal._modes_dense(f * M, f * C, f * K, 1e-3)
         assert n_rigid == 4
+
+
+def _mp_solve(Z, f, dps=40):
+    """Z q = f in mpmath at ``dps`` digits: an independent, rounding-free reference."""
+    import mpmath
+    with mpmath.workdps(dps):
+        A = mpmath.matrix([[mpmath.mpc(complex(z)) for z in row] for row in Z])
+        b = mpmath.matrix([mpmath.mpc(complex(v)) for v in f])
+        x = mpmath.lu_solve(A, b)
+        return np.array([complex(v) for v in x])
+
+
+def _small(supports):
+    rotor = rl.Rotor([rl.ShaftSection(0.5, 0.02)], [rl.Disc(0.25, 0.1, 0.02)], n_elements=4, nodes_at=[0.05, 0.45])
+    return rl.RotorSystem(rotor, supports, [rl.Unbalance(0.25, 1e-5)], probes=[0.45])
+
+
+@pytest.mark.parametrize("name,supports", [("free-free", []),
+                                           ("one bearing (pivoting)", [(0.05, rl.LinearBearing(5e6))]),
+                                           ("LinearBearing(1e-300)", [(0.05, rl.LinearBearing(1e-300)),
+                                                                      (0.45, rl.LinearBearing(1e-300))])])
+def test_unrestrained_rotor_response_is_right_or_refused(name, supports):
+    """Above the stated least speed the response equals a 40-digit solve of the same equations; below
+    it the call is refused with a message that names omega, the least speed and why (no noise returned)."""
+    system = _small(supports)
+    with pytest.raises(ValueError, match=r"omega \[rad/s\] must be >= .* rigid-body motions unrestrained"):
+        rl.response_direct(system, np.array([1e-3, 10.0]), probe=0.45)
+    msg = ""
+    try:
+        system.check_restrained(np.array([1e-6]))
+    except ValueError as e:
+        msg = str(e)
+    least = float(msg.split(">= ")[1].split(" rad/s")[0])
+    for w in (3 * least, 10.0, 300.0):
+        got = rl.response_direct(system, np.array([w]), probe=0.45).q[0]
+        Mc, Gc, Kc = system.composed_matrices(np.array([w]))
+        Z = Kc[0] - w ** 2 * (Mc - 1j * Gc)
+        f = np.zeros(system.n_composed, dtype=complex)
+        f[:system.n] = system.unbalance_force(np.array([w]))[0]
+        ref = _mp_solve(Z, f)[system.probe_dofs(0.45)]
+        np.testing.assert_allclose(got, ref, rtol=1e-5)
+
+
+def test_restrained_rotor_is_never_refused():
+    s = rl.rotor_example()
+    s.check_restrained(np.array([0.0, 1e-9, 1.0, 1e4]))       # two bearings hold every rigid-body motion
