@@ -649,9 +649,14 @@ def _make_ui_class():
             """Act as a user: type ``value`` into control ``name`` ('h1', 'h2', 'm', 'T') and press
             Enter, or pick a material (``name='material'``). Returns the state shown afterwards."""
             if name == "material":
+                if not isinstance(value, str) or value not in self.material.options:
+                    checks.fail("material", None, f"be one of {tuple(self.material.options)}", repr(value))
                 self.material.value = value
             elif name in self.boxes:
                 box = self.boxes[name]
+                if not isinstance(value, (str, int, float, np.integer, np.floating)) or isinstance(value, bool):
+                    checks.fail(name, None, "be what a user types: a str or a real number", repr(value),
+                                kind=checks.InputTypeError)
                 text = value if isinstance(value, str) else repr(float(value))
                 if box.value == text:          # retyping the same text sends no change: force one
                     self._hold, box.value, self._hold = True, "", False
