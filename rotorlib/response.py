@@ -540,6 +540,9 @@ class ForwardCoefficients(NamedTuple):
     o1: np.ndarray
 
 
+LOWRANK_MAX_BYTES = 2 * 2 ** 30   #: most memory [bytes] a LowRankGEP set-up may allocate (2 GiB)
+
+
 class LowRankGEP:
     """Route (4): exact GEP by the Woodbury identity on a fixed speed grid.
 
@@ -571,13 +574,17 @@ class LowRankGEP:
     def __init__(self, system, omega, probe=None, dofs=None, reference_stiffness=DEFAULT_REFERENCE):
         self.system = system
         self.omega = checks.speeds("omega", omega)
-        if isinstance(system, RotorSystem) and system.supports:
-            system.check_restrained(self.omega, "the response")
         self.primary = PrimarySystem(system, reference_stiffness)
         self.k_ref = self.primary.k_ref
         self.out = _outputs(system, probe, dofs)
         sd = system.support_dofs
         n, r, nf = system.n, len(sd), len(self.omega)
+        need = 16.0 * nf * (2 * n * (r + 1) + len(self.out) * (2 * r + 2))   # right-hand sides, solves, kept blocks
+        if need > LOWRANK_MAX_BYTES:
+            checks.error(f"LowRankGEP would need ~{need / 2 ** 30:.3g} GiB for {nf} speeds x {len(self.out)} output "
+                         f"DOFs (limit LOWRANK_MAX_BYTES = {LOWRANK_MAX_BYTES / 2 ** 30:.3g} GiB): omega [rad/s] must "
+                         f"have fewer speeds, or ask for fewer outputs (probe [m] or dofs)")
+        system.check_restrained(self.omega, "the response")
         rhs = np.zeros((nf, n, r + 1), dtype=complex)
         rhs[:, sd, np.arange(r)] = 1.0
         rhs[:, :, r] = system.unbalance_force(self.omega)
