@@ -34,6 +34,11 @@ class Modes:
         Right eigenvectors on the composed system's DOFs (rotor DOFs first).
     whirl : list of str
         'forward' or 'backward' (from the rotor nodes' orbits).
+    n_rigid : int
+        Rigid-body modes [-] found and left out of the modes: zero eigenvalue pairs of the state
+        matrix (|s| <= :data:`RIGID_RTOL` x sqrt(||K|| / ||M||), a scale-aware test), e.g. 4 for
+        a free-free rotor at rest, 2 for a rotor pivoting on one bearing. Their computed
+        frequencies and damping ratios are rounding noise, so they are counted, not reported.
 
     Notebook: 05_campbell.ipynb
     """
@@ -42,6 +47,7 @@ class Modes:
     eigenvalues: np.ndarray
     shapes: np.ndarray
     whirl: list
+    n_rigid: int = 0
 
     @property
     def damped_frequency(self):
@@ -79,7 +85,7 @@ def system_matrices(system, spin, trial_omega=None):
     """
     r = system.rotor
     if trial_omega is None:
-        if not all(s.viscous for _, s in system.supports):
+        if not all(getattr(s, "viscous", False) is True for _, s in system.supports):
             raise ValueError("trial_omega [rad/s] is needed: some supports depend on frequency "
                              "(use auxiliary_campbell or natural_frequencies_fd)")
         M, K, C = r.M.copy(), r.K.astype(complex), spin * r.G
@@ -117,24 +123,157 @@ LOCATE_TOL = 1e-6         #: relative residual of a Ritz pair that only bounds t
 BACKWARD_TOL = 1e-9       #: backward error of a returned mode on (K + s C + s^2 M) q = 0
 TRUST_RATIO = 3.0         #: a mode missed below the k-th frequency wd_k would need |Re s| >= TRUST_RATIO wd_k
 KRYLOV_MAX = 600          #: largest Krylov space before falling back to the dense eigensolver
-KRYLOV_SHARE = 0.4        #: ... or share of the state-space size 2 N (beyond it dense eig is cheaper)
+KRYLOV_SHARE = 0.6        #: ... or share of the state-space size 2 N (beyond it dense eig is cheaper)
 DOUBT_ZETA = 0.9          #: a heavily damped mode (zeta >= this) near the shift sends the analysis to dense
 
 
-def _finish(system, spin, lam, vec, n_modes):
-    """Sort by damped frequency, keep n_modes, normalise the shapes, label the whirl."""
+CLUSTER_RTOL = 1e-8   #: eigenvalues this close (relative) form one multiple eigenvalue (a degenerate eigenspace)
+
+
+def clusters(lam, rtol=CLUSTER_RTOL):
+    """Runs of consecutive eigenvalues equal to ``rtol`` (relative): the degenerate eigenspaces.
+
+    Parameters
+    ----------
+    lam : array_like (m,)
+        Eigenvalues [1/s] (or frequencies [rad/s]), sorted by damped frequency.
+    rtol : float
+        Relative distance [-] under which two neighbours count as one multiple eigenvalue.
+
+    Returns
+    -------
+    list of range
+        One range of indices per cluster, singletons included, covering 0..m-1 in order.
+
+    Examples
+    --------
+    >>> [list(r) for r in clusters([1.0, 1.0 + 1e-12, 2.0, 3.0])]
+    [[0, 1], [2], [3]]
+
+    Notebook: 05_campbell.ipynb
+    """
+    lam = np.asarray(lam)
+    out, i = [], 0
+    while i < len(lam):
+        j = i + 1
+        while j < len(lam) and np.isfinite(lam[j]) and abs(lam[j] - lam[j - 1]) <= rtol * max(abs(lam[j]), abs(lam[i])):
+            j += 1
+        out.append(range(i, j))
+        i = j
+    return out
+
+
+def whirl_basis(system, Q):
+    """Basis of a degenerate eigenspace ordered from most backward to most forward whirl.
+
+    The eigensolver returns an arbitrary (possibly non-orthogonal) basis inside a multiple
+    eigenvalue's eigenspace -- which one depends on the LAPACK build, the CPU kernel and the
+    thread count. This replaces it by a basis defined by the space alone: the stationary
+    vectors of the forward-whirl fraction sum |w + i u|^2 / sum (|w + i u|^2 + |w - i u|^2)
+    over the rotor nodes (a generalised Hermitian eigenproblem on the space), i.e. the
+    circular backward and forward orbits of an isotropic rotor at rest.
+
+    Parameters
+    ----------
+    system : RotorSystem
+    Q : ndarray (n_composed, d)
+        Any basis of the eigenspace [-] (d >= 1).
+
+    Returns
+    -------
+    ndarray (n_composed, d)
+        Columns of unit norm, most backward first (the backward branch is the lower one
+        once the rotor spins).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotorlib.paper import cases
+    >>> s = cases.system("didactic", "roller")
+    >>> m = modal_analysis(s, 0.0, n_modes=2, method="dense")
+    >>> mixed = m.shapes @ np.array([[1.0, 0.9], [0.3j, 1.0]])   # another basis of the same pair
+    >>> B = whirl_basis(s, mixed)
+    >>> _whirl(s, B)
+    ['backward', 'forward']
+
+    Notebook: 05_campbell.ipynb
+    """
+    Q = np.linalg.qr(np.asarray(Q, dtype=complex))[0]
+    n = system.rotor.n_dof
+    fwd, bwd = Q[1:n:4] + 1j * Q[0:n:4], Q[1:n:4] - 1j * Q[0:n:4]
+    Af, Ab = fwd.conj().T @ fwd, bwd.conj().T @ bwd
+    try:
+        _, Y = sla.eigh(Af, Af + Ab)          # ascending forward fraction: most backward first
+    except np.linalg.LinAlgError:             # the space does not move the rotor's translations
+        return Q
+    V = Q @ Y
+    return V / np.linalg.norm(V, axis=0)
+
+
+def _canonical(system, lam, vec):
+    """Replace the basis of every degenerate eigenspace by :func:`whirl_basis` (in place order)."""
+    for r in clusters(lam):
+        if len(r) > 1:
+            sl = slice(r.start, r.stop)
+            vec[:, sl] = whirl_basis(system, vec[:, sl])
+    return vec
+
+
+def _finish(system, spin, lam, vec, n_modes, n_rigid=0):
+    """Sort by damped frequency, keep n_modes, fix the basis of degenerate eigenspaces, normalise
+    the shapes, label the whirl."""
     order = np.argsort(lam.imag)
-    lam, vec = lam[order], vec[:, order]
+    lam, vec = lam[order], np.array(vec[:, order], dtype=complex)
     if n_modes is not None:
+        # a cluster cut by n_modes is completed first, so that its basis is that of the whole space
+        cl = clusters(lam)
+        stop = next((r.stop for r in cl if r.stop >= n_modes), len(lam))
+        lam, vec = lam[:stop], _canonical(system, lam[:stop], vec[:, :stop])
         lam, vec = lam[:n_modes], vec[:, :n_modes]
+    else:
+        vec = _canonical(system, lam, vec)
     # normalise each shape to unit max translation, real-valued at its largest entry
     idx = np.argmax(np.abs(vec[:system.rotor.n_dof]), axis=0)
     vec = vec / vec[idx, np.arange(vec.shape[1])]
-    return Modes(spin, lam, vec, _whirl(system, vec))
+    return Modes(spin, lam, vec, _whirl(system, vec), n_rigid=int(n_rigid))
+
+
+RIGID_RTOL = 1e-6   #: |s| below this x sqrt(||K||_1 / ||M||_1) is a rigid-body (zero) eigenvalue [-]
+
+
+def rigid_tolerance(M, K):
+    """|s| [1/s] at or below which an eigenvalue of (M, C, K) is a rigid-body zero eigenvalue.
+
+    A zero eigenvalue of the state matrix (a Jordan block for a rigid-body motion) comes out of
+    the eigensolver as rounding noise of size ~ sqrt(eps) x the spectrum's scale
+    sqrt(||K|| / ||M||) (1.5e-3 rad/s for a 1.2 m free steel rotor, with a random damping
+    ratio up to 0.71); the tolerance is :data:`RIGID_RTOL` (70 x that noise) times the scale.
+
+    Parameters
+    ----------
+    M, K : ndarray (N, N)
+        Mass [kg] and stiffness [N/m] matrices.
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> round(rigid_tolerance(np.eye(2), 1e10 * np.eye(2)), 12)    # 1e-6 x 1e5 rad/s
+    0.1
+
+    Notebook: 05_campbell.ipynb
+    """
+    nM = float(np.abs(M).sum(axis=0).max())
+    nK = float(np.abs(K).sum(axis=0).max())
+    return RIGID_RTOL * float(np.sqrt(nK / nM)) if nM > 0 else 0.0
 
 
 def _modes_dense(M, C, K, min_frequency):
-    """Every mode with wd > min_frequency: dense eig of the (2N, 2N) state matrix."""
+    """Every mode with wd > min_frequency: dense eig of the (2N, 2N) state matrix, and the number
+    of rigid-body modes (zero eigenvalue pairs, :func:`rigid_tolerance`), which are left out."""
     n = M.shape[0]
     Minv = np.linalg.inv(M)
     Asys = np.zeros((2 * n, 2 * n), dtype=complex)
@@ -142,8 +281,9 @@ def _modes_dense(M, C, K, min_frequency):
     Asys[n:, :n] = -Minv @ K
     Asys[n:, n:] = -Minv @ C
     lam, vec = np.linalg.eig(Asys)
-    keep = lam.imag > min_frequency
-    return lam[keep], vec[:n, keep]
+    rigid = np.abs(lam) <= rigid_tolerance(M, K)
+    keep = (lam.imag > min_frequency) & ~rigid
+    return lam[keep], vec[:n, keep], int(rigid.sum()) // 2
 
 
 class _ShiftInvert:
@@ -313,6 +453,9 @@ def _krylov(op, n_modes, min_frequency, rng):
         if j == 0:
             continue
         lam = lam_all[:j]
+        if np.any(np.abs(lam) <= getattr(op, "rigid_tol", 0.0)):
+            _LAST["doubt"] = "rigid-body mode"           # zero eigenvalues: counted by the dense solver
+            return None, None
         radius = float(np.abs(lam[-1] - op.sigma))
         pos = np.nonzero(lam.imag > min_frequency)[0]
         if len(pos) < n_modes:
@@ -351,6 +494,7 @@ def _modes_shift_invert(system, M, C, K, n_modes, min_frequency, seed=0):
     lay = banded_layout(system)
     rng = np.random.default_rng(seed)
     op = _ShiftInvert(lay, M, C, K)
+    op.rigid_tol = rigid_tolerance(M, K)
     op.ws = op.frequency_scale(n_modes, rng)
     _LAST["ws"] = op.ws
     found, estimate = _krylov(op, n_modes, min_frequency, rng)
@@ -364,7 +508,7 @@ def _modes_shift_invert(system, M, C, K, n_modes, min_frequency, seed=0):
     lam, shapes = found
     if np.max(op.backward_error(lam, shapes)) > BACKWARD_TOL:
         return None
-    return lam, shapes[lay.position]
+    return lam, shapes[lay.position], 0
 
 
 @single_threaded
@@ -427,11 +571,13 @@ def modal_analysis(system, spin=0.0, trial_omega=None, n_modes=None, min_frequen
     use_si = method == "shift-invert" or (method == "auto" and n_modes is not None
                                            and 2 * M.shape[0] > AUTO_SHIFT_INVERT)
     _LAST.clear()
-    found = _modes_shift_invert(system, M, C, K, n_modes, min_frequency) if use_si else None
+    # one mode more than asked, so that a double eigenvalue cut by n_modes gets its whole eigenspace
+    found = _modes_shift_invert(system, M, C, K, n_modes + 1, min_frequency) if use_si else None
     _LAST["method"] = "shift-invert" if found is not None else "dense"
     if found is None:
         found = _modes_dense(M, C, K, min_frequency)
-    return _finish(system, spin, *found, n_modes)
+    lam, vec, n_rigid = found
+    return _finish(system, spin, lam, vec, n_modes, n_rigid)
 
 
 def mac(a, b):
@@ -451,12 +597,65 @@ def mac(a, b):
 
 
 TRACK_EXTRA = 4      #: modes computed beyond n_modes at each spin, so a tracked branch can leave the lowest n
-TRACK_MAC_MIN = 0.5  #: below this best MAC a spin is recomputed with a larger pool
-TRACK_DEGENERATE_RTOL = 1e-8  #: frequencies this close (relative) at a spin form a double mode for tracking
+TRACK_MAC_MIN = 0.5  #: below this best score a spin is recomputed with a larger pool
+TRACK_DEGENERATE_RTOL = CLUSTER_RTOL  #: frequencies this close (relative) at a spin form a double mode for tracking
+MAX_SPINS = 100_000  #: most spin speeds one campbell call accepts (work ~ n_spins modal analyses)
+
+
+def _orth(X):
+    """Orthonormal basis of the columns of X (one column: X / |X|)."""
+    if X.shape[1] == 1:
+        return X / max(float(np.linalg.norm(X)), 1e-300)
+    return np.linalg.qr(X)[0]
+
+
+def subspace_scores(prev, prev_groups, cur, cur_groups):
+    """Shape correlation of tracked branches with new modes that ignores the basis of a degenerate space.
+
+    A branch group g (columns of ``prev`` spanning one eigenspace, orthonormal basis P_g) and a
+    cluster h of new modes (orthonormal basis Q_h) score ||Q_h^H P_g||_F^2 / min(d_g, d_h) --
+    the mean squared cosine of their principal angles, which is the MAC (:func:`mac`) for two
+    single modes. Every column of g gets that score with every column of h, so no choice of
+    basis inside a multiple eigenvalue can move an assignment.
+
+    Parameters
+    ----------
+    prev : ndarray (n, p)
+        Shapes of the tracked branches [-].
+    prev_groups : list of sequences of int
+        Partition of 0..p-1 into eigenspaces.
+    cur : ndarray (n, q)
+        Shapes of the new modes [-].
+    cur_groups : list of sequences of int
+        Partition of 0..q-1 into eigenspaces (e.g. :func:`clusters` of the eigenvalues).
+
+    Returns
+    -------
+    ndarray (p, q)
+        Scores in [0, 1].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> e = np.eye(3)
+    >>> a = e[:, :2] @ np.array([[1.0, 1.0], [0.0, 0.1]])      # a skewed basis of span(e0, e1)
+    >>> subspace_scores(a, [[0, 1]], e, [[0], [1], [2]]).round(6).tolist()
+    [[1.0, 1.0, 0.0], [1.0, 1.0, 0.0]]
+
+    Notebook: 05_campbell.ipynb
+    """
+    S = np.zeros((prev.shape[1], cur.shape[1]))
+    Qs = [(list(h), _orth(cur[:, list(h)])) for h in cur_groups]
+    for g in prev_groups:
+        g = list(g)
+        P = _orth(prev[:, g])
+        for h, Q in Qs:
+            S[np.ix_(g, h)] = np.sum(np.abs(Q.conj().T @ P) ** 2) / min(len(g), len(h))
+    return S
 
 
 @single_threaded
-def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="auto"):
+def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="auto", progress=False, warm=True):
     """Campbell diagram: damped natural frequencies [rad/s] against spin, (n_spins, n_modes).
 
     For viscous supports this is exact; for frequency-dependent supports use
@@ -466,20 +665,32 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
     ----------
     system : RotorSystem
     spins : array_like
-        Spin speeds [rad/s], >= 0 (in the order the branches are followed).
+        Spin speeds [rad/s], >= 0, at most :data:`MAX_SPINS` of them. Any order: the branches
+        are followed in increasing spin and the rows returned in the order given.
     n_modes : int
         Branches [-], >= 1.
     trial_omega : float, optional
         [rad/s], see :func:`modal_analysis`.
     track : bool
-        True (default): column j follows one branch -- the j-th lowest mode at the first spin --
-        across the spins by shape correlation (MAC, :func:`mac`) with the previous spin, so
-        that a forward and a backward branch keep their columns where they cross (a column's
-        frequency may then rise above another's). The two branches of a double mode at the
-        first spin (e.g. at rest) are ordered by their frequencies at the second. False: column j is the j-th lowest mode at
-        each spin (branches swap columns at crossings).
+        True (default): column j follows one branch -- the j-th lowest mode at the lowest spin --
+        across the spins by shape correlation with the previous spin, so that a forward and a
+        backward branch keep their columns where they cross (a column's frequency may then
+        rise above another's). Degenerate eigenspaces (a double mode at rest, a crossing
+        exactly on a grid spin) are compared as subspaces (:func:`subspace_scores`) and given a
+        basis fixed by the space (:func:`whirl_basis`), so the result does not depend on the
+        basis LAPACK happens to return; the branches of a double mode are ordered by their
+        frequencies at the next spin. False: column j is the j-th lowest mode at each spin
+        (branches swap columns at crossings).
     method : {'auto', 'dense', 'shift-invert'}
-        Eigensolver of :func:`modal_analysis`.
+        Eigensolver of :func:`modal_analysis` (first spin, and wherever the warm start fails).
+    progress : bool
+        Show a progress bar on stderr (tqdm if installed).
+    warm : bool
+        With ``track``: start each spin from the branches' modes at the previous spins
+        (:func:`rotorlib.continuation.warm_modes`: a projected problem plus Newton corrections,
+        every pair's backward error <= 1e-12), falling back to the exact ``method`` when a pair
+        does not converge, two branches meet, or a shape moves too much. False: the exact
+        solver at every spin.
 
     Returns
     -------
@@ -497,63 +708,149 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
 
     Notebook: 05_campbell.ipynb
     """
+    from .progress import progress_bar
     spins = checks.speeds("spins", spins)
     n_modes = checks.integer("n_modes", n_modes, low=1)
     if not isinstance(track, (bool, np.bool_)):
         raise TypeError(f"track must be True or False; got {type(track).__name__}")
+    if not isinstance(progress, (bool, np.bool_)):
+        checks.fail("progress", None, "be True or False", checks.describe(progress), kind=checks.InputTypeError)
+    if len(spins) > MAX_SPINS:
+        checks.fail("spins", "rad/s", f"hold at most {MAX_SPINS} speeds (each costs one modal analysis); "
+                    "split the range into several calls", f"{len(spins)} speeds")
+    if isinstance(system, RotorSystem) and n_modes > 2 * system.n_composed:
+        checks.fail("n_modes", "-", f"be at most 2 x {system.n_composed} DOFs", repr(n_modes))
+    order = np.argsort(spins, kind="stable")
     out = np.full((len(spins), n_modes), np.nan)
     wh = np.full((len(spins), n_modes), "", dtype=object)
     n_rot = system.rotor.n_dof if isinstance(system, RotorSystem) else None
-    prev = None
-    for i, s in enumerate(spins):
+    prev, prev_groups = None, None
+    hist = []                 # (spin, eigenvalues, composed shapes) of the branches at the last two spins
+    use_warm = bool(warm) and track and isinstance(system, RotorSystem)
+    lay = None
+    if use_warm:
+        from .response import banded_layout
+        lay = banded_layout(system)
+    for i in progress_bar(order, progress, "campbell"):
+        s = spins[i]
+        if use_warm and len(hist) and len(hist[-1][1]) == n_modes:
+            got = _warm_row(system, lay, s, trial_omega, hist, prev, n_rot)
+            if got is not None:
+                lam, X, whirl = got
+                out[i], wh[i, :] = lam.imag, whirl
+                prev = X[:n_rot]
+                prev_groups = [[j] for j in range(n_modes)]
+                hist = (hist + [(s, lam, X)])[-2:]
+                _LAST_CAMPBELL["warm"] += 1
+                continue
+        _LAST_CAMPBELL["exact"] += 1
         pool = n_modes + (TRACK_EXTRA if track else 0)
-        m = modal_analysis(system, s, trial_omega=trial_omega, n_modes=pool, method=method)
+        m = _basis_fixed(system, modal_analysis(system, s, trial_omega=trial_omega, n_modes=pool, method=method))
         if not track or prev is None:
             k = min(n_modes, len(m.eigenvalues))
             out[i, :k] = m.damped_frequency[:k]
             wh[i, :k] = m.whirl[:k]
             if track and k:
                 prev = m.shapes[:n_rot, :k]
+                prev_groups = [[j for j in r if j < k] for r in clusters(m.eigenvalues)]
+                prev_groups = [g for g in prev_groups if g]
+                if k < n_modes:          # fewer modes than branches: the rest stay empty
+                    prev = np.concatenate([prev, np.zeros((prev.shape[0], n_modes - k), complex)], axis=1)
+                    prev_groups += [[j] for j in range(k, n_modes)]
+                hist = [(s, m.eigenvalues[:k], m.shapes[:, :k])]
             continue
-        C = mac(prev, m.shapes[:n_rot])
-        rows, cols = linear_sum_assignment(-C)
-        if len(rows) and C[rows, cols].min() < TRACK_MAC_MIN and len(m.eigenvalues) == pool:
-            m = modal_analysis(system, s, trial_omega=trial_omega, n_modes=2 * pool, method=method)
-            C = mac(prev, m.shapes[:n_rot])
-            rows, cols = linear_sum_assignment(-C)
-        target = dict(zip(rows, cols))
-        f_prev = out[i - 1]
-        for group in _degenerate_groups(f_prev):
-            # columns equal in frequency at the previous spin (a double mode, e.g. at rest):
-            # their shapes are an arbitrary basis of one eigenspace, so MAC cannot order them;
-            # the lower column takes the lower frequency at this spin
-            got = [target[r] for r in group if r in target]
-            got.sort(key=lambda c: m.damped_frequency[c])
-            for r, c in zip([r for r in group if r in target], got):
-                target[r] = c
+        target, m = _track_step(system, s, trial_omega, method, m, pool, prev, prev_groups, n_rot)
         shapes = prev.copy()
         for r, c in target.items():
             out[i, r] = m.damped_frequency[c]
             wh[i, r] = m.whirl[c]
             shapes[:, r] = m.shapes[:n_rot, c]
-        prev = shapes
+        # the branches' groups at this spin: rows that landed in one degenerate eigenspace
+        member = {c: k for k, h in enumerate(clusters(m.eigenvalues)) for c in h}
+        by = {}
+        for r in range(n_modes):
+            by.setdefault(member[target[r]] if r in target else ("none", r), []).append(r)
+        prev, prev_groups = shapes, list(by.values())
+        if len(target) == n_modes and all(len(g) == 1 for g in prev_groups):
+            cols = [target[r] for r in range(n_modes)]
+            hist = (hist + [(s, m.eigenvalues[cols], m.shapes[:, cols])])[-2:]
+        else:
+            hist = []             # a branch missing or a degenerate space: the next spin is solved exactly
     return out, wh
 
 
-def _degenerate_groups(f, rtol=TRACK_DEGENERATE_RTOL):
-    """Groups (lists of column indices) of frequencies equal to rtol (NaN never groups)."""
-    idx = [j for j in np.argsort(f) if np.isfinite(f[j])]
-    groups, cur = [], idx[:1]
-    for a, b in zip(idx[:-1], idx[1:]):
-        if abs(f[b] - f[a]) <= rtol * max(abs(f[a]), abs(f[b])):
-            cur.append(b)
-        else:
-            if len(cur) > 1:
-                groups.append(sorted(cur))
-            cur = [b]
-    if len(cur) > 1:
-        groups.append(sorted(cur))
-    return groups
+_PENCILS = {}   #: {id(system): (system, PencilFamily)} of the last systems (one entry kept)
+_LAST_CAMPBELL = {"warm": 0, "exact": 0}   #: spins of the last campbell calls solved warm / exactly (diagnostics)
+
+
+def _warm_row(system, lay, s, trial_omega, hist, prev, n_rot):
+    """(eigenvalues, composed shapes, whirl) of the tracked branches at spin s from the last spins, or None."""
+    from .continuation import Pencil, PencilFamily, warm_modes
+    s1, lam1, X1 = hist[-1]
+    pred = lam1
+    V = X1
+    if len(hist) == 2 and hist[0][0] != s1:
+        s0, lam0, X0 = hist[0]
+        pred = lam1 + (lam1 - lam0) * (s - s1) / (s1 - s0)     # secant prediction of the eigenvalues
+        V = np.column_stack([X1, X0])
+    fam = _PENCILS.get(id(system))
+    if trial_omega is None and all(getattr(sup, "viscous", False) is True for _, sup in system.supports):
+        if fam is None or fam[0] is not system:
+            _PENCILS.clear()
+            fam = _PENCILS[id(system)] = (system, PencilFamily(system, lay))
+        pencil = fam[1].at(s)
+    else:
+        pencil = Pencil(lay, *system_matrices(system, s, trial_omega))
+    got = warm_modes(pencil, pred, V)
+    if got is None:
+        return None
+    lam, X = got
+    if any(len(r) > 1 for r in clusters(lam[np.argsort(lam.imag)])) or np.any(lam.imag <= 0):
+        return None               # branches meet at this spin: let the exact solver split the space
+    idx = np.argmax(np.abs(X[:n_rot]), axis=0)
+    X = X / X[idx, np.arange(X.shape[1])]
+    if np.min(np.diag(mac(prev, X[:n_rot]))) < TRACK_MAC_MIN:
+        return None
+    return lam, X, _whirl(system, X)
+
+
+def _basis_fixed(system, m):
+    """``m`` with every degenerate eigenspace in its :func:`whirl_basis` (whatever basis ``m`` came with)."""
+    if not isinstance(system, RotorSystem) or all(len(r) == 1 for r in clusters(m.eigenvalues)):
+        return m
+    shapes = _canonical(system, m.eigenvalues, np.array(m.shapes, dtype=complex))
+    return Modes(m.spin, m.eigenvalues, shapes, _whirl(system, shapes))
+
+
+def _track_step(system, s, trial_omega, method, m, pool, prev, prev_groups, n_rot):
+    """{branch row: mode column} of the modes ``m`` at one spin; ``m`` may be recomputed with a larger pool."""
+    for attempt in range(2):
+        cur_groups = clusters(m.eigenvalues)
+        S = subspace_scores(prev, prev_groups, m.shapes[:n_rot], cur_groups)
+        rows, cols = linear_sum_assignment(-S)
+        if attempt or not len(rows) or S[rows, cols].min() >= TRACK_MAC_MIN or len(m.eigenvalues) < pool:
+            break
+        m = _basis_fixed(system, modal_analysis(system, s, trial_omega=trial_omega, n_modes=2 * pool, method=method))
+    target = dict(zip(rows.tolist(), cols.tolist()))
+    # inside a new degenerate eigenspace: the (basis-fixed) modes go to the branches they resemble most
+    for h in cur_groups:
+        if len(h) < 2:
+            continue
+        rs = [r for r, c in target.items() if c in h]
+        cs = [target[r] for r in rs]
+        if len(rs) > 1:
+            sub = mac(prev[:, rs], m.shapes[:n_rot, cs])
+            a, b = linear_sum_assignment(-sub)
+            for x, y in zip(a, b):
+                target[rs[x]] = cs[y]
+    # branches that were one degenerate eigenspace at the previous spin (e.g. a double mode at rest):
+    # their shapes cannot tell them apart, so the lower branch takes the lower frequency
+    for g in prev_groups:
+        rs = sorted(r for r in g if r in target)
+        if len(rs) > 1:
+            for r, c in zip(rs, sorted(target[r] for r in rs)):
+                target[r] = c
+    return target, m
 
 
 @single_threaded

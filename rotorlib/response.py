@@ -296,6 +296,7 @@ def response_direct(system, omega, probe=None, dofs=None, method="banded"):
     """
     _check_system(system)
     omega = checks.speeds("omega", omega)
+    system.check_restrained(omega, "the response")
     if method not in ("banded", "dense"):
         raise ValueError(f"method must be 'banded' or 'dense'; got {method!r}")
     out = _outputs(system, probe, dofs, n_max=system.n_composed)
@@ -345,6 +346,7 @@ def response_modal_dof(system, omega, probe=None, dofs=None):
     """
     _check_system(system)
     omega = checks.speeds("omega", omega)
+    system.check_restrained(omega, "the response")
     out = _outputs(system, probe, dofs, n_max=system.n_composed)
     Mc, Gc, Kc = system.composed_matrices(omega)
     Mhat = Mc - 1j * Gc
@@ -471,6 +473,7 @@ def response_gep_modal(system, omega, probe=None, dofs=None, n_modes=None, max_f
     """
     _check_system(system)
     omega = checks.speeds("omega", omega)
+    system.check_restrained(omega, "the response")
     out = _outputs(system, probe, dofs)
     if primary is not None and not (isinstance(primary, PrimarySystem) and _compatible(primary.system, system)):
         raise ValueError("primary must be a PrimarySystem built on the same rotor and support nodes as system")
@@ -537,6 +540,9 @@ class ForwardCoefficients(NamedTuple):
     o1: np.ndarray
 
 
+LOWRANK_MAX_BYTES = 2 * 2 ** 30   #: most memory [bytes] a LowRankGEP set-up may allocate (2 GiB)
+
+
 class LowRankGEP:
     """Route (4): exact GEP by the Woodbury identity on a fixed speed grid.
 
@@ -573,6 +579,12 @@ class LowRankGEP:
         self.out = _outputs(system, probe, dofs)
         sd = system.support_dofs
         n, r, nf = system.n, len(sd), len(self.omega)
+        need = 16.0 * nf * (2 * n * (r + 1) + len(self.out) * (2 * r + 2))   # right-hand sides, solves, kept blocks
+        if need > LOWRANK_MAX_BYTES:
+            checks.error(f"LowRankGEP would need ~{need / 2 ** 30:.3g} GiB for {nf} speeds x {len(self.out)} output "
+                         f"DOFs (limit LOWRANK_MAX_BYTES = {LOWRANK_MAX_BYTES / 2 ** 30:.3g} GiB): omega [rad/s] must "
+                         f"have fewer speeds, or ask for fewer outputs (probe [m] or dofs)")
+        system.check_restrained(self.omega, "the response")
         rhs = np.zeros((nf, n, r + 1), dtype=complex)
         rhs[:, sd, np.arange(r)] = 1.0
         rhs[:, :, r] = system.unbalance_force(self.omega)

@@ -131,6 +131,8 @@ INDEPENDENT = 1e-3     #: eigenvector part outside the cluster's span that makes
 N_CAUCHY = 8           #: points of the Cauchy-integral derivative of the springs
 R_CAUCHY = 0.02        #: its radius relative to |s| (truncation ~ R_CAUCHY^N_CAUCHY, rounding ~ eps / R_CAUCHY)
 SEED = 20150508        #: seed of the Newton start vectors (results are deterministic)
+ENERGY_CHECK = 1e-8     #: largest backward error of a mode handed to energy_balance on its system [-]
+MAX_COUNT_POINTS = 500_000  #: most phase samples the count of one region may need (~0.5 kB each: ~0.25 GB, ~3 s)
 
 
 # ====================================================================== result
@@ -863,6 +865,38 @@ def _levels(y_lo, y_hi, t, avoid):
 
 # ====================================================================== public API
 @single_threaded
+def count_points_estimate(f_min_hz, f_max_hz, zeta_max):
+    """Phase samples [-] the argument-principle count of :func:`complex_modes` needs, before bisection.
+
+    Along each slanted edge |Re s| = t Im s the samples are spaced geometrically, about
+    ``2 N_COUNT`` per local width 2 zeta_max |s| (the second pass's density), so their number is
+    log(f_max / f_min) / log(1 + zeta_max / N_COUNT) per edge: it grows as 1 / zeta_max.
+
+    Parameters
+    ----------
+    f_min_hz, f_max_hz : float
+        Band [Hz], 0 < f_min_hz < f_max_hz.
+    zeta_max : float
+        Largest |damping ratio| [-], in (0, 1).
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> round(count_points_estimate(1.0, 500.0, 0.5))
+    472
+    >>> count_points_estimate(1.0, 500.0, 1e-5) > MAX_COUNT_POINTS      # refused by complex_modes
+    True
+
+    Notebook: 11_stability.ipynb
+    """
+    y_lo, y_hi = f_min_hz * (1 - MARGIN_F), f_max_hz * (1 + MARGIN_F)
+    per_edge = math.log(y_hi / y_lo) / math.log1p(zeta_max / N_COUNT)
+    return 2.0 * per_edge + 4.0 * N_COUNT
+
+
 def complex_modes(system, spin, f_max_hz, zeta_max=0.5, f_min_hz=1.0):
     """Every eigenvalue of the free vibration with f_min <= Im s / 2 pi <= f_max and |zeta| <= zeta_max.
 
@@ -926,6 +960,12 @@ def complex_modes(system, spin, f_max_hz, zeta_max=0.5, f_min_hz=1.0):
     theta_c = min(theta + MARGIN_ANGLE, theta + 0.5 * (np.pi / 2 - theta))
     t_c = math.tan(theta_c)
     y_min, y_max = 2 * np.pi * f_min_hz, 2 * np.pi * f_max_hz
+    n_est = count_points_estimate(f_min_hz, f_max_hz, zeta_max)
+    if n_est > MAX_COUNT_POINTS:
+        checks.fail("zeta_max", "-", f"be large enough for the band {f_min_hz:g}-{f_max_hz:g} Hz: the count along the "
+                    f"slanted edges |Re s| = zeta_max |s| samples about n_edge ~ 1 / zeta_max points, here "
+                    f"{n_est:.3g} (limit MAX_COUNT_POINTS = {MAX_COUNT_POINTS}, ~0.5 kB each); raise zeta_max or "
+                    "narrow the band (f_max_hz / f_min_hz)", repr(zeta_max))
     y_lo, y_hi = y_min * (1 - MARGIN_F), y_max * (1 + MARGIN_F)
     solver = _Solver(system, spin, y_lo, y_hi, t_c)
 
@@ -1051,8 +1091,21 @@ def energy_balance(system, modes):
     if not isinstance(modes, ComplexModes):
         raise ValueError(f"modes must be a ComplexModes (from complex_modes); got {type(modes).__name__}")
     s = modes.eigenvalues
+    if modes.shapes.shape != (system.n_composed, len(s)):
+        raise ValueError(f"modes must be complex_modes of this system: their shapes have {modes.shapes.shape[0]} DOFs, "
+                         f"the system has {system.n_composed}")
     Mc, Gc, Kc = system.composed_laplace(s, modes.spin)
     n = system.n
+    # the modes must be eigenpairs of this system at modes.spin (not of another design or spin)
+    for i, q in enumerate(modes.shapes.T):
+        T = s[i] ** 2 * Mc + s[i] * modes.spin * Gc + Kc[i]
+        be = np.linalg.norm(T @ q, 1) / ((np.abs(s[i]) ** 2 * np.abs(Mc).sum(0).max()
+                                          + np.abs(s[i]) * modes.spin * np.abs(Gc).sum(0).max()
+                                          + np.abs(Kc[i]).sum(0).max()) * np.linalg.norm(q, 1))
+        if not be <= ENERGY_CHECK:
+            raise ValueError(f"modes must be complex_modes of this system at spin {modes.spin!r} rad/s: mode {i} "
+                             f"({s[i].imag / (2 * np.pi):.4g} Hz) has a backward error {be:.1e} on it "
+                             f"(> {ENERGY_CHECK:g}); were they computed for another system, design or spin?")
     Kr = np.zeros_like(Mc)
     Kr[:n, :n] = system.rotor.K
     E = np.empty(len(s))

@@ -9,6 +9,7 @@
 * uniform mesh refinement moves the first natural frequency monotonically, by less each time;
 * extreme but valid inputs give finite answers or a clear ValueError, never NaN.
 """
+import dataclasses
 import math
 from functools import lru_cache
 
@@ -72,6 +73,8 @@ def material_and_temperature(draw, representable=False):
     """A material and a valid temperature 5 .. 300 K above its WLF pole T0 - phi2 (with
     ``representable``: far enough above it that the shift factor alpha <= 1e200 is a float)."""
     mat = draw(fractional_materials())
+    if mat.T_valid is not None:          # a Table 4 fit: only inside its stated validity range
+        return mat, draw(st.floats(*mat.T_valid))
     lo = max(5.0, mat.phi1 * mat.phi2 / 200.0) if representable else 5.0
     T = mat.T_min + draw(st.floats(lo, lo + 300.0))
     return mat, T
@@ -260,6 +263,7 @@ EXTREME_OMEGA = np.array([1e-6, 1e-3, 1.0, 1e3, 1e5])
 @st.composite
 def extreme_systems(draw):
     mat, _ = draw(material_and_temperature())
+    mat = dataclasses.replace(mat, T_valid=None)          # the pole's neighbourhood, outside any stated fit range
     T = mat.T_min + draw(st.sampled_from([1e-6, 1.0, 5.0, 50.0, 500.0]))     # down to the edge of the pole
     kb = draw(st.sampled_from([1e3, 1e7, 1e12]))
     h = draw(st.sampled_from([1e-6, 1e-3, 1.0]))                            # very thin .. very thick sheets
@@ -319,13 +323,15 @@ def test_extreme_designs_give_finite_objectives(case, x):
 
 @pytest.mark.parametrize("dT", [1e-9, 1e-3, 3.0, 10.0])
 def test_temperature_next_to_wlf_pole_is_finite(dT):
-    """Within a few K of T0 - phi2 the shift factor overflows; G must still be finite (glassy limit)."""
-    mat = TABLE4["Butylic"]
+    """Within a few K of T0 - phi2 the shift factor overflows; G must still be finite (glassy limit).
+    (Butylic's constants without its stated validity range, which refuses temperatures so far below it.)"""
+    import dataclasses
+    mat = dataclasses.replace(TABLE4["Butylic"], T_valid=None)
     T = mat.T_min + dT
     G = mat.shear_modulus(np.array([0.0, 1e-6, 1.0, 1e4]), T)
     assert np.all(np.isfinite(G)) and np.all(G.imag >= 0)
     assert G[0] == mat.G0                                   # Omega = 0: rubbery, whatever alpha
     np.testing.assert_allclose(G[1:].real, mat.G1, rtol=1e-9)
     assert np.all(np.isfinite(mat.reduced_frequency([0.0], T)))
-    f = paper.didactic_objective(temperature_K=T)
-    assert math.isfinite(f((5e-3, 5e-3, 5.0)))
+    with pytest.raises(ValueError, match=r"validity range of the Butylic fit"):   # the paper's material: refused
+        paper.didactic_objective(temperature_K=T)
