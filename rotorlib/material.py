@@ -138,7 +138,8 @@ class FractionalMaterial:
         if T <= 0.0:
             raise ValueError(f"T [K] must be > 0 K (absolute zero; the WLF singularity T0 - phi2 = "
                              f"{self.T_min:.2f} K of {self.name} lies below it); got {T!r}")
-        if self.T_valid is not None and not self.T_valid[0] <= T <= self.T_valid[1]:
+        # 1e-9 K of slack: a range edge given in degC (e.g. celsius_to_kelvin(-20.0) = 253.14999999999998 K) is inside
+        if self.T_valid is not None and not self.T_valid[0] - 1e-9 <= T <= self.T_valid[1] + 1e-9:
             lo, hi = self.T_valid
             raise ValueError(f"T [K] must be in [{lo:g}, {hi:g}] K, the validity range of the {self.name} fit "
                              f"({lo - 273.15:.0f} to {hi - 273.15:.0f} degC); got {T!r}")

@@ -296,6 +296,12 @@ def test_extreme_bearing_stiffness_agrees_across_routes(k):
     """A 1e12 N/m (or 1e-3 N/m) bearing: finite, and DOF addition and LowRankGEP still agree."""
     sys_ = RotorSystem(small_rotor(), [(y, LinearBearing(k, cxx=100.0)) for y in SUPPORT_Y], UNBALANCES)
     om = np.array([1e-6, 1.0, 300.0, 3000.0])
+    if k < 1.0:
+        # 1e-3 N/m leaves the rotor free to rounding at 1e-6 rad/s: both routes refuse that speed, naming why
+        for route in (lambda: response_direct(sys_, om, probe=PROBE), lambda: LowRankGEP(sys_, om, probe=PROBE)):
+            with pytest.raises(ValueError, match="rigid-body motions unrestrained"):
+                route()
+        om = np.array([300.0, 3000.0])
     a = response_direct(sys_, om, probe=PROBE).q
     b = LowRankGEP(sys_, om, probe=PROBE).response().q
     assert np.all(np.isfinite(a)) and np.all(np.isfinite(b))

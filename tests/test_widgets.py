@@ -248,7 +248,8 @@ def test_each_refused_box_keeps_its_own_message_in_an_area_of_fixed_height(ui):
     ui.set("material", "Neoprene")
     assert sorted(ui.rejections) == ["m"]
     ui.set("material", "Butylic")
-    ui.sliders["m"].value = ui.sliders["m"].max
+    m = ui.sliders["m"]
+    m.value = m.min if m.value == m.max else m.max     # a move (the commercial optimum sits on the upper bound)
     assert not ui.rejections and widgets.TYPING_HINT in ui.message.value and ui.last_error is None
 
 

@@ -142,7 +142,8 @@ def _sheet(case, material):
     if isinstance(material, MaterialFit):
         material = material.material
     if not isinstance(material, FractionalMaterial):
-        raise ValueError(f"material must be a FractionalMaterial (Table 4 or fitted); got {type(material).__name__}")
+        checks.fail("material", None, "be a FractionalMaterial (Table 4 or fitted) or a MaterialFit",
+                    type(material).__name__, kind=checks.InputTypeError)
     return material
 
 
@@ -265,7 +266,7 @@ def system(case, kind, design=None, temperature_K=None, material=None):
         raise ValueError(f"design (h1 [m], h2 [m], m [kg]) applies to kinds 've' and 'journal_ve' only; "
                          f"got design={design!r} with kind={kind!r}")
     if material is not None:
-        checks.instance("material", material, FractionalMaterial)
+        material = _sheet(case, material)        # a FractionalMaterial, or a MaterialFit's material
     if temperature_K is not None:
         temperature_K = checks.positive_scalar("temperature_K", temperature_K, "K")
     for name, value in (("temperature_K", temperature_K), ("material", material)):
