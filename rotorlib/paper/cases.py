@@ -135,7 +135,6 @@ def sheet_material(case):
 def _sheet(case, material):
     """The sheet material: the case's (None), a FractionalMaterial (Table 4 or fitted from DMA data,
     notebook 17) or a MaterialFit (its material)."""
-    from ..material import FractionalMaterial
     from ..material_fit import MaterialFit
     if material is None:
         return sheet_material(case)
