@@ -17,21 +17,16 @@ Nothing here is asserted on time (tests only check the structure).
 Notebook: 12_design_for_service.ipynb
 """
 import statistics
-import time
 
 from ..optimize import hybrid_minimize
 from . import design, results
+from .bench import _timed
 
 TARGETS_S = {"robust_objective": 2e-3, "robust_optimum": 10.0, "pareto_front_40": 60.0}  #: issue 9
 
 
 def _median(fun, runs):
-    times = []
-    out = None
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        out = fun()
-        times.append(time.perf_counter() - t0)
+    times, out = _timed(fun, runs)      # the bench's one timer (rotorlib/paper/bench.py)
     return float(statistics.median(times)), times, out
 
 

@@ -26,17 +26,13 @@ from ..system import RotorSystem
 from ..time_response import time_response
 from ..units import rpm_to_rad_s
 from . import cases, results, time_cases
+from .bench import _timed
 
 TARGETS_S = {"didactic_ve_runup_3s": 5.0, "commercial_nonlinear_2s": 20.0}
 
 
 def _median(fun, runs):
-    times = []
-    out = None
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        out = fun()
-        times.append(time.perf_counter() - t0)
+    times, out = _timed(fun, runs)      # the bench's one timer (rotorlib/paper/bench.py)
     return float(statistics.median(times)), out
 
 
