@@ -7,7 +7,8 @@ Public API (SI units throughout: m, kg, N, s, rad/s, K); ``rotorlib.__all__`` li
   :func:`read_dma_csv`, :func:`fit_fractional_material` (:class:`MaterialFit`), the five-parameter
   :class:`PritzMaterial`
 * rotor model: :class:`ShaftSection`, :class:`Disc`, :class:`Rotor`; :func:`rotor_example`  (Sec. 3)
-* supports: :class:`LinearBearing`, :class:`SleeveBearing`, :class:`VESupport`,
+* supports (:mod:`rotorlib.supports`): the base :class:`Spring` of every support element;
+  :class:`LinearBearing`, :class:`SleeveBearing`, :class:`VESupport`,
   :class:`JournalBearing`, :class:`LossFactorBearing`, springs :class:`LinearSpring`,
   :class:`ShearSheet`, :class:`LossFactorSpring` k (1 + i eta)  (Eq. 6-10)
 * system: :class:`RotorSystem` (adds the nodes its supports, unbalances and probes need),
@@ -33,7 +34,6 @@ Examples
 >>> modes.frequency_hz.round(1).tolist()                      # Hz
 [56.2, 56.8]
 """
-from .hysteretic import LossFactorBearing, LossFactorSpring
 from .dma import read_dma_csv
 from .material import FractionalMaterial, load_table4, material_example
 from .material_fit import MaterialFit, fit_fractional_material
@@ -46,8 +46,8 @@ from .response import (LowRankGEP, PrimarySystem, Response, response_direct, res
 from .rotor import Disc, Rotor, ShaftSection
 from .shaft_material import STEEL, Material
 from .stability import ComplexModes, complex_modes, energy_balance
-from .supports import (ChainSupport, JournalBearing, JournalSpring, LinearBearing, LinearSpring,
-                       ShearSheet, SleeveBearing, VESupport, gep_stiffness, support_example)
+from .supports import (ChainSupport, JournalBearing, JournalSpring, LinearBearing, LinearSpring, LossFactorBearing,
+                       LossFactorSpring, ShearSheet, SleeveBearing, Spring, VESupport, gep_stiffness, support_example)
 from .system import RotorSystem, Unbalance, rotor_example
 from .time_response import TimeResponse, time_response
 
@@ -79,6 +79,7 @@ __all__ = [  # sorted (plain sorted(): upper case first); one name a line
     "ShaftSection",
     "ShearSheet",
     "SleeveBearing",
+    "Spring",
     "TimeResponse",
     "Unbalance",
     "VESupport",

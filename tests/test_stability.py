@@ -24,7 +24,7 @@ from scipy.optimize import linear_sum_assignment
 import rotorlib
 import rotorlib.paper as paper
 from rotorlib import (ChainSupport, ComplexModes, FractionalMaterial, JournalBearing, LinearSpring, RotorSystem,
-                      ShearSheet, complex_modes, energy_balance, material_example, modal_analysis,
+                      ShearSheet, Spring, complex_modes, energy_balance, material_example, modal_analysis,
                       natural_frequencies_fd, stability)
 from rotorlib.units import RPM
 
@@ -213,7 +213,7 @@ def test_journal_above_the_onset_has_an_unstable_forward_mode():
 
 
 # ====================================================================== undamped frequency-dependent support
-class StiffeningSpring:
+class StiffeningSpring(Spring):
     """An undamped, frequency-dependent user spring: k(s) = k0 (2 - exp((s tau)^2)), entire in s,
     real on the imaginary axis: k(i Omega) = k0 (2 - exp(-(Omega tau)^2)) rises from k0 to 2 k0."""
 
@@ -348,7 +348,7 @@ def test_unconverged_eigenvalues_are_reported_not_dropped(monkeypatch):
 
 
 # ====================================================================== bad input
-class DynamicOnlySpring:
+class DynamicOnlySpring(Spring):
     viscous = False
     isotropic = True
 

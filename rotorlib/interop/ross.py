@@ -54,7 +54,7 @@ import numpy as np
 from .. import checks
 from ..element import disc_matrices, timoshenko_element
 from ..rotor import POSITION_TOL, Rotor, ShaftSection
-from ..supports import ChainSupport, LinearSpring, _laplace_spin, _laplace_variable, _omega, _spin
+from ..supports import ChainSupport, LinearSpring, Spring, _laplace_spin, _laplace_variable, _omega, _spin
 from ..system import RotorSystem, Unbalance
 from ..threads import single_threaded
 
@@ -138,7 +138,7 @@ def _quiet():
 
 
 # ====================================================================== ROSS bearing -> rotorlib spring
-class RossBearingSpring:
+class RossBearingSpring(Spring):
     """ROSS bearing elements' coefficients as a rotorlib spring: K(spin) + i omega C(spin).
 
     Parameters

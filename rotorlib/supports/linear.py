@@ -1,0 +1,93 @@
+"""Linear bearing springs: constant K + i Omega C, and the bearing made of one.
+
+Notebook: 04_support_models.ipynb
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import checks
+from .base import Spring, _laplace_spin, _laplace_variable, _omega
+from .chain import ChainSupport
+
+
+class LinearSpring(Spring):
+    """Linear bearing spring: K + i Omega C with constant 2x2 K [N/m] and C [N s/m].
+
+    Parameters
+    ----------
+    kxx, kzz : float
+        Direct stiffness [N/m], > 0.
+    kxz, kzx : float
+        Cross-coupled stiffness [N/m] (default 0).
+    cxx, czz : float
+        Direct damping [N s/m], >= 0 (default 0).
+    cxz, czx : float
+        Cross-coupled damping [N s/m] (default 0).
+
+
+    Notebook: 04_support_models.ipynb
+    """
+
+    viscous = True
+
+    def __init__(self, kxx, kzz=None, kxz=0.0, kzx=0.0, cxx=0.0, czz=None, cxz=0.0, czx=0.0):
+        kxx = checks.positive_scalar("kxx", kxx, "N/m")
+        kzz = kxx if kzz is None else checks.positive_scalar("kzz", kzz, "N/m")
+        cxx = checks.nonnegative_scalar("cxx", cxx, "N s/m")
+        czz = cxx if czz is None else checks.nonnegative_scalar("czz", czz, "N s/m")
+        for n, v, u in (("kxz", kxz, "N/m"), ("kzx", kzx, "N/m"), ("cxz", cxz, "N s/m"), ("czx", czx, "N s/m")):
+            checks.real_scalar(n, v, u, -checks.LIMITS[u][1], checks.LIMITS[u][1])
+        self.Kmat = np.array([[kxx, kxz], [kzx, kzz]], dtype=float)
+        self.Cmat = np.array([[cxx, cxz], [czx, czz]], dtype=float)
+
+    @property
+    def isotropic(self):
+        return (self.Kmat[0, 1] == 0 and self.Kmat[1, 0] == 0 and self.Kmat[0, 0] == self.Kmat[1, 1]
+                and self.Cmat[0, 1] == 0 and self.Cmat[1, 0] == 0 and self.Cmat[0, 0] == self.Cmat[1, 1])
+
+    def kc(self, spin=None):
+        """(K, C) 2x2 [N/m], [N s/m] (independent of spin)."""
+        return self.Kmat, self.Cmat
+
+    def scalar(self, omega):
+        """k + i Omega c for an isotropic spring, shape (nf,)."""
+        if not self.isotropic:
+            raise ValueError("scalar() needs an isotropic spring (kxx = kzz, cxx = czz, no cross terms); "
+                             "use dynamic() for the 2x2 form")
+        omega = checks.speeds("omega", omega)
+        return self.Kmat[0, 0] + 1j * omega * self.Cmat[0, 0]
+
+    def dynamic(self, omega, spin=None):
+        """Dynamic stiffness (nf, 2, 2) [N/m] at frequencies omega [rad/s]."""
+        omega = _omega(omega)
+        return self.Kmat + 1j * omega[:, None, None] * self.Cmat
+
+    def static(self):
+        return self.Kmat
+
+    def laplace(self, s, spin=None):
+        """Dynamic stiffness continued to complex s: K + s C, shape s.shape + (2, 2) [N/m].
+
+        Parameters
+        ----------
+        s : complex or array_like
+            Laplace variable [1/s]; s = i Omega gives :meth:`dynamic`.
+        spin : float, optional
+            Spin speed [rad/s] (unused: K and C do not depend on it).
+
+        Notebook: 11_stability.ipynb
+        """
+        s = _laplace_variable(s)
+        _laplace_spin(spin)
+        return self.Kmat + s[..., None, None] * self.Cmat
+
+
+class LinearBearing(ChainSupport):
+    """A bearing with stiffness and damping only (no added DOFs). Arguments of LinearSpring.
+
+    Notebook: 04_support_models.ipynb
+    """
+
+    def __init__(self, kxx, kzz=None, kxz=0.0, kzx=0.0, cxx=0.0, czz=None, cxz=0.0, czx=0.0, name="bearing"):
+        super().__init__([LinearSpring(kxx, kzz, kxz, kzx, cxx, czz, cxz, czx)], (), name)
