@@ -78,7 +78,7 @@ class PencilFamily:
         b = layout.bandwidth
         rows, cols, self._nodes = [], [], []
         for node, _ in system.supports:
-            d = np.array([4 * node, 4 * node + 1])
+            d = r.translation_dofs(node)
             pi, pj = layout.position[d][:, None], layout.position[d][None, :]
             self._nodes.append((np.repeat(d, 2), np.tile(d, 2), (2 * b + pi - pj).ravel(), np.broadcast_to(pj, (2, 2)).ravel()))
 

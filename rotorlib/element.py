@@ -12,9 +12,19 @@ Energies (Lalanne & Ferraris convention, theta = dw/dy and psi = -du/dy in the E
     U = 1/2 int EI (th'^2 + ps'^2) + kappa G A ((w' - th)^2 + (u' + ps)^2) dy
     T = 1/2 int rho A (u.^2 + w.^2) + rho I (th.^2 + ps.^2) dy + Omega int rho Ip ps. th dy
 
+The element is a parameter of :class:`rotorlib.Rotor`: :class:`ShaftElement` declares what an
+element gives (nodes per element and where they sit, DOFs per node, ``matrices(length, section)``
+-> M, K, G); :class:`TimoshenkoElement` -- this module's 3-node element -- is the default.
+
 Notebook: 02_timoshenko_element.ipynb
 """
+from __future__ import annotations
+
+import abc
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
 
 from . import checks
 
@@ -135,3 +145,98 @@ def disc_matrices(mass, Id, Ip):
     G1 = np.zeros((4, 4))
     G1[TH, PS], G1[PS, TH] = -Ip, Ip
     return M, G1
+
+
+# ====================================================================== the element as a parameter of Rotor
+class ShaftElement(abc.ABC):
+    """Base of the shaft elements a :class:`rotorlib.Rotor` can be meshed with.
+
+    A subclass declares
+
+    * ``node_fractions`` -- where its nodes sit along the element, as fractions of its length,
+      increasing from 0.0 to 1.0 (``(0.0, 0.5, 1.0)`` for the 3-node element; ``(0.0, 1.0)``
+      for a 2-node one). ``n_nodes`` is its length. Neighbouring elements share their end nodes,
+      so the rotor has ``n_elements (n_nodes - 1) + 1`` nodes, numbered along the shaft;
+    * ``n_dofs_per_node`` -- 4, the layout every analysis of rotorlib reads: (u, w, theta, psi)
+      per node (:meth:`rotorlib.Rotor.node_dofs`); the rotor refuses any other value;
+    * :meth:`matrices` -- the element's (M, K, G) for one element of a shaft section, node-major
+      DOF order ([u1, w1, th1, ps1, u2, ...]), each (n_nodes * 4, n_nodes * 4).
+
+    Examples
+    --------
+    >>> el = TimoshenkoElement()
+    >>> el.n_nodes, el.n_dofs_per_node, el.node_fractions
+    (3, 4, (0.0, 0.5, 1.0))
+
+    Notebook: 02_timoshenko_element.ipynb
+    """
+
+    node_fractions: tuple[float, ...] = (0.0, 1.0)
+    n_dofs_per_node: int = NDOF_NODE
+
+    @property
+    def n_nodes(self) -> int:
+        """Nodes per element [-] (``len(node_fractions)``)."""
+        return len(self.node_fractions)
+
+    @abc.abstractmethod
+    def matrices(self, length: float, section: Any) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64],
+                                                             npt.NDArray[np.float64]]:
+        """(M [kg, kg m^2], K [N/m, N, N m], G [kg m^2] per unit spin) of one element.
+
+        Parameters
+        ----------
+        length : float
+            Element length [m], > 0.
+        section : rotorlib.ShaftSection
+            Its section: ``E``, ``shear_modulus`` [Pa], ``density`` [kg/m^3], ``area`` [m^2],
+            ``inertia`` [m^4] (diametral), ``kappa`` [-].
+        """
+
+    def check(self) -> "ShaftElement":
+        """Raise a ValueError unless the declared layout is one a Rotor can use; returns the element."""
+        f = tuple(float(v) for v in self.node_fractions)
+        if len(f) < 2 or f[0] != 0.0 or f[-1] != 1.0 or any(b <= a for a, b in zip(f[:-1], f[1:])):
+            checks.fail(f"{type(self).__name__}.node_fractions", "-", "increase strictly from 0.0 to 1.0 (at least "
+                        "the two end nodes)", repr(self.node_fractions))
+        if self.n_dofs_per_node != NDOF_NODE:
+            checks.fail(f"{type(self).__name__}.n_dofs_per_node", "-", f"be {NDOF_NODE} (u, w, theta, psi: the layout "
+                        "every analysis of rotorlib reads)", repr(self.n_dofs_per_node))
+        return self
+
+
+class TimoshenkoElement(ShaftElement):
+    """The 3-node quadratic Timoshenko element of :func:`timoshenko_element` (Fig. 4): the default
+    element of :class:`rotorlib.Rotor`.
+
+    Parameters
+    ----------
+    shear_points : int
+        Gauss points for the shear energy: 2 (reduced, default) or 3 (full); 1 for studies.
+
+    Examples
+    --------
+    >>> from rotorlib import ShaftSection
+    >>> M, K, G = TimoshenkoElement().matrices(0.1, ShaftSection(length=0.1, outer_diameter=0.05))
+    >>> M.shape, round(float(M[0::4, 0::4].sum()), 4)        # kg: rho A L, the element's mass in u
+    ((12, 12), 1.5413)
+
+    Notebook: 02_timoshenko_element.ipynb
+    """
+
+    node_fractions = (0.0, 0.5, 1.0)
+
+    def __init__(self, shear_points: int = 2):
+        if not isinstance(shear_points, (int, np.integer)) or isinstance(shear_points, (bool, np.bool_)) \
+                or shear_points not in (1, 2, 3):
+            checks.fail("shear_points", "-", "be 1, 2 or 3", checks.describe(shear_points))
+        self.shear_points = int(shear_points)
+
+    def matrices(self, length: float, section: Any) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64],
+                                                             npt.NDArray[np.float64]]:
+        """(M, K, G1) of :func:`timoshenko_element` for a section, each (12, 12)."""
+        return timoshenko_element(length, section.E, section.shear_modulus, section.density, section.area,
+                                  section.inertia, section.kappa, self.shear_points)
+
+    def __repr__(self) -> str:
+        return f"TimoshenkoElement(shear_points={self.shear_points})"

@@ -92,9 +92,9 @@ def system_matrices(system, spin, trial_omega=None):
         C = C.astype(complex)
         for node, s in system.supports:
             Ks, Cs = s.kc(spin)
-            d = slice(4 * node, 4 * node + 2)
-            K[d, d] += Ks
-            C[d, d] += Cs
+            d = r.translation_dofs(node)[:, None], r.translation_dofs(node)
+            K[d] += Ks
+            C[d] += Cs
         return M, C, K
     Mc, Gc, Kc = system.composed_matrices(np.array([trial_omega]), spin=np.array([spin]))
     return Mc, spin * Gc.astype(complex), Kc[0]

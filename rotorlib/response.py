@@ -131,7 +131,7 @@ class BandedLayout:
         internal = {node: idof.reshape(-1) for (node, _), idof in zip(system.supports, system.internal_dofs)}
         order = []
         for node in range(r.n_nodes):
-            order.extend(range(4 * node, 4 * node + 4))
+            order.extend(r.node_dofs(node))
             order.extend(internal.get(node, ()))
         self.order = np.asarray(order, dtype=int)
         self.position = np.empty_like(self.order)
@@ -141,7 +141,7 @@ class BandedLayout:
         # support chains: node (u, w) -- internal 0 (x, z) -- internal 1 ... full 2x2 couplings
         ci, cj = [], []
         for (node, s), idof in zip(system.supports, system.internal_dofs):
-            chain = [np.array([4 * node, 4 * node + 1])] + [idof[j] for j in range(s.n_internal)]
+            chain = [r.translation_dofs(node)] + [idof[j] for j in range(s.n_internal)]
             for a in range(len(chain)):
                 for b in range(max(a - 1, 0), min(a + 2, len(chain))):
                     ii, jj = np.meshgrid(chain[a], chain[b], indexing="ij")
@@ -187,7 +187,7 @@ class BandedLayout:
             mt[cols, rows] = r.M[ri, rj] - 1j * r.G[ri, rj]
             springs = []
             for (node, s), idof in zip(self.system.supports, self.system.internal_dofs):
-                chain = [np.array([4 * node, 4 * node + 1])] + [idof[j] for j in range(s.n_internal)]
+                chain = [r.translation_dofs(node)] + [idof[j] for j in range(s.n_internal)]
                 for j in range(len(s.springs)):
                     a = chain[j]
                     pairs = [(a, a, 1.0)]

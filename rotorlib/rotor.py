@@ -8,7 +8,7 @@ import numpy as np
 
 from . import checks
 from .shaft_material import STEEL, Material
-from .element import NDOF_NODE, cowper_shear_coefficient, disc_matrices, timoshenko_element
+from .element import NDOF_NODE, ShaftElement, TimoshenkoElement, cowper_shear_coefficient, disc_matrices
 
 POSITION_TOL = 1e-9  #: m, tolerance for "a node at this position"
 
@@ -238,7 +238,12 @@ class Rotor:
         :class:`rotorlib.RotorSystem` adds the nodes its supports, unbalances and probes need
         (:meth:`with_nodes_at`).
     shear_points : int
-        2 (reduced, default) or 3 (full) Gauss points for the shear energy.
+        2 (reduced, default) or 3 (full) Gauss points for the shear energy of the default element.
+    element : ShaftElement, optional
+        The shaft element (:class:`rotorlib.element.ShaftElement`): its nodes per element, its
+        DOFs per node and its ``matrices(length, section)``. Default: the 3-node Timoshenko
+        element, ``TimoshenkoElement(shear_points)``; give ``shear_points`` to the element instead
+        when you pass one.
 
     Attributes
     ----------
@@ -248,7 +253,8 @@ class Rotor:
         Gyroscopic matrix per unit spin [kg m^2] (skew-symmetric); the gyroscopic damping
         matrix at spin Omega is Omega G.
     nodes : ndarray (n_nodes,)
-        Node positions [m] (element ends and midpoints); 4 DOFs per node (u, w, theta, psi).
+        Node positions [m] (element ends and, for the default element, midpoints); 4 DOFs per node
+        (u, w, theta, psi): :meth:`node_dofs`, :attr:`n_dofs_per_node`.
 
     Examples
     --------
@@ -262,11 +268,14 @@ class Rotor:
     4
     >>> rotor.with_nodes_at([0.1, 0.9]).element_ends.round(3).tolist()
     [0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 1.0]
+    >>> rotor.n_dofs_per_node, rotor.node_dofs(4).tolist()     # node 4: (u, w, theta, psi)
+    (4, [16, 17, 18, 19])
 
     Notebook: 03_rotor_model.ipynb
     """
 
-    def __init__(self, sections, discs=(), element_ends=None, n_elements=None, nodes_at=(), shear_points=2):
+    def __init__(self, sections, discs=(), element_ends=None, n_elements=None, nodes_at=(), shear_points=2,
+                 element=None):
         self.sections = checks.sequence("sections", sections, "ShaftSection objects")
         if not self.sections:
             checks.error("sections must hold at least one ShaftSection")
@@ -278,6 +287,15 @@ class Rotor:
         if not isinstance(shear_points, (int, np.integer)) or isinstance(shear_points, (bool, np.bool_)) \
                 or shear_points not in (1, 2, 3):
             checks.fail("shear_points", "-", "be 1, 2 or 3", checks.describe(shear_points))
+        if element is None:
+            element = TimoshenkoElement(shear_points)
+        else:
+            checks.instance("element", element, ShaftElement, "a rotorlib.element.ShaftElement")
+            if shear_points != 2:
+                checks.error(f"shear_points applies to the default element only; give it to the element instead "
+                             f"(got shear_points={shear_points!r} with element={element!r})")
+            shear_points = getattr(element, "shear_points", shear_points)
+        self.element = element.check()
         self.section_ends = np.concatenate([[0.0], np.cumsum([s.length for s in self.sections])])
         self.length = float(self.section_ends[-1])
         nodes_at = _positions("nodes_at", nodes_at)
@@ -318,11 +336,14 @@ class Rotor:
         self.element_ends = ends
         self.n_elements = len(self.element_ends) - 1
         mids = (self.element_ends[:-1] + self.element_ends[1:]) / 2
-        self.nodes = np.empty(2 * self.n_elements + 1)
-        self.nodes[0::2] = self.element_ends
-        self.nodes[1::2] = mids
+        a, b = self.element_ends[:-1], self.element_ends[1:]
+        per = self.element.n_nodes - 1                      # nodes each element adds
+        self.nodes = np.empty(per * self.n_elements + 1)
+        self.nodes[0::per] = self.element_ends
+        for k, f in enumerate(self.element.node_fractions[1:-1], start=1):
+            self.nodes[k::per] = (1.0 - f) * a + f * b      # f = 1/2: exactly (a + b) / 2
         self.n_nodes = len(self.nodes)
-        self.n_dof = NDOF_NODE * self.n_nodes
+        self.n_dof = self.n_dofs_per_node * self.n_nodes
         self.shear_points = shear_points
         self.element_sections = [self._section_at(m) for m in mids]
         for d in self.discs:
@@ -392,7 +413,35 @@ class Rotor:
         if not missing:
             return self
         ends = np.unique(np.concatenate([self.element_ends, missing]))
-        return Rotor(self.sections, self.discs, element_ends=ends, shear_points=self.shear_points)
+        return Rotor(self.sections, self.discs, element_ends=ends, element=self.element)
+
+    @property
+    def n_dofs_per_node(self):
+        """DOFs per node [-]: 4, (u, w, theta, psi) in that order (:meth:`node_dofs`)."""
+        return NDOF_NODE
+
+    def node_dofs(self, node):
+        """Global DOF indices (u, w, theta, psi) of ``node``, int array (4,): the one place the layout lives.
+
+        u, w are the translations along x, z [m]; theta, psi the rotations about x, z [rad].
+
+        Examples
+        --------
+        >>> r = Rotor([ShaftSection(length=1.0, outer_diameter=0.05)], n_elements=2)
+        >>> r.node_dofs(2).tolist(), r.translation_dofs(2).tolist()
+        ([8, 9, 10, 11], [8, 9])
+
+        Notebook: 03_rotor_model.ipynb
+        """
+        node = checks.integer("node", node, 0, self.n_nodes - 1)
+        return NDOF_NODE * node + np.arange(NDOF_NODE)
+
+    def translation_dofs(self, node):
+        """Global DOF indices (u, w) of ``node`` (where supports, unbalances and probes act), int array (2,).
+
+        Notebook: 03_rotor_model.ipynb
+        """
+        return self.node_dofs(node)[:2]
 
     def dof(self, node, direction):
         """Global DOF index of ``direction`` in {'u','w','theta','psi'} (or 0..3) at ``node``."""
@@ -411,20 +460,25 @@ class Rotor:
     def _assemble(self):
         n = self.n_dof
         M, K, G1 = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
+        nd = self.n_dofs_per_node
+        per, size = nd * (self.element.n_nodes - 1), nd * self.element.n_nodes   # DOFs an element adds, holds
         for e, sec in enumerate(self.element_sections):
             L = self.element_ends[e + 1] - self.element_ends[e]
-            me, ke, ge = timoshenko_element(L, sec.E, sec.shear_modulus, sec.density, sec.area, sec.inertia,
-                                            sec.kappa, self.shear_points)
-            s = slice(8 * e, 8 * e + 12)
+            me, ke, ge = self.element.matrices(L, sec)
+            for what, X in (("M", me), ("K", ke), ("G", ge)):
+                if np.shape(X) != (size, size):
+                    checks.fail(f"{type(self.element).__name__}.matrices(...) {what}", None, f"have shape ({size}, "
+                                f"{size}) ({self.element.n_nodes} nodes x {nd} DOFs)", str(np.shape(X)))
+            s = slice(per * e, per * e + size)
             M[s, s] += me
             K[s, s] += ke
             G1[s, s] += ge
         for d in self.discs:
             i = self.node_at(d.position, what="disc position")
             md, gd = disc_matrices(d.mass, d.Id, d.Ip)
-            s = slice(4 * i, 4 * i + 4)
-            M[s, s] += md
-            G1[s, s] += gd
+            s = self.node_dofs(i)[:, None], self.node_dofs(i)
+            M[s] += md
+            G1[s] += gd
         self.M, self.K, self.G = M, K, G1
 
     @property
@@ -439,7 +493,7 @@ class Rotor:
         from .units import GRAVITY
         g = GRAVITY if g is None else checks.nonnegative_scalar("g", g, "m/s^2")
         acc = np.zeros(self.n_dof)
-        acc[1::4] = -g
+        acc[1::self.n_dofs_per_node] = -g          # the w DOF of every node
         return self.M @ acc
 
     def __repr__(self):

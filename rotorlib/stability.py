@@ -251,7 +251,7 @@ class _Banded:
         internal = {node: idof.reshape(-1) for (node, _), idof in zip(system.supports, system.internal_dofs)}
         order = []
         for node in range(rotor.n_nodes):
-            order.extend(range(4 * node, 4 * node + 4))
+            order.extend(rotor.node_dofs(node))
             order.extend(internal.get(node, []))
         order = np.asarray(order, dtype=int)
         pos = np.empty(N, dtype=int)
@@ -261,7 +261,7 @@ class _Banded:
         Mc[:n, :n], Gc[:n, :n], K0[:n, :n] = rotor.M, rotor.G, rotor.K
         blocks, isp = [], 0
         for (node, sup), idof in zip(system.supports, system.internal_dofs):
-            chain = [np.array([4 * node, 4 * node + 1])] + [idof[j] for j in range(sup.n_internal)]
+            chain = [rotor.translation_dofs(node)] + [idof[j] for j in range(sup.n_internal)]
             for j, m in enumerate(sup.masses):
                 Mc[idof[j], idof[j]] += m
             for j in range(len(sup.springs)):
@@ -373,7 +373,7 @@ class _Reduced:
             for cand in (0, rotor.n_nodes - 1, rotor.n_nodes // 2):
                 if cand not in nodes and len(nodes) + len(extra) < 2:
                     extra.append(cand)
-        self.dofs = np.array([[4 * nd, 4 * nd + 1] for nd in nodes + extra], dtype=int).reshape(-1)
+        self.dofs = np.array([rotor.translation_dofs(nd) for nd in nodes + extra], dtype=int).reshape(-1)
         self.r = len(self.dofs)
         self.n_sup = len(nodes)
         # reference stiffness: |K_eq| at the middle of the search band (any positive value is exact)

@@ -124,7 +124,8 @@ class RotorSystem:
         n = rotor.n_dof
         self.n = n
         # support DOFs on the rotor (u, w of each support node): the columns of U
-        self.support_dofs = np.array([[4 * node, 4 * node + 1] for node, _ in self.supports], dtype=int).reshape(-1)
+        self.support_dofs = np.array([rotor.translation_dofs(node) for node, _ in self.supports],
+                                     dtype=int).reshape(-1)
         # internal DOFs appended after the rotor DOFs (x, z of each internal mass)
         self.internal_dofs = []
         nxt = n
@@ -192,7 +193,7 @@ class RotorSystem:
         if self.supports:
             blocks = self.support_stiffness_blocks(omega)
             for j, (node, _) in enumerate(self.supports):
-                r = R[4 * node:4 * node + 2]
+                r = R[self.rotor.translation_dofs(node)]
                 D += np.einsum("ia,fij,jb->fab", r, blocks[:, j], r)
         D -= (omega ** 2)[:, None, None] * (np.eye(4) - 1j * (R.T @ G @ R))[None]
         smin = np.linalg.svd(D, compute_uv=False)[:, -1]
@@ -222,8 +223,9 @@ class RotorSystem:
         for ub in self.unbalances:
             node = self.rotor.node_at(ub.position)
             a = ub.magnitude * np.exp(1j * ub.phase) * w2
-            F[:, 4 * node] += -1j * a
-            F[:, 4 * node + 1] += a
+            u, w = self.rotor.translation_dofs(node)
+            F[:, u] += -1j * a
+            F[:, w] += a
         return F
 
     def applied_force_magnitude(self, omega):
@@ -256,8 +258,8 @@ class RotorSystem:
         Ke = np.zeros((len(omega), self.n, self.n), dtype=complex)
         blocks = self.support_stiffness_blocks(omega, spin)
         for j, (node, _) in enumerate(self.supports):
-            d = slice(4 * node, 4 * node + 2)
-            Ke[:, d, d] += blocks[:, j]
+            d = self.rotor.translation_dofs(node)
+            Ke[:, d[:, None], d] += blocks[:, j]
         return Ke
 
     def composed_matrices(self, omega, spin=None):
@@ -268,26 +270,7 @@ class RotorSystem:
         Notebook: 04_support_models.ipynb
         """
         omega = checks.speeds("omega", omega)
-        N, n = self.n_composed, self.n
-        Mc, Gc = np.zeros((N, N)), np.zeros((N, N))
-        Mc[:n, :n], Gc[:n, :n] = self.rotor.M, self.rotor.G
-        Kc = np.zeros((len(omega), N, N), dtype=complex)
-        Kc[:, :n, :n] = self.rotor.K
-        for (node, s), idof in zip(self.supports, self.internal_dofs):
-            ks = s.spring_values(omega, spin)
-            chain = [np.array([4 * node, 4 * node + 1])] + [idof[j] for j in range(s.n_internal)]
-            for j, k in enumerate(ks):
-                a = chain[j]
-                Kc[:, a[:, None], a] += k
-                if j + 1 < len(chain):
-                    b = chain[j + 1]
-                    Kc[:, b[:, None], b] += k
-                    Kc[:, a[:, None], b] -= k
-                    Kc[:, b[:, None], a] -= k
-            for j, m in enumerate(s.masses):
-                b = idof[j]
-                Mc[b, b] += m
-        return Mc, Gc, Kc
+        return self._compose(omega.shape, lambda sup: sup.spring_values(omega, spin))
 
     def composed_laplace(self, s, spin=0.0):
         """DOF-addition matrices continued to complex s: (M_c, G_c, K_c(s)).
@@ -314,31 +297,54 @@ class RotorSystem:
         Notebook: 11_stability.ipynb
         """
         s = checks.finite_complex("s", s, "1/s")
+        return self._compose(s.shape, lambda sup: sup.spring_laplace(s, spin))
+
+    def chain_dofs(self, j):
+        """The DOFs support ``j``'s springs join, node outward: [(u, w) of its rotor node, (x, z) of
+        each internal mass]; spring i joins entry i to entry i + 1 (the last one to the frame).
+
+        Examples
+        --------
+        >>> s = rotor_example()
+        >>> [d.tolist() for d in s.chain_dofs(0)]             # a bearing on node 2: no internal mass
+        [[8, 9]]
+
+        Notebook: 04_support_models.ipynb
+        """
+        j = checks.integer("j", j, 0, len(self.supports) - 1)
+        node, sup = self.supports[j]
+        idof = self.internal_dofs[j]
+        return [self.rotor.translation_dofs(node)] + [idof[i] for i in range(sup.n_internal)]
+
+    def _compose(self, batch, spring_values):
+        """The DOF-addition matrices (M_c, G_c, K_c) with K_c of shape batch + (N, N): the one assembly
+        of the supports' chains behind :meth:`composed_matrices` (real frequencies) and
+        :meth:`composed_laplace` (complex s). ``spring_values(support)`` gives that support's springs,
+        each of shape batch + (2, 2) [N/m]."""
         N, n = self.n_composed, self.n
         Mc, Gc = np.zeros((N, N)), np.zeros((N, N))
         Mc[:n, :n], Gc[:n, :n] = self.rotor.M, self.rotor.G
-        Kc = np.zeros(s.shape + (N, N), dtype=complex)
+        Kc = np.zeros(tuple(batch) + (N, N), dtype=complex)
         Kc[..., :n, :n] = self.rotor.K
-        for (node, sup), idof in zip(self.supports, self.internal_dofs):
-            ks = sup.spring_laplace(s, spin)
-            chain = [np.array([4 * node, 4 * node + 1])] + [idof[j] for j in range(sup.n_internal)]
-            for j, k in enumerate(ks):
-                a = chain[j]
+        for j, (_, sup) in enumerate(self.supports):
+            chain = self.chain_dofs(j)
+            for i, k in enumerate(spring_values(sup)):
+                a = chain[i]
                 Kc[..., a[:, None], a] += k
-                if j + 1 < len(chain):
-                    b = chain[j + 1]
+                if i + 1 < len(chain):
+                    b = chain[i + 1]
                     Kc[..., b[:, None], b] += k
                     Kc[..., a[:, None], b] -= k
                     Kc[..., b[:, None], a] -= k
-            for j, m in enumerate(sup.masses):
-                b = idof[j]
+            for i, m in enumerate(sup.masses):
+                b = chain[i + 1]
                 Mc[b, b] += m
         return Mc, Gc, Kc
 
     def probe_dofs(self, position):
         """(u, w) DOF indices of the node at ``position`` [m] (give it in ``probes=`` if the mesh has no node there)."""
         node = self.rotor.node_at(position, what="probe position")
-        return np.array([4 * node, 4 * node + 1])
+        return self.rotor.translation_dofs(node)
 
     def weight_shares(self, g=None):
         """Static load [N] each support carries (gravity along -z), from a static FE solution on
@@ -351,11 +357,11 @@ class RotorSystem:
         K = self.rotor.K.copy()
         kstiff = 1e4 * np.max(np.abs(np.diag(K)))
         for node, _ in self.supports:
-            K[4 * node, 4 * node] += kstiff
-            K[4 * node + 1, 4 * node + 1] += kstiff
+            d = self.rotor.translation_dofs(node)
+            K[d, d] += kstiff
         f = self.rotor.gravity_load(g)
         q = np.linalg.solve(K, f)
-        return np.array([-kstiff * q[4 * node + 1] for node, _ in self.supports])
+        return np.array([-kstiff * q[self.rotor.translation_dofs(node)[1]] for node, _ in self.supports])
 
     def static_sag(self, g=None):
         """Static sag [m] of each support under its weight share and its own weight (rubbery limit
