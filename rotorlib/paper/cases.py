@@ -22,8 +22,9 @@ from ..supports import (
 )
 from ..system import RotorSystem, Unbalance
 from ..units import G_MM, GPA, MM, RPM, UM
+from . import kinds as _kinds
+from .kinds import CASES, register_kind
 
-CASES = ("didactic", "commercial")
 
 
 @lru_cache(maxsize=None)
@@ -36,11 +37,11 @@ def assumptions():
 def assumption(case, item):
     """One assumption converted to SI (floats, lists of floats for ';'-separated values)."""
     if case not in CASES + ("common",):
-        raise ValueError(f"case must be one of {CASES}; got {case!r}")
+        checks.error(f"case must be one of {CASES}; got {case!r}")
     table = assumptions()
     if not isinstance(item, str) or (case, item) not in table:
         items = sorted(i for c, i in table if c == case)
-        raise ValueError(f"item must be one of the {case!r} assumptions {items}; got {item!r}")
+        checks.error(f"item must be one of the {case!r} assumptions {items}; got {item!r}")
     value, unit, _ = table[(case, item)]
     factor = {"mm": MM, "um": UM, "rpm": RPM}.get(unit, 1.0)
     if ";" in value:
@@ -78,7 +79,7 @@ def rotor(case):
     Notebook: 03_rotor_model.ipynb
     """
     if not isinstance(case, str) or case not in CASES:
-        raise ValueError(f"case must be one of {CASES}; got {case!r}")
+        checks.error(f"case must be one of {CASES}; got {case!r}")
     return _rotor(case)
 
 
@@ -92,13 +93,13 @@ def _rotor(case):
         return Rotor(_sections(table("table5_shaft_commercial")),
                      _discs(table("table6_discs_commercial"), assumption("commercial", "disc_bore")),
                      element_ends=assumption("commercial", "mesh_ends"))
-    raise ValueError(f"case must be one of {CASES}; got {case!r}")
+    checks.error(f"case must be one of {CASES}; got {case!r}")
 
 
 def unbalances(case):
     """Unbalance loads (Table 3 or Table 7)."""
     if case not in CASES:
-        raise ValueError(f"case must be one of {CASES}; got {case!r}")
+        checks.error(f"case must be one of {CASES}; got {case!r}")
     return _unbalances(table("table3_loads_didactic" if case == "didactic" else "table7_loads_commercial"))
 
 
@@ -109,7 +110,7 @@ def speed_grid(case, n_speeds=None):
     Notebooks: 06_modal_response.ipynb, 08_optimization.ipynb
     """
     if case not in CASES:
-        raise ValueError(f"case must be one of {CASES}; got {case!r}")
+        checks.error(f"case must be one of {CASES}; got {case!r}")
     vmax = assumption(case, "max_speed")
     n = int(assumption("common", "n_speeds")) if n_speeds is None else checks.integer("n_speeds", n_speeds, 2, 10 ** 6)
     return vmax * np.arange(1, n + 1) / n
@@ -162,7 +163,14 @@ def ve_support(case, h1, h2, m, temperature_K=None, material=None):
 
 
 JOURNAL_BEARINGS = ("calibrated", "sensitivity")  #: journal-bearing data sets in data/assumptions.csv
-KINDS = ("roller", "roller_sheet", "ve", "journal", "journal_sensitivity", "journal_ve")  #: support kinds
+
+
+def __getattr__(name):
+    """``KINDS``: the registered support kinds, read live from :mod:`rotorlib.paper.kinds` (a kind
+    registered later is in it)."""
+    if name == "KINDS":
+        return _kinds.kinds()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def journal_data(case="commercial", bearing="calibrated"):
@@ -180,9 +188,9 @@ def journal_data(case="commercial", bearing="calibrated"):
     Notebooks: 09_commercial_rotor.ipynb, 11_stability.ipynb
     """
     if case != "commercial":
-        raise ValueError(f"case must be 'commercial' (the only case with journal bearings); got {case!r}")
+        checks.error(f"case must be 'commercial' (the only case with journal bearings); got {case!r}")
     if bearing not in JOURNAL_BEARINGS:
-        raise ValueError(f"bearing must be one of {JOURNAL_BEARINGS}; got {bearing!r}")
+        checks.error(f"bearing must be one of {JOURNAL_BEARINGS}; got {bearing!r}")
     pre = "journal_" if bearing == "calibrated" else "journal_sensitivity_"
     return dict(diameter=assumption(case, "journal_diameter"), length=assumption(case, pre + "length"),
                 clearance=assumption(case, pre + "clearance"), viscosity=assumption(case, pre + "viscosity"))
@@ -219,10 +227,10 @@ def journal_ve_support(case, h1, h2, m, load, temperature_K=None, material=None,
 
 def _design(design, kind):
     if design is None:
-        raise ValueError(f"design (h1 [m], h2 [m], m [kg]) is needed for kind={kind!r}")
+        checks.error(f"design (h1 [m], h2 [m], m [kg]) is needed for kind={kind!r}")
     d = checks.finite("design", design, "m, m, kg")
     if d.shape != (3,):
-        raise ValueError(f"design must be (h1 [m], h2 [m], m [kg]), shape (3,); got shape {d.shape}")
+        checks.error(f"design must be (h1 [m], h2 [m], m [kg]), shape (3,); got shape {d.shape}")
     for name, v, unit in (("h1", d[0], "m"), ("h2", d[1], "m"), ("m", d[2], "kg")):
         checks.positive(f"design: {name}", v, unit)
     return tuple(float(v) for v in d)
@@ -234,68 +242,105 @@ def system(case, kind, design=None, temperature_K=None, material=None):
     Parameters
     ----------
     case : {'didactic', 'commercial'}
-    kind : {'roller', 'roller_sheet', 've', 'journal', 'journal_sensitivity', 'journal_ve'}
-        Support type: the roller bearing (didactic), the roller bearing in one VE sheet
-        (didactic), the VE support of Fig. 1 with ``design`` = (h1 [m], h2 [m], m [kg]), the
-        short journal bearing (commercial; calibrated data, onset ~10000 rpm), the same with
-        the sensitivity-case data (:func:`journal_data`), or the calibrated journal bearing
-        mounted in the VE support (film -> shell -> sheet -> tuning mass -> sheet -> frame,
-        ``design`` as for 've'; commercial).
+    kind : str
+        A registered support kind (:func:`rotorlib.paper.kinds.kinds`; :func:`register_kind` adds
+        one). The paper's: 'roller' -- the roller bearing (didactic); 'roller_sheet' -- the roller
+        bearing in one VE sheet (didactic); 've' -- the VE support of Fig. 1 with ``design`` =
+        (h1 [m], h2 [m], m [kg]); 'journal' -- the short journal bearing (commercial; calibrated
+        data, onset ~10000 rpm); 'journal_sensitivity' -- the same with the sensitivity-case data
+        (:func:`journal_data`); 'journal_ve' -- the calibrated journal bearing mounted in the VE
+        support (film -> shell -> sheet -> tuning mass -> sheet -> frame, ``design`` as for 've';
+        commercial).
     design : sequence of 3 floats, optional
-        (h1 [m], h2 [m], m [kg]) for kinds 've' and 'journal_ve'.
+        (h1 [m], h2 [m], m [kg]) for the kinds that take one ('ve', 'journal_ve').
     temperature_K : float, optional
         Sheet temperature [K] (default 298.15 K).
     material : FractionalMaterial or MaterialFit, optional
         Sheet material (default Butylic rubber): a Table 4 material or one fitted from DMA data
         (notebook 17_your_material).
 
+    Examples
+    --------
+    >>> s = system("didactic", "roller")
+    >>> len(s.supports), s.supports[0][1].name
+    (2, 'roller bearing')
+
     Notebooks: 08_optimization.ipynb, 09_commercial_rotor.ipynb, 11_stability.ipynb
     """
     r = rotor(case)
-    if not isinstance(kind, str) or kind not in KINDS:
-        raise ValueError(f"kind must be one of {KINDS}; got {kind!r}")
-    if kind in ("journal", "journal_sensitivity", "journal_ve") and case != "commercial":
-        raise ValueError(f"kind {kind!r} exists for case 'commercial' only (the paper's journal bearings); "
-                         f"got case {case!r}")
-    if kind == "roller_sheet" and case != "didactic":
-        raise ValueError(f"kind 'roller_sheet' exists for case 'didactic' only (data/assumptions.csv gives the "
-                         f"sleeve thickness of the didactic rotor only); got case {case!r}")
-    uses = {"design": kind in ("ve", "journal_ve"), "sheets": kind in ("roller_sheet", "ve", "journal_ve")}
-    if design is not None and not uses["design"]:
-        raise ValueError(f"design (h1 [m], h2 [m], m [kg]) applies to kinds 've' and 'journal_ve' only; "
-                         f"got design={design!r} with kind={kind!r}")
+    k = _kinds.kind(kind)
+    if case not in k.cases:
+        checks.error(f"kind {kind!r} exists for case {' and '.join(repr(c) for c in k.cases)} only{k.note}; "
+                     f"got case {case!r}")
+    registered = _kinds.REGISTRY.values()
+    if design is not None and not k.design:
+        with_design = [repr(x.key) for x in registered if x.design]
+        checks.error(f"design (h1 [m], h2 [m], m [kg]) applies to kinds {' and '.join(with_design)} only; "
+                     f"got design={design!r} with kind={kind!r}")
     if material is not None:
         material = _sheet(case, material)        # a FractionalMaterial, or a MaterialFit's material
     if temperature_K is not None:
         temperature_K = checks.positive_scalar("temperature_K", temperature_K, "K")
     for name, value in (("temperature_K", temperature_K), ("material", material)):
-        if value is not None and not uses["sheets"]:
-            raise ValueError(f"{name} applies to the kinds with viscoelastic sheets ('roller_sheet', 've', "
-                             f"'journal_ve') only; got {name}={value!r} with kind={kind!r}")
+        if value is not None and not k.sheets:
+            with_sheets = ", ".join(repr(x.key) for x in registered if x.sheets)
+            checks.error(f"{name} applies to the kinds with viscoelastic sheets ({with_sheets}) only; "
+                         f"got {name}={value!r} with kind={kind!r}")
     if temperature_K is not None:
         (sheet_material(case) if material is None else material).check_temperature(temperature_K)
     pos = support_positions(case)
     T = temperature() if temperature_K is None else temperature_K
-    ubs = unbalances(case)
-    if kind == "roller":
-        kb = bearing_spring(case)
-        sup = [LinearBearing(kb.Kmat[0, 0], cxx=kb.Cmat[0, 0], name="roller bearing")] * len(pos)
-    elif kind == "roller_sheet":
-        mat = _sheet(case, material)
-        sheet = ShearSheet(mat, assumption(case, "sheet_area"), assumption(case, "sleeve_thickness"), T)
-        sup = [SleeveBearing(bearing_spring(case), assumption(case, "shell_mass"), sheet)] * len(pos)
-    elif kind == "ve":
-        h1, h2, m = _design(design, kind)
-        sup = [ve_support(case, h1, h2, m, T, material)] * len(pos)
-    elif kind in ("journal", "journal_sensitivity"):
-        data = journal_data(case, "calibrated" if kind == "journal" else "sensitivity")
-        sup = [JournalBearing(load, **data) for load in journal_loads(case)]
-    elif kind == "journal_ve":
-        h1, h2, m = _design(design, kind)
-        sup = [journal_ve_support(case, h1, h2, m, load, T, material) for load in journal_loads(case)]
-    else:
-        raise ValueError(f"kind must be one of {KINDS}; got {kind!r}")
-    return RotorSystem(r, list(zip(pos, sup)), ubs)
+    d = _design(design, kind) if k.design else None
+    sup = k.build(case, d, T, material)
+    if isinstance(sup, ChainSupport):
+        sup = [sup] * len(pos)
+    sup = list(checks.sequence(f"the supports kind {kind!r} builds", sup, "ChainSupport objects"))
+    if len(sup) != len(pos):
+        checks.error(f"kind {kind!r} built {len(sup)} supports for the {len(pos)} support positions of case {case!r}; "
+                     f"its builder must return one ChainSupport or one per position")
+    return RotorSystem(r, list(zip(pos, sup)), unbalances(case))
+
+
+# ====================================================================== the paper's support kinds
+@register_kind("roller", label="Roller bearing", color="tab:blue", cases=("didactic", "commercial"))
+def _roller(case, design, temperature_K, material):
+    kb = bearing_spring(case)
+    return LinearBearing(kb.Kmat[0, 0], cxx=kb.Cmat[0, 0], name="roller bearing")
+
+
+@register_kind("roller_sheet", label="Roller bearing + VE sheet", color="tab:orange", cases=("didactic",),
+               sheets=True, note=" (data/assumptions.csv gives the sleeve thickness of the didactic rotor only)")
+def _roller_sheet(case, design, temperature_K, material):
+    sheet = ShearSheet(_sheet(case, material), assumption(case, "sheet_area"), assumption(case, "sleeve_thickness"),
+                       temperature_K)
+    return SleeveBearing(bearing_spring(case), assumption(case, "shell_mass"), sheet)
+
+
+@register_kind("ve", label="VE support", color="tab:green", design=True, sheets=True)
+def _ve(case, design, temperature_K, material):
+    h1, h2, m = design
+    return ve_support(case, h1, h2, m, temperature_K, material)
+
+
+_JOURNAL_NOTE = " (the paper's journal bearings)"
+
+
+@register_kind("journal", label="Journal bearing", color="tab:red", cases=("commercial",), note=_JOURNAL_NOTE)
+def _journal(case, design, temperature_K, material):
+    return [JournalBearing(load, **journal_data(case, "calibrated")) for load in journal_loads(case)]
+
+
+@register_kind("journal_sensitivity", label="Journal bearing (sensitivity case)", color="tab:brown",
+               cases=("commercial",), note=_JOURNAL_NOTE)
+def _journal_sensitivity(case, design, temperature_K, material):
+    return [JournalBearing(load, **journal_data(case, "sensitivity")) for load in journal_loads(case)]
+
+
+@register_kind("journal_ve", label="Journal bearing in VE support", color="tab:purple", cases=("commercial",),
+               design=True, sheets=True, note=_JOURNAL_NOTE)
+def _journal_ve(case, design, temperature_K, material):
+    h1, h2, m = design
+    return [journal_ve_support(case, h1, h2, m, load, temperature_K, material) for load in journal_loads(case)]
 
 
 def design_bounds(case):

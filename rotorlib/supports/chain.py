@@ -39,7 +39,7 @@ class ChainSupport:
         self.masses = tuple(checks.positive_scalar(f"masses[{i}]", m, "kg")
                             for i, m in enumerate(checks.sequence("masses", masses, "masses [kg]")))
         if len(self.springs) != len(self.masses) + 1:
-            raise ValueError(f"a chain with {len(self.masses)} masses needs {len(self.masses) + 1} springs; "
+            checks.error(f"a chain with {len(self.masses)} masses needs {len(self.masses) + 1} springs; "
                              f"got {len(self.springs)}")
         if not isinstance(name, str):
             checks.fail("name", None, "be a str (a label)", type(name).__name__, kind=checks.InputTypeError)
@@ -64,7 +64,7 @@ class ChainSupport:
     def kc(self, spin):
         """(K, C) at a spin speed, for a viscous support without internal masses."""
         if not self.viscous:
-            raise ValueError(f"{self.name}: kc() needs a viscous support without internal masses")
+            checks.error(f"{self.name}: kc() needs a viscous support without internal masses")
         spin = checks.nonnegative_scalar("spin", spin, "rad/s", bounds=(None, checks.MAX_SPEED))
         return self.springs[0].kc(spin)
 
@@ -138,13 +138,14 @@ class ChainSupport:
         for i, sp in enumerate(self.springs):
             f = sp.laplace
             if type(sp).laplace is Spring.laplace:
-                raise TypeError(
+                checks.error(
                     f"support {self.name!r}: springs[{i}] ({type(sp).__name__}) cannot be continued to complex s; "
                     f"implement laplace(s, spin=None) returning its 2x2 dynamic stiffness [N/m] at the Laplace "
-                    f"variable s [1/s] (an array of shape s.shape + (2, 2), equal to dynamic(omega) at s = i omega)")
+                    f"variable s [1/s] (an array of shape s.shape + (2, 2), equal to dynamic(omega) at s = i omega)",
+                    kind=TypeError)
             k = np.asarray(f(s, spin))
             if k.shape != s.shape + (2, 2):
-                raise ValueError(f"support {self.name!r}: springs[{i}].laplace(s, spin) [N/m] must return shape "
+                checks.error(f"support {self.name!r}: springs[{i}].laplace(s, spin) [N/m] must return shape "
                                  f"{s.shape + (2, 2)}; got {k.shape}")
             out.append(k)
         return out
@@ -202,7 +203,7 @@ class ChainSupport:
         from ..units import GRAVITY
         load = checks.nonnegative("load", load, "N")
         if np.ndim(load) != 0:
-            raise ValueError(f"load [N] must be a single load; got shape {np.shape(load)}")
+            checks.error(f"load [N] must be a single load; got shape {np.shape(load)}")
         g = GRAVITY if g is None else checks.nonnegative("g", g, "m/s^2")
         carried = np.cumsum((0.0,) + self.masses)              # mass between spring j and the rotor
         return float(load) + float(g) * carried

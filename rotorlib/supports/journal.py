@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import checks
 from .base import Spring, _laplace_spin, _laplace_variable, _omega, _spin
 from .chain import ChainSupport
 
@@ -53,7 +54,7 @@ class JournalSpring(Spring):
         return st.K + 1j * omega[:, None, None] * st.C
 
     def static(self):
-        raise ValueError("spin [rad/s] must be > 0 for a journal bearing: it has no static stiffness at zero speed")
+        checks.error("spin [rad/s] must be > 0 for a journal bearing: it has no static stiffness at zero speed")
 
     def laplace(self, s, spin=None):
         """Dynamic stiffness continued to complex s: K(spin) + s C(spin), shape s.shape + (2, 2) [N/m].
@@ -70,7 +71,7 @@ class JournalSpring(Spring):
         s = _laplace_variable(s)
         spin = _laplace_spin(spin)
         if spin is None:
-            raise ValueError("spin [rad/s] is needed for a journal bearing's Laplace-domain stiffness (K and C "
+            checks.error("spin [rad/s] is needed for a journal bearing's Laplace-domain stiffness (K and C "
                              "depend on it); got None")
         cache = getattr(self, "_laplace_kc", None)   # (spin, K, C) of the last call: solvers call at one spin
         if cache is None or cache[0] != spin:

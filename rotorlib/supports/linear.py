@@ -53,7 +53,7 @@ class LinearSpring(Spring):
     def scalar(self, omega):
         """k + i Omega c for an isotropic spring, shape (nf,)."""
         if not self.isotropic:
-            raise ValueError("scalar() needs an isotropic spring (kxx = kzz, cxx = czz, no cross terms); "
+            checks.error("scalar() needs an isotropic spring (kxx = kzz, cxx = czz, no cross terms); "
                              "use dynamic() for the 2x2 form")
         omega = checks.speeds("omega", omega)
         return self.Kmat[0, 0] + 1j * omega * self.Cmat[0, 0]

@@ -34,7 +34,7 @@ class ShearSheet(Spring):
 
     def __init__(self, material, area, thickness, temperature=298.15):
         if not isinstance(material, FractionalMaterial):
-            raise ValueError(f"material must be a FractionalMaterial; got {type(material).__name__}")
+            checks.error(f"material must be a FractionalMaterial; got {type(material).__name__}")
         self.material = material
         self.area = checks.positive_scalar("area", area, "m^2")
         self.thickness = checks.positive_scalar("thickness", thickness, "m")
@@ -137,7 +137,7 @@ class VESupport(ChainSupport):
         """
         omega = _omega(omega)
         if not self.isotropic:
-            raise ValueError(f"{self.name}: k_eq_eq10 (Eq. (10)) needs isotropic springs (kxx = kzz, no cross "
+            checks.error(f"{self.name}: k_eq_eq10 (Eq. (10)) needs isotropic springs (kxx = kzz, no cross "
                              "terms); use dynamic_stiffness for the 2x2 form")
         return gep_stiffness(self.springs[0].scalar(omega), self.springs[1].scalar(omega),
                              self.springs[2].scalar(omega), self.masses[0], self.masses[1], omega)
@@ -185,4 +185,4 @@ def support_example(kind="ve"):
         return SleeveBearing(kb, 1.0, ShearSheet(mat, 0.01, 5e-3))
     if kind == "ve":
         return VESupport(kb, 1.0, ShearSheet(mat, 0.01, 5e-3), 5.0, ShearSheet(mat, 0.01, 5e-3))
-    raise ValueError(f"kind must be 'roller', 'sleeve' or 've'; got {kind!r}")
+    checks.error(f"kind must be 'roller', 'sleeve' or 've'; got {kind!r}")

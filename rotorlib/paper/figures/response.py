@@ -9,10 +9,11 @@ Notebooks: 07_gep_response.ipynb, 08_optimization.ipynb, 09_commercial_rotor.ipy
 """
 import numpy as np
 
-from ...plots.common import COLORS, LABELS, new_figure
+from ...plots.common import COLORS, new_figure
 from ...plots.response import COMPONENT_NAMES, amplitude_phase_plot
 from ...units import m_to_mm, rad_s_to_rpm, rpm_to_rad_s
 from .. import cases, results
+from ..kinds import color, label
 from ...response import Response, response_direct
 
 
@@ -87,7 +88,7 @@ def fig09_bearing_comparison(responses=None, design=None, component=1):
     Notebook: 08_optimization.ipynb
     """
     design, responses = _didactic_cases(responses, design, results.probe_response)
-    curves = [(LABELS[k] + (" (optimised)" if k == "ve" else ""), responses[k], dict(color=COLORS[k], lw=1.8))
+    curves = [(label(k) + (" (optimised)" if k == "ve" else ""), responses[k], dict(color=color(k), lw=1.8))
               for k in KINDS_DIDACTIC]
     return amplitude_phase_plot(curves, component,
                                 title=f"Fig. 9 — didactic rotor, probe 0.4 m, {COMPONENT_NAMES[component]}", min_um=1e-1)
@@ -121,8 +122,8 @@ def fig10_transmissibility(transmissibilities=None, omega=None, design=None, dir
     fig, ax = new_figure()
     for k in KINDS_DIDACTIC:
         for j, ls in enumerate(("-", "--")):
-            ax.plot(rpm, tr[k][:, j], color=COLORS[k], ls=ls, lw=1.6,
-                    label=f"Transmissibility 1 and 2 - {LABELS[k]}" if j == 0 else None)
+            ax.plot(rpm, tr[k][:, j], color=color(k), ls=ls, lw=1.6,
+                    label=f"Transmissibility 1 and 2 - {label(k)}" if j == 0 else None)
     ax.set_yscale("log")
     lo = min(float(np.min(tr[k])) for k in KINDS_DIDACTIC)
     hi = max(float(np.max(tr[k])) for k in KINDS_DIDACTIC)
@@ -189,9 +190,9 @@ def _fig12(component, responses, design, panel, onset_rpm=None, max_rpm=FIG12_MA
     journal, beyond = responses["journal"], None
     if onset_rpm is not None and onset_rpm is not False:
         journal, beyond = _split_at(responses["journal"], onset_rpm)
-    jstyle = dict(color=COLORS["journal"], lw=1.8)
-    curves = [("VE support (optimised)", responses["ve"], dict(color=COLORS["ve"], lw=1.8)),
-              (LABELS["journal"], journal, jstyle)]
+    jstyle = dict(color=color("journal"), lw=1.8)
+    curves = [("VE support (optimised)", responses["ve"], dict(color=color("ve"), lw=1.8)),
+              (label("journal"), journal, jstyle)]
     if beyond is not None:
         curves.append(("... beyond the oil-whip onset (unstable: formal steady state)", beyond,
                        dict(jstyle, ls="--", lw=1.4)))
