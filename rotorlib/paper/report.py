@@ -15,15 +15,17 @@ from . import cases, results, stability_maps
 
 SIG = 10  #: significant digits kept in summary.json (byte-identical across runs)
 
-FIGURES = [  #: (function name in rotorlib.paper.figures, output file stem) in the paper's order
-    "fig01_viscoelastic_support", "fig02_compound_system", "fig03_support_equivalence", "fig04_beam_element",
-    "fig05a_campbell", "fig05b_auxiliary_campbell", "fig05c_campbell_3d", "fig06_primary_vs_compound",
-    "fig07_dof_vs_gep", "fig08_didactic_mesh", "fig09_bearing_comparison", "fig10_transmissibility",
-    "fig11_commercial_mesh", "fig12a_commercial_z", "fig12b_commercial_x",
-    # not in the paper: stability (notebook 11)
-    "fig13a_stability_didactic", "fig13b_stability_commercial", "fig13c_campbell_commercial",
-    "fig14a_campbell_damping", "fig14b_root_locus_commercial",
-]
+# FIGURES -- the figure names the main job draws, in the paper's order -- is the registry's list
+# (rotorlib/paper/figures/registry.py): a figure function decorated with @figure is in it. It is read
+# lazily (module __getattr__ below), so that importing this module does not import matplotlib.
+
+
+def __getattr__(name):
+    if name == "FIGURES":
+        from .figures import registry
+        return registry.FIGURES
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 PAPER_CLAIMS = {
     "reduction_vs_ball_pct": 97.5,        # Sec. 6: "97.5% reduction in vibration amplitude ... ball bearings"

@@ -24,6 +24,7 @@ from ...plots.common import new_figure, plt
 from ...units import hz_to_rad_s, rad_s_to_hz, rad_s_to_rpm, rpm_to_rad_s
 from .. import results
 from ..cases import system
+from .registry import figure
 
 
 #: default grids of Fig. 5 (13 x 36 = 468 modal analyses of the 76-DOF system). The trial range reaches
@@ -63,6 +64,7 @@ def _default_surface():
     return campbell_surface(didactic_ve_system(), rpm_to_rad_s(FIG5_SPINS_RPM), hz_to_rad_s(FIG5_TRIAL_HZ))
 
 
+@figure
 def fig05a_campbell(system=None, surface=None, points=None, max_hz=None):
     """Fig. 5a: Campbell diagram of the didactic rotor on the optimised VE supports.
 
@@ -114,6 +116,7 @@ def fig05a_campbell(system=None, surface=None, points=None, max_hz=None):
     return fig, ax
 
 
+@figure
 def fig05b_auxiliary_campbell(system=None, spin_rpm=FIG5B_SPIN_RPM, trial_hz=None, aux=None, points=None,
                               n_modes=N_MODES):
     """Fig. 5b: auxiliary Campbell diagram at a fixed spin.
@@ -172,6 +175,7 @@ def fig05b_auxiliary_campbell(system=None, spin_rpm=FIG5B_SPIN_RPM, trial_hz=Non
     return fig, ax
 
 
+@figure
 def fig05c_campbell_3d(system=None, surface=None, points=None, n_surfaces=N_MODES):
     """Fig. 5c: 3D Campbell diagram, omega_i over (spin [rpm], trial frequency [Hz]).
 

@@ -4,6 +4,7 @@ Notebook: 03_rotor_model.ipynb
 """
 from ...plots.mesh import plot_rotor_mesh
 from .. import cases
+from .registry import figure
 
 
 def _case_mesh(case, title, ylim, figsize=(9.0, 4.2)):
@@ -12,6 +13,7 @@ def _case_mesh(case, title, ylim, figsize=(9.0, 4.2)):
                            title=title, ylim=ylim, figsize=figsize)
 
 
+@figure
 def fig08_didactic_mesh():
     """Fig. 8: FE mesh of the didactic rotor, 8 quadratic elements (dimensions in m).
 
@@ -20,6 +22,7 @@ def fig08_didactic_mesh():
     return _case_mesh("didactic", "Fig. 8  FE mesh, 8 quadratic elements (dimensions in m)", 0.3)
 
 
+@figure
 def fig11_commercial_mesh():
     """Fig. 11: FE mesh of the commercial rotor, 24 quadratic elements (dimensions in m).
 

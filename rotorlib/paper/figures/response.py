@@ -15,6 +15,7 @@ from ...units import m_to_mm, rad_s_to_rpm, rpm_to_rad_s
 from .. import cases, results
 from ..kinds import color, label
 from ...response import Response, response_direct
+from .registry import figure
 
 
 def _design_label(x):
@@ -22,6 +23,7 @@ def _design_label(x):
 
 
 # ------------------------------------------------------------------------------ Fig. 7
+@figure
 def fig07_dof_vs_gep(dof=None, gep=None, design=None, component=1):
     """Fig. 7: unbalance response at 0.4 m, DOF addition (direct) vs exact GEP (LowRankGEP).
 
@@ -73,6 +75,7 @@ def _didactic_cases(given, design, compute, *args):
     return design, out
 
 
+@figure
 def fig09_bearing_comparison(responses=None, design=None, component=1):
     """Fig. 9: unbalance response at 0.4 m for the roller bearing, the roller bearing in a VE
     sheet and the optimised VE support (didactic rotor, 0-15000 rpm).
@@ -95,6 +98,7 @@ def fig09_bearing_comparison(responses=None, design=None, component=1):
 
 
 # ------------------------------------------------------------------------------ Fig. 10
+@figure
 def fig10_transmissibility(transmissibilities=None, omega=None, design=None, direction="z"):
     """Fig. 10: transmitted / applied force at both supports, same three cases as Fig. 9.
 
@@ -213,6 +217,7 @@ def _fig12(component, responses, design, panel, onset_rpm=None, max_rpm=FIG12_MA
     return fig, (a, p)
 
 
+@figure
 def fig12a_commercial_z(responses=None, design=None, onset_rpm=None):
     """Fig. 12 (a): commercial rotor, z (w) at 0.86 m: short journal bearing vs the optimised VE
     support, amplitude [um] and phase [deg], 0-12000 rpm (``FIG12_MAX_RPM``: the paper's
@@ -237,6 +242,7 @@ def fig12a_commercial_z(responses=None, design=None, onset_rpm=None):
     return _fig12(1, responses, design, "a", onset_rpm)
 
 
+@figure
 def fig12b_commercial_x(responses=None, design=None, onset_rpm=None):
     """Fig. 12 (b): as :func:`fig12a_commercial_z` for x (u).
 

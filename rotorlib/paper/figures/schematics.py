@@ -14,9 +14,11 @@ from ...element import shape_functions
 from ...plots.common import plt
 from ...plots.schematics import (C_FRAME, C_MASS, C_SHAFT, C_SHELL, C_VEM, _canvas, _chain, _rotor_line,
                                  arrow, curved_arrow, ground, node, spring)
+from .registry import figure
 
 
 # ====================================================================== Fig. 1
+@figure
 def fig01_viscoelastic_support(ax=None):
     """Fig. 1: the viscoelastic support (axial half-section, symmetric about the shaft axis).
 
@@ -77,6 +79,7 @@ def fig01_viscoelastic_support(ax=None):
 
 
 # ====================================================================== Fig. 2
+@figure
 def fig02_compound_system(ax=None):
     """Fig. 2: the compound system by DOF addition (Eq. 6-9).
 
@@ -105,6 +108,7 @@ def fig02_compound_system(ax=None):
 
 
 # ====================================================================== Fig. 3
+@figure
 def fig03_support_equivalence(ax=None):
     """Fig. 3: the support chain condensed into one equivalent dynamic stiffness k_eq(Omega), Eq. (10).
 
@@ -159,6 +163,7 @@ def _dof_set(ax, p, i, scale=1.0):
                  label_at=(c[0] - 0.5 * s, c[1] + 0.22 * s))
 
 
+@figure
 def fig04_beam_element():
     """Fig. 4: the 3-node quadratic Timoshenko element with DOFs u, w, theta, psi at each node,
     and (b) its C0 quadratic shape functions N1, N2, N3 on xi in [-1, 1].
@@ -208,6 +213,7 @@ def fig04_beam_element():
 
 
 # ====================================================================== Fig. 6
+@figure
 def fig06_primary_vs_compound():
     """Fig. 6: (a) primary system with pre-defined boundaries (reference springs k_ref at I and J),
     its modes computed once (Eq. 30-32); (b) compound system with GEP, k_eq(Omega) at I and J

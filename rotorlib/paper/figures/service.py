@@ -12,12 +12,15 @@ from matplotlib.patches import Patch
 from ...plots.common import new_figure, readable_log_ticks
 from ...units import kelvin_to_celsius, m_to_mm, m_to_um
 from .. import cases, design, results
+from . import registry
+from .registry import figure
 
-SERVICE_FIGURES = ["service_band_sweep", "service_price_of_robustness", "service_pareto", "service_strain"]
+SERVICE_FIGURES = registry.SERVICE_FIGURES   #: filled by @figure(group="service") below, in definition order
 MAT_COLORS = {"Butylic": "tab:green", "Neoprene": "tab:purple"}
 CASE_LIST = ("didactic", "commercial")
 
 
+@figure(group="service")
 def service_band_sweep(sweeps=None):
     """Peak amplitude [um] against sheet temperature [degC] over the band: the 25 degC (nominal)
     optimum and the robust optimum of each material, both rotors (2 x 2 panels).
@@ -59,6 +62,7 @@ def service_band_sweep(sweeps=None):
     return fig, axes
 
 
+@figure(group="service")
 def service_price_of_robustness(rows=None):
     """Price of robustness: each material's robust and nominal optimum, at 25 degC and at its worst
     temperature in the band, as bars [um], both rotors.
@@ -111,6 +115,7 @@ def service_price_of_robustness(rows=None):
     return fig, axes
 
 
+@figure(group="service")
 def service_pareto(fronts=None):
     """Pareto fronts peak [um] against static sag [mm] (with the support's weight), both rotors;
     the commercial one also with the sheet area as a fourth variable. Markers: the paper-style
@@ -157,6 +162,7 @@ def service_pareto(fronts=None):
     return fig, axes
 
 
+@figure(group="service")
 def service_strain(strains=None):
     """Dynamic shear strain amplitude of the sheets of the paper-style optimum against speed, both
     rotors (support 1; sheet 1 solid, sheet 2 dashed), with the linear-viscoelastic limit.

@@ -25,6 +25,7 @@ from ...stability import complex_modes
 from ...units import rad_s_to_hz, rad_s_to_rpm, rpm_to_rad_s
 from .. import stability_maps as sm
 from .campbell import FIG5_SPINS_RPM, didactic_ve_system
+from .registry import figure
 
 ZETA_NORM = dict(vmin=-0.1, vcenter=0.0, vmax=0.5)   #: colour scale of the damping ratio [-]
 #: damping-ratio colours: red (unstable) - amber (zeta = 0, no white: a mode of no damping stays visible on a
@@ -94,6 +95,7 @@ def campbell_damping_modes(design=None, spins_rpm=tuple(FIG5_SPINS_RPM), max_hz=
         return [complex_modes(s, float(rpm_to_rad_s(v)), max_hz, zeta_max=zeta_max) for v in spins_rpm]
 
 
+@figure
 def fig14a_campbell_damping(modes=None, spins_rpm=None, max_hz=100.0, crossings=None):
     """Companion of Fig. 5a: Campbell diagram of the didactic rotor on the optimised VE supports
     from the exact complex modes, each point coloured by its damping ratio zeta [-].
@@ -224,6 +226,7 @@ def _figure_legend(fig, panels):
                    fontsize=8, frameon=False)
 
 
+@figure
 def fig13a_stability_didactic(maps=None):
     """Stability maps of the didactic rotor: log decrement of every mode in 1-500 Hz (|zeta| <= 0.5)
     against spin 0-45 000 rpm (3x the paper's range), for the roller bearing, the roller bearing
@@ -241,6 +244,7 @@ def fig13a_stability_didactic(maps=None):
                         "Fig. 13a — stability maps, didactic rotor (exact complex modes, 1-500 Hz, |ζ| ≤ 0.5)")
 
 
+@figure
 def fig13b_stability_commercial(maps=None):
     """Stability maps of the commercial rotor: log decrement of every mode in 1-200 Hz (|zeta| <= 0.5)
     against spin 0-30 000 rpm (3x the paper's range) for the calibrated journal bearing, the VE
@@ -258,6 +262,7 @@ def fig13b_stability_commercial(maps=None):
                         "Fig. 13b — stability maps, commercial rotor (exact complex modes, 1-200 Hz, |ζ| ≤ 0.5)")
 
 
+@figure
 def fig13c_campbell_commercial(maps=None):
     """Campbell diagrams of the commercial rotor (damped frequency of every mode in the region
     against spin, 0-30 000 rpm) coloured by damping ratio; the onset of instability marked by a
@@ -275,6 +280,7 @@ def fig13c_campbell_commercial(maps=None):
 
 
 # ------------------------------------------------------------------------------ Fig. 14b
+@figure
 def fig14b_root_locus_commercial(maps=None):
     """Root locus over speed of the commercial rotor: every eigenvalue of the map region in the
     s-plane (Re s [1/s] against the damped frequency Im s / 2 pi [Hz]), coloured by spin speed, for
