@@ -305,3 +305,35 @@ def test_the_toy_figure_is_gone_after_unregistering():
     from rotorlib.paper import report
     assert "fig99_toy" not in report.FIGURES and not hasattr(figures, "fig99_toy")
     assert report.FIGURES[0] == "fig01_viscoelastic_support" and len(report.FIGURES) == 20
+
+
+# ====================================================================== the recipes of CONTRIBUTING.md run
+def _recipe(title):
+    """The first python block under the '### title' heading of CONTRIBUTING.md's extension-points section."""
+    from pathlib import Path
+    text = (Path(__file__).resolve().parents[1] / "CONTRIBUTING.md").read_text(encoding="utf-8")
+    section = text.split("## Adding things: the extension points", 1)[1].split(f"### {title}\n", 1)[1]
+    return section.split("```python\n", 1)[1].split("```", 1)[0]
+
+
+def test_the_support_recipe_runs_and_its_spring_is_consistent():
+    ns = {}
+    exec(_recipe("A support element (a spring)"), ns)
+    mount = ns["mount"]
+    sp = mount.springs[0]
+    w = np.array([0.0, 100.0, 2000.0])
+    assert np.allclose(sp.laplace(1j * w), sp.dynamic(w), rtol=1e-13, atol=0.0)   # s = i Omega
+    assert np.allclose(mount.static_stiffness(), 2e6 * np.eye(2))
+    system = RotorSystem(_rotor(), [(0.1, mount), (0.9, mount)], [Unbalance(0.5, 1e-4)])
+    assert np.all(np.isfinite(response_direct(system, w[1:]).q))
+
+
+def test_the_kind_recipe_runs():
+    from rotorlib.paper import cases, kinds
+    try:
+        exec(_recipe("A paper support kind"), {})
+        s = cases.system("didactic", "stiff")
+        assert kinds.label("stiff") == "Stiff bearing" and s.supports[0][1].name == "stiff bearing"
+    finally:
+        if "stiff" in kinds.kinds():
+            kinds.unregister_kind("stiff")
