@@ -163,7 +163,7 @@ dynamic(omega, spin=None) -> (nf, 2, 2) complex [N/m] and static() -> (2, 2) [N/
         to continue a stiffness known on the real frequency axis). Override it to use the spring
         with :func:`rotorlib.complex_modes`; it must equal :meth:`dynamic` at s = i Omega.
         """
-        checks.error(f"{type(self).__name__} cannot be continued to complex s; implement laplace(s, spin=None) "
+        return checks.error(f"{type(self).__name__} cannot be continued to complex s; implement laplace(s, spin=None) "
                      f"returning its 2x2 dynamic stiffness [N/m] at the Laplace variable s [1/s] (an array of shape "
                      f"s.shape + (2, 2), equal to dynamic(omega) at s = i omega)", kind=TypeError)
 
@@ -172,7 +172,7 @@ dynamic(omega, spin=None) -> (nf, 2, 2) complex [N/m] and static() -> (2, 2) [N/
 
         Default: a TypeError (only a spring with ``viscous = True`` has them; it must override this).
         """
-        checks.error(f"{type(self).__name__}.kc(spin) [N/m, N s/m] is not defined: only a viscous spring "
+        return checks.error(f"{type(self).__name__}.kc(spin) [N/m, N s/m] is not defined: only a viscous spring "
                      f"(viscous = True, dynamic = K + i omega C) gives (K, C); set viscous = True and implement "
                      f"kc(spin) if it is one", kind=TypeError)
 

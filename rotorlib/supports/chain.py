@@ -10,10 +10,14 @@ Notebook: 04_support_models.ipynb
 """
 from __future__ import annotations
 
+from typing import Any, Optional, Sequence
+
 import numpy as np
+import numpy.typing as npt
 
 from .. import checks
-from .base import EYE2, Spring, _laplace_spin, _laplace_variable, _node_motion, _omega, _spin, check_spring
+from .base import (EYE2, ArrayLike, ComplexArray, FloatArray, Spring, _laplace_spin, _laplace_variable, _node_motion,
+                   _omega, _spin, check_spring)
 
 
 class ChainSupport:
@@ -32,7 +36,7 @@ class ChainSupport:
     Notebook: 04_support_models.ipynb
     """
 
-    def __init__(self, springs, masses=(), name="support"):
+    def __init__(self, springs: Sequence[Spring], masses: Sequence[float] = (), name: str = "support") -> None:
         self.springs = checks.sequence("springs", springs, "springs")
         for i, sp in enumerate(self.springs):
             check_spring(f"springs[{i}]", sp)
@@ -46,29 +50,29 @@ class ChainSupport:
         self.name = name
 
     @property
-    def n_internal(self):
+    def n_internal(self) -> int:
         """Number of internal masses (each adds 2 DOFs: x and z)."""
         return len(self.masses)
 
     @property
-    def viscous(self):
+    def viscous(self) -> bool:
         """True when the dynamic stiffness is exactly K(spin) + i omega C(spin)."""
         # Spring.viscous defaults to False: a user spring that does not say it is viscous is not treated as one
         return self.n_internal == 0 and all(s.viscous is True for s in self.springs)
 
     @property
-    def isotropic(self):
+    def isotropic(self) -> bool:
         """True when every spring is isotropic (``Spring.isotropic``, default False)."""
         return all(bool(s.isotropic) for s in self.springs)
 
-    def kc(self, spin):
+    def kc(self, spin: float) -> tuple[npt.NDArray[Any], npt.NDArray[Any]]:
         """(K, C) at a spin speed, for a viscous support without internal masses."""
         if not self.viscous:
             checks.error(f"{self.name}: kc() needs a viscous support without internal masses")
         spin = checks.nonnegative_scalar("spin", spin, "rad/s", bounds=(None, checks.MAX_SPEED))
         return self.springs[0].kc(spin)
 
-    def spring_values(self, omega, spin=None):
+    def spring_values(self, omega: ArrayLike, spin: Optional[ArrayLike] = None) -> list[ComplexArray]:
         """Each spring's (nf, 2, 2) dynamic stiffness [N/m]."""
         omega = _omega(omega)
         spin = _spin(spin, omega)
@@ -87,7 +91,7 @@ class ChainSupport:
             S = k - k @ np.linalg.solve(k + T, k)
         return S, Ts, ks
 
-    def dynamic_stiffness(self, omega, spin=None):
+    def dynamic_stiffness(self, omega: ArrayLike, spin: Optional[ArrayLike] = None) -> ComplexArray:
         """Equivalent dynamic stiffness at the rotor node, (nf, 2, 2) [N/m] (GEP, Eq. (10)).
 
         Parameters
@@ -102,7 +106,7 @@ class ChainSupport:
         omega = _omega(omega)
         return self._recursion(omega, spin)[0]
 
-    def internal_motion(self, omega, q_node, spin=None):
+    def internal_motion(self, omega: ArrayLike, q_node: ArrayLike, spin: Optional[ArrayLike] = None) -> ComplexArray:
         """Back-substitution: motion of the internal masses, (nf, n_internal, 2) [m].
 
         x_j = (k_j + T_j)^-1 k_j x_{j-1}, x_{-1} = node motion ``q_node`` (nf, 2).
@@ -116,7 +120,7 @@ class ChainSupport:
             out[:, j] = x
         return out
 
-    def frame_force(self, omega, q_node, spin=None):
+    def frame_force(self, omega: ArrayLike, q_node: ArrayLike, spin: Optional[ArrayLike] = None) -> ComplexArray:
         """Force transmitted into the frame by the last spring, (nf, 2) [N]."""
         omega = _omega(omega)
         q_node = _node_motion(q_node, len(omega))
@@ -124,7 +128,7 @@ class ChainSupport:
         k_last = self.springs[-1].dynamic(omega, _spin(spin, omega))
         return (k_last @ last[..., None])[..., 0]
 
-    def spring_laplace(self, s, spin=None):
+    def spring_laplace(self, s: ArrayLike, spin: Optional[float] = None) -> list[ComplexArray]:
         """Each spring's 2x2 stiffness at complex Laplace variable(s) s [1/s], shape s.shape + (2, 2) [N/m].
 
         Calls ``laplace(s, spin)`` on every spring; a spring that keeps :meth:`Spring.laplace`'s
@@ -150,7 +154,7 @@ class ChainSupport:
             out.append(k)
         return out
 
-    def laplace_stiffness(self, s, spin=None):
+    def laplace_stiffness(self, s: ArrayLike, spin: Optional[float] = None) -> ComplexArray:
         """Condensed (GEP) stiffness at the rotor node continued to complex s, s.shape + (2, 2) [N/m].
 
         The recursion of :meth:`dynamic_stiffness` with -Omega^2 replaced by s^2:
@@ -176,12 +180,12 @@ class ChainSupport:
             S = k - k @ np.linalg.solve(k + S + s2 * self.masses[j] * EYE2, k)
         return S
 
-    def static_stiffness(self):
+    def static_stiffness(self) -> FloatArray:
         """Real static (Omega -> 0) stiffness at the node, 2x2 [N/m] (springs in series)."""
         flex = sum(np.linalg.inv(np.real(s.static())) for s in self.springs)
         return np.linalg.inv(flex)
 
-    def spring_loads(self, load, g=None):
+    def spring_loads(self, load: float, g: Optional[float] = None) -> FloatArray:
         """Static vertical load [N] each spring carries (gravity along -z), node outward.
 
         Spring j carries the load at the node plus the weight of the masses between it and the
@@ -208,7 +212,7 @@ class ChainSupport:
         carried = np.cumsum((0.0,) + self.masses)              # mass between spring j and the rotor
         return float(load) + float(g) * carried
 
-    def static_deflection(self, load, g=None):
+    def static_deflection(self, load: float, g: Optional[float] = None) -> float:
         """Static deflection [m] of the node relative to the frame under its load and the
         support's own weight (positive downward, gravity along -z).
 
@@ -237,5 +241,5 @@ class ChainSupport:
             d += np.linalg.solve(np.real(s.static()), np.array([0.0, F]))
         return float(d[1])
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"{type(self).__name__}({self.name!r}, {len(self.springs)} springs, masses={self.masses})"

@@ -15,10 +15,12 @@ Notebook: 04_support_models.ipynb
 """
 from __future__ import annotations
 
+from typing import Optional
+
 import numpy as np
 
 from .. import checks
-from .base import Spring
+from .base import ArrayLike, ComplexArray, FloatArray, Spring, _laplace_variable, _omega
 from .chain import ChainSupport
 
 MAX_LOSS_FACTOR = 10.0  #: largest loss factor eta [-] accepted (rubbers reach ~1-2)
@@ -54,7 +56,7 @@ class LossFactorSpring(Spring):
 
     viscous = True
 
-    def __init__(self, kxx, eta, kzz=None):
+    def __init__(self, kxx: float, eta: float, kzz: Optional[float] = None) -> None:
         kxx = checks.positive_scalar("kxx", kxx, "N/m")
         kzz = kxx if kzz is None else checks.positive_scalar("kzz", kzz, "N/m")
         self.eta = checks.real_scalar("eta", eta, "-", 0.0, MAX_LOSS_FACTOR)
@@ -63,35 +65,35 @@ class LossFactorSpring(Spring):
         self.Cmat = np.zeros((2, 2))
 
     @property
-    def isotropic(self):
+    def isotropic(self) -> bool:  # type: ignore[override]  # computed from K, C: read-only here
         return bool(self.Kstorage[0, 0] == self.Kstorage[1, 1])
 
     @property
-    def loss_angle(self):
+    def loss_angle(self) -> float:
         """Loss angle arctan(eta) [rad] by which the force leads the displacement."""
         return float(np.arctan(self.eta))
 
-    def kc(self, spin=None):
+    def kc(self, spin: Optional[float] = None) -> tuple[ComplexArray, FloatArray]:
         """(K (1 + i eta), 0): complex stiffness [N/m] and zero viscous damping [N s/m], 2x2."""
         return self.Kmat, self.Cmat
 
-    def scalar(self, omega):
+    def scalar(self, omega: ArrayLike) -> ComplexArray:
         """k (1 + i eta) for an isotropic spring, shape (nf,) [N/m]."""
         if not self.isotropic:
             checks.error("scalar() needs an isotropic spring (kxx = kzz); use dynamic() for the 2x2 form")
-        omega = checks.speeds("omega", omega)
+        omega = _omega(omega)
         return np.full(omega.shape, self.Kmat[0, 0])
 
-    def dynamic(self, omega, spin=None):
+    def dynamic(self, omega: ArrayLike, spin: Optional[ArrayLike] = None) -> ComplexArray:
         """Dynamic stiffness (nf, 2, 2) [N/m] at frequencies omega [rad/s], >= 0."""
-        omega = checks.speeds("omega", omega)
+        omega = _omega(omega)
         return np.broadcast_to(self.Kmat, omega.shape + (2, 2)).copy()
 
-    def static(self):
+    def static(self) -> FloatArray:
         """Static stiffness [N/m], 2x2: the storage part K (the loss part is a harmonic-motion model)."""
         return self.Kstorage
 
-    def laplace(self, s, spin=None):
+    def laplace(self, s: ArrayLike, spin: Optional[float] = None) -> ComplexArray:
         """Dynamic stiffness continued to complex s [1/s]: the constant K (1 + i eta), shape s.shape + (2, 2).
 
         The continuation from the positive-frequency axis (s = i Omega, Omega > 0), where the
@@ -99,12 +101,12 @@ class LossFactorSpring(Spring):
 
         Notebook: 04_support_models.ipynb
         """
-        s = checks.finite_complex("s", s, "1/s")
+        s = _laplace_variable(s)
         if s.size == 0:
             checks.fail("s", "1/s", "hold at least one value", "an empty array")
         return np.broadcast_to(self.Kmat, s.shape + (2, 2)).copy()
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         k = self.Kstorage
         return f"LossFactorSpring(kxx={k[0, 0]!r}, eta={self.eta!r}, kzz={k[1, 1]!r})"
 
@@ -121,5 +123,5 @@ class LossFactorBearing(ChainSupport):
     Notebook: 04_support_models.ipynb
     """
 
-    def __init__(self, kxx, eta, kzz=None, name="loss-factor bearing"):
+    def __init__(self, kxx: float, eta: float, kzz: Optional[float] = None, name: str = "loss-factor bearing") -> None:
         super().__init__([LossFactorSpring(kxx, eta, kzz)], (), name)

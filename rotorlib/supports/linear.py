@@ -4,10 +4,12 @@ Notebook: 04_support_models.ipynb
 """
 from __future__ import annotations
 
+from typing import Optional
+
 import numpy as np
 
 from .. import checks
-from .base import Spring, _laplace_spin, _laplace_variable, _omega
+from .base import ArrayLike, ComplexArray, FloatArray, Spring, _laplace_spin, _laplace_variable, _omega
 from .chain import ChainSupport
 
 
@@ -31,7 +33,8 @@ class LinearSpring(Spring):
 
     viscous = True
 
-    def __init__(self, kxx, kzz=None, kxz=0.0, kzx=0.0, cxx=0.0, czz=None, cxz=0.0, czx=0.0):
+    def __init__(self, kxx: float, kzz: Optional[float] = None, kxz: float = 0.0, kzx: float = 0.0, cxx: float = 0.0,
+                 czz: Optional[float] = None, cxz: float = 0.0, czx: float = 0.0) -> None:
         kxx = checks.positive_scalar("kxx", kxx, "N/m")
         kzz = kxx if kzz is None else checks.positive_scalar("kzz", kzz, "N/m")
         cxx = checks.nonnegative_scalar("cxx", cxx, "N s/m")
@@ -42,31 +45,31 @@ class LinearSpring(Spring):
         self.Cmat = np.array([[cxx, cxz], [czx, czz]], dtype=float)
 
     @property
-    def isotropic(self):
+    def isotropic(self) -> bool:  # type: ignore[override]  # computed from K, C: read-only here
         return (self.Kmat[0, 1] == 0 and self.Kmat[1, 0] == 0 and self.Kmat[0, 0] == self.Kmat[1, 1]
                 and self.Cmat[0, 1] == 0 and self.Cmat[1, 0] == 0 and self.Cmat[0, 0] == self.Cmat[1, 1])
 
-    def kc(self, spin=None):
+    def kc(self, spin: Optional[float] = None) -> tuple[FloatArray, FloatArray]:
         """(K, C) 2x2 [N/m], [N s/m] (independent of spin)."""
         return self.Kmat, self.Cmat
 
-    def scalar(self, omega):
+    def scalar(self, omega: ArrayLike) -> ComplexArray:
         """k + i Omega c for an isotropic spring, shape (nf,)."""
         if not self.isotropic:
             checks.error("scalar() needs an isotropic spring (kxx = kzz, cxx = czz, no cross terms); "
-                             "use dynamic() for the 2x2 form")
-        omega = checks.speeds("omega", omega)
+                         "use dynamic() for the 2x2 form")
+        omega = _omega(omega)
         return self.Kmat[0, 0] + 1j * omega * self.Cmat[0, 0]
 
-    def dynamic(self, omega, spin=None):
+    def dynamic(self, omega: ArrayLike, spin: Optional[ArrayLike] = None) -> ComplexArray:
         """Dynamic stiffness (nf, 2, 2) [N/m] at frequencies omega [rad/s]."""
         omega = _omega(omega)
         return self.Kmat + 1j * omega[:, None, None] * self.Cmat
 
-    def static(self):
+    def static(self) -> FloatArray:
         return self.Kmat
 
-    def laplace(self, s, spin=None):
+    def laplace(self, s: ArrayLike, spin: Optional[float] = None) -> ComplexArray:
         """Dynamic stiffness continued to complex s: K + s C, shape s.shape + (2, 2) [N/m].
 
         Parameters
@@ -89,5 +92,6 @@ class LinearBearing(ChainSupport):
     Notebook: 04_support_models.ipynb
     """
 
-    def __init__(self, kxx, kzz=None, kxz=0.0, kzx=0.0, cxx=0.0, czz=None, cxz=0.0, czx=0.0, name="bearing"):
+    def __init__(self, kxx: float, kzz: Optional[float] = None, kxz: float = 0.0, kzx: float = 0.0, cxx: float = 0.0,
+                 czz: Optional[float] = None, cxz: float = 0.0, czx: float = 0.0, name: str = "bearing") -> None:
         super().__init__([LinearSpring(kxx, kzz, kxz, kzx, cxx, czz, cxz, czx)], (), name)

@@ -5,11 +5,13 @@ Notebook: 04_support_models.ipynb
 """
 from __future__ import annotations
 
+from typing import Any, Optional
+
 import numpy as np
 
 from .. import checks
 from ..material import FractionalMaterial
-from .base import EYE2, Spring, _laplace_spin, _laplace_variable, _omega, check_spring
+from .base import EYE2, ArrayLike, ComplexArray, FloatArray, Spring, _laplace_spin, _laplace_variable, _omega, check_spring
 from .chain import ChainSupport
 from .linear import LinearBearing, LinearSpring
 
@@ -32,7 +34,7 @@ class ShearSheet(Spring):
 
     viscous = False
 
-    def __init__(self, material, area, thickness, temperature=298.15):
+    def __init__(self, material: FractionalMaterial, area: float, thickness: float, temperature: float = 298.15) -> None:
         if not isinstance(material, FractionalMaterial):
             checks.error(f"material must be a FractionalMaterial; got {type(material).__name__}")
         self.material = material
@@ -41,19 +43,19 @@ class ShearSheet(Spring):
         self.temperature = material.check_temperature(temperature)
         self.isotropic = True
 
-    def scalar(self, omega):
+    def scalar(self, omega: ArrayLike) -> ComplexArray:
         """G(Omega, T) A / h, shape (nf,) [N/m]."""
         omega = _omega(omega)
         return self.material.shear_modulus(omega, self.temperature) * self.area / self.thickness
 
-    def dynamic(self, omega, spin=None):
+    def dynamic(self, omega: ArrayLike, spin: Optional[ArrayLike] = None) -> ComplexArray:
         omega = _omega(omega)
         return self.scalar(omega)[:, None, None] * EYE2
 
-    def static(self):
+    def static(self) -> FloatArray:
         return self.material.G0 * self.area / self.thickness * EYE2
 
-    def laplace(self, s, spin=None):
+    def laplace(self, s: ArrayLike, spin: Optional[float] = None) -> ComplexArray:
         """Dynamic stiffness continued to complex s: G(s, T) A / h I, shape s.shape + (2, 2) [N/m].
 
         G(s, T) is :meth:`FractionalMaterial.shear_modulus_laplace` (principal branch of
@@ -87,7 +89,7 @@ class SleeveBearing(ChainSupport):
     Notebook: 08_optimization.ipynb
     """
 
-    def __init__(self, bearing, shell_mass, sheet, name="bearing + VE sheet"):
+    def __init__(self, bearing: Spring, shell_mass: float, sheet: Spring, name: str = "bearing + VE sheet") -> None:
         check_spring("bearing", bearing)
         check_spring("sheet", sheet)
         checks.positive_scalar("shell_mass", shell_mass, "kg")
@@ -123,14 +125,15 @@ class VESupport(ChainSupport):
     Notebook: 04_support_models.ipynb
     """
 
-    def __init__(self, bearing, shell_mass, sheet1, tuning_mass, sheet2, name="VE support"):
+    def __init__(self, bearing: Spring, shell_mass: float, sheet1: Spring, tuning_mass: float, sheet2: Spring,
+                 name: str = "VE support") -> None:
         for n, sp in (("bearing", bearing), ("sheet1", sheet1), ("sheet2", sheet2)):
             check_spring(n, sp)
         checks.positive_scalar("shell_mass", shell_mass, "kg")
         checks.positive_scalar("tuning_mass", tuning_mass, "kg")
         super().__init__([bearing, sheet1, sheet2], [shell_mass, tuning_mass], name)
 
-    def k_eq_eq10(self, omega):
+    def k_eq_eq10(self, omega: ArrayLike) -> ComplexArray:
         """Closed form of Eq. (10) for isotropic springs, shape (nf,) [N/m].
 
         k_eq = k_b - k_b^2 / (k_b + k1 - Omega^2 m_bs - k1^2 / (k1 + k2 - Omega^2 m))
@@ -143,31 +146,32 @@ class VESupport(ChainSupport):
                              self.springs[2].scalar(omega), self.masses[0], self.masses[1], omega)
 
 
-def gep_stiffness(kb, k1, k2, m_bs, m, omega):
+def gep_stiffness(kb: ArrayLike, k1: ArrayLike, k2: ArrayLike, m_bs: ArrayLike, m: ArrayLike,
+                  omega: ArrayLike) -> ComplexArray:
     """Eq. (10): equivalent dynamic stiffness [N/m] of the two-sheet support (scalars/arrays).
 
     Notebook: 04_support_models.ipynb
     """
-    m_bs = checks.positive("m_bs", m_bs, "kg")
-    m = checks.positive("m", m, "kg")
-    w2 = checks.nonnegative("omega", omega, "rad/s", bounds=(None, checks.MAX_SPEED)) ** 2
+    mbs: Any = checks.positive("m_bs", m_bs, "kg")
+    mt: Any = checks.positive("m", m, "kg")
+    w2: Any = checks.nonnegative("omega", omega, "rad/s", bounds=(None, checks.MAX_SPEED)) ** 2
     if np.size(w2) == 0:
         checks.fail("omega", "rad/s", "hold at least one value", "an empty array")
-    kb, k1, k2 = (checks.complex_bounded(name, v, "N/m") for name, v in (("kb", kb), ("k1", k1), ("k2", k2)))
+    b, c1, c2 = (checks.complex_bounded(name, v, "N/m") for name, v in (("kb", kb), ("k1", k1), ("k2", k2)))
     try:
-        np.broadcast_shapes(*(np.shape(v) for v in (kb, k1, k2, m_bs, m, w2)))
+        np.broadcast_shapes(*(np.shape(v) for v in (b, c1, c2, mbs, mt, w2)))
     except ValueError:
         checks.fail("kb, k1, k2, m_bs, m, omega", None, "broadcast together (scalars, or arrays of compatible shapes)",
-                    ", ".join(str(np.shape(v)) for v in (kb, k1, k2, m_bs, m, w2)))
+                    ", ".join(str(np.shape(v)) for v in (b, c1, c2, mbs, mt, w2)))
     with np.errstate(all="ignore"):
-        out = kb - kb ** 2 / (kb + k1 - w2 * m_bs - k1 ** 2 / (k1 + k2 - w2 * m))
+        out = b - b ** 2 / (b + c1 - w2 * mbs - c1 ** 2 / (c1 + c2 - w2 * mt))
     if not np.isfinite(out).all():
         checks.fail("k_eq", "N/m", "be finite: an undamped internal resonance falls exactly on a grid frequency omega "
                     "[rad/s] (add damping to k1 or k2, or move the grid)", "inf", note="")
     return out
 
 
-def support_example(kind="ve"):
+def support_example(kind: str = "ve") -> ChainSupport:
     """Supports of the didactic rotor for doctests: 'roller', 'sleeve' or 've'.
 
     >>> s = support_example("ve")
@@ -185,4 +189,4 @@ def support_example(kind="ve"):
         return SleeveBearing(kb, 1.0, ShearSheet(mat, 0.01, 5e-3))
     if kind == "ve":
         return VESupport(kb, 1.0, ShearSheet(mat, 0.01, 5e-3), 5.0, ShearSheet(mat, 0.01, 5e-3))
-    checks.error(f"kind must be 'roller', 'sleeve' or 've'; got {kind!r}")
+    return checks.error(f"kind must be 'roller', 'sleeve' or 've'; got {kind!r}")

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import bisect
 import sys
-from typing import Callable, Optional, TypeVar
+from typing import Any, Callable, Optional, TypeVar
 
 from ... import checks
 
@@ -30,7 +30,7 @@ PACKAGE = "rotorlib.paper.figures"
 _FUNCTIONS: dict = {}   #: name -> function, every group
 
 
-def figure(func: Optional[F] = None, *, group: str = "paper") -> F:
+def figure(func: Optional[F] = None, *, group: str = "paper") -> Any:
     """Register a figure function (``@figure`` or ``@figure(group="service")``); returns it unchanged.
 
     The function must return ``(fig, ax)`` and never show; its ``__name__`` is the output file
