@@ -194,7 +194,13 @@ class ShaftElement(abc.ABC):
         """
 
     def check(self) -> "ShaftElement":
-        """Raise a ValueError unless the declared layout is one a Rotor can use; returns the element."""
+        """Raise a ValueError unless the declared layout is one a Rotor can use; returns the element.
+
+        Examples
+        --------
+        >>> TimoshenkoElement().check().n_nodes
+        3
+        """
         f = tuple(float(v) for v in self.node_fractions)
         if len(f) < 2 or f[0] != 0.0 or f[-1] != 1.0 or any(b <= a for a, b in zip(f[:-1], f[1:])):
             checks.fail(f"{type(self).__name__}.node_fractions", "-", "increase strictly from 0.0 to 1.0 (at least "

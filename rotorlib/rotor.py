@@ -416,11 +416,11 @@ class Rotor:
         return Rotor(self.sections, self.discs, element_ends=ends, element=self.element)
 
     @property
-    def n_dofs_per_node(self):
+    def n_dofs_per_node(self) -> int:
         """DOFs per node [-]: 4, (u, w, theta, psi) in that order (:meth:`node_dofs`)."""
         return NDOF_NODE
 
-    def node_dofs(self, node):
+    def node_dofs(self, node: int) -> np.ndarray:
         """Global DOF indices (u, w, theta, psi) of ``node``, int array (4,): the one place the layout lives.
 
         u, w are the translations along x, z [m]; theta, psi the rotations about x, z [rad].
@@ -436,8 +436,14 @@ class Rotor:
         node = checks.integer("node", node, 0, self.n_nodes - 1)
         return NDOF_NODE * node + np.arange(NDOF_NODE)
 
-    def translation_dofs(self, node):
+    def translation_dofs(self, node: int) -> np.ndarray:
         """Global DOF indices (u, w) of ``node`` (where supports, unbalances and probes act), int array (2,).
+
+        Examples
+        --------
+        >>> r = Rotor([ShaftSection(length=1.0, outer_diameter=0.05)], n_elements=1)
+        >>> [r.translation_dofs(n).tolist() for n in range(r.n_nodes)]
+        [[0, 1], [4, 5], [8, 9]]
 
         Notebook: 03_rotor_model.ipynb
         """

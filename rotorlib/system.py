@@ -299,7 +299,7 @@ class RotorSystem:
         s = checks.finite_complex("s", s, "1/s")
         return self._compose(s.shape, lambda sup: sup.spring_laplace(s, spin))
 
-    def chain_dofs(self, j):
+    def chain_dofs(self, j: int) -> list:
         """The DOFs support ``j``'s springs join, node outward: [(u, w) of its rotor node, (x, z) of
         each internal mass]; spring i joins entry i to entry i + 1 (the last one to the frame).
 

@@ -104,9 +104,9 @@ def test_not_a_spring_is_refused_where_it_is_passed_in():
         def static(self):
             return np.eye(2)
 
-    with pytest.raises(TypeError, match=r"springs\[1\] must be a rotorlib Spring .*derive it from rotorlib\.Spring"):
+    with pytest.raises(TypeError, match=r"springs\[1\] must be a spring: a rotorlib\.Spring .*derive it from rotorlib\.Spring"):
         ChainSupport([ToyViscousSpring(1e7, 0.0), Duck()], [1.0])
-    with pytest.raises(ValueError, match=r"springs\[0\] must be a rotorlib Spring"):
+    with pytest.raises(ValueError, match=r"springs\[0\] must be a spring"):
         ChainSupport([2e7])
 
     class NoStatic(Spring):

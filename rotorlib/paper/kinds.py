@@ -13,6 +13,7 @@ Notebooks: 08_optimization.ipynb, 09_commercial_rotor.ipynb
 """
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 from typing import Any, Callable, Optional, Sequence, Union
 
@@ -53,7 +54,7 @@ class SupportKind:
 
     Examples
     --------
-    >>> from rotorlib.paper import cases
+    >>> from rotorlib.paper.kinds import kind
     >>> k = kind("ve")
     >>> k.label, k.design, k.cases
     ('VE support', True, ('didactic', 'commercial'))
@@ -71,7 +72,14 @@ class SupportKind:
     note: str = ""
 
 
-REGISTRY: dict = {}   #: {key: SupportKind}, in registration order
+def _shared(name: str, empty: Any) -> Any:
+    """State kept on the ``rotorlib.paper`` package, so that a second execution of this file (pytest's
+    ``--import-mode=importlib`` may run a module's doctests from a fresh copy of it) shares it."""
+    package = sys.modules.get(__name__.rpartition(".")[0])
+    return empty if package is None else package.__dict__.setdefault(name, empty)
+
+
+REGISTRY: dict = _shared("_support_kinds", {})   #: {key: SupportKind}, in registration order
 
 
 def register_kind(key: str, *, label: str, color: str, cases: Sequence[str] = CASES, design: bool = False,
@@ -83,6 +91,7 @@ def register_kind(key: str, *, label: str, color: str, cases: Sequence[str] = CA
     Examples
     --------
     >>> from rotorlib import LinearBearing
+    >>> from rotorlib.paper.kinds import kinds, register_kind, unregister_kind
     >>> @register_kind("doc_stiff", label="Stiff bearing", color="tab:brown")
     ... def _stiff(case, design, temperature_K, material):
     ...     return LinearBearing(1e9, cxx=1e3, name="stiff bearing")
@@ -114,7 +123,16 @@ def register_kind(key: str, *, label: str, color: str, cases: Sequence[str] = CA
 
 
 def unregister_kind(key: str) -> None:
-    """Remove support kind ``key`` from the registry (e.g. a test's toy kind); a KeyError-free ValueError if absent.
+    """Remove support kind ``key`` from the registry (e.g. a test's toy kind); a ValueError if it is not registered.
+
+    Examples
+    --------
+    >>> from rotorlib.paper.kinds import unregister_kind
+    >>> try:
+    ...     unregister_kind("no_such_kind")
+    ... except ValueError as e:
+    ...     print(str(e).split(" (")[0], "...", str(e).split("; ")[-1])
+    kind must be one of ... got 'no_such_kind'
 
     Notebook: 08_optimization.ipynb
     """
@@ -127,7 +145,7 @@ def kinds() -> tuple:
 
     Examples
     --------
-    >>> from rotorlib.paper import cases
+    >>> from rotorlib.paper.kinds import kinds      # the paper's kinds are registered by rotorlib.paper.cases
     >>> kinds()[:3]
     ('roller', 'roller_sheet', 've')
 
@@ -139,6 +157,12 @@ def kinds() -> tuple:
 def kind(key: str) -> SupportKind:
     """The :class:`SupportKind` of ``key``; a ValueError listing the registered kinds otherwise.
 
+    Examples
+    --------
+    >>> from rotorlib.paper.kinds import kind
+    >>> kind("journal").cases
+    ('commercial',)
+
     Notebook: 08_optimization.ipynb
     """
     if not isinstance(key, str) or key not in REGISTRY:
@@ -149,7 +173,7 @@ def kind(key: str) -> SupportKind:
 def label(key: str) -> str:
     """Legend label of a support kind (:attr:`SupportKind.label`).
 
-    >>> from rotorlib.paper import cases
+    >>> from rotorlib.paper.kinds import label
     >>> label("roller")
     'Roller bearing'
     """
@@ -159,7 +183,7 @@ def label(key: str) -> str:
 def color(key: str) -> str:
     """Matplotlib colour of a support kind (:attr:`SupportKind.color`).
 
-    >>> from rotorlib.paper import cases
+    >>> from rotorlib.paper.kinds import color
     >>> color("ve")
     'tab:green'
     """

@@ -198,16 +198,17 @@ def check_spring(name: str, sp: Any) -> Spring:
     >>> check_spring("bearing", 1e7)
     Traceback (most recent call last):
     ...
-    rotorlib.checks.InputTypeError: bearing must be a rotorlib Spring (LinearSpring, ShearSheet, JournalSpring, \
-LossFactorSpring or a subclass of rotorlib.Spring implementing dynamic(omega, spin=None) [N/m] and static() \
-[N/m]); got float
+    rotorlib.checks.InputTypeError: bearing must be a spring: a rotorlib.Spring (LinearSpring, ShearSheet, \
+JournalSpring, LossFactorSpring or a subclass of rotorlib.Spring implementing dynamic(omega, spin=None) [N/m] and \
+static() [N/m]); got float
 
     Notebook: 04_support_models.ipynb
     """
     if not isinstance(sp, Spring):
         has = [m for m in SPRING_METHODS if callable(getattr(sp, m, None))]
         note = (f" (it has {', '.join(m + '()' for m in has)}: derive it from rotorlib.Spring)" if has else "")
-        checks.fail(name, None, "be a rotorlib Spring (LinearSpring, ShearSheet, JournalSpring, LossFactorSpring or "
-                    "a subclass of rotorlib.Spring implementing dynamic(omega, spin=None) [N/m] and static() [N/m])",
+        checks.fail(name, None, "be a spring: a rotorlib.Spring (LinearSpring, ShearSheet, JournalSpring, "
+                    "LossFactorSpring or a subclass of rotorlib.Spring implementing dynamic(omega, spin=None) [N/m] "
+                    "and static() [N/m])",
                     type(sp).__name__, note=note, kind=checks.InputTypeError)
     return sp

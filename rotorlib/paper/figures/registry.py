@@ -19,15 +19,24 @@ from ... import checks
 
 F = TypeVar("F", bound=Callable)
 
+PACKAGE = "rotorlib.paper.figures"
+
+
+def _shared(name: str, empty: Any) -> Any:
+    """State kept on the ``rotorlib.paper.figures`` package, so that a second execution of this file
+    (pytest's ``--import-mode=importlib`` may run a module's doctests from a fresh copy of it) shares it."""
+    package = sys.modules.get(PACKAGE)
+    return empty if package is None else package.__dict__.setdefault(name, empty)
+
+
 #: The paper's figures and the workbook's own (Figs. 13-14) -- kept in name order, which the
 #: ``figNN[a-c]_`` prefixes make the paper's order.
-FIGURES: list = []
+FIGURES: list = _shared("_registered_figures", [])
 #: The design-for-service figures (notebook 12), in the order they were registered (defined).
-SERVICE_FIGURES: list = []
+SERVICE_FIGURES: list = _shared("_registered_service_figures", [])
 
 GROUPS = {"paper": FIGURES, "service": SERVICE_FIGURES}   #: group name -> its list
-PACKAGE = "rotorlib.paper.figures"
-_FUNCTIONS: dict = {}   #: name -> function, every group
+_FUNCTIONS: dict = _shared("_registered_functions", {})   #: name -> function, every group
 
 
 def figure(func: Optional[F] = None, *, group: str = "paper") -> Any:
@@ -47,6 +56,7 @@ def figure(func: Optional[F] = None, *, group: str = "paper") -> Any:
     Examples
     --------
     >>> import matplotlib.pyplot as plt
+    >>> from rotorlib.paper.figures.registry import figure, unregister_figure
     >>> @figure
     ... def fig99_doc_example():
     ...     fig, ax = plt.subplots()
@@ -86,6 +96,15 @@ def figure(func: Optional[F] = None, *, group: str = "paper") -> Any:
 def unregister_figure(name: str) -> None:
     """Remove figure ``name`` from its list and from :mod:`rotorlib.paper.figures` (e.g. a test's toy figure).
 
+    Examples
+    --------
+    >>> from rotorlib.paper.figures.registry import unregister_figure
+    >>> try:
+    ...     unregister_figure("fig00_not_registered")
+    ... except ValueError as e:
+    ...     print(str(e).split(" (")[0], "...", str(e).split("; ")[-1])
+    name must be a registered figure ... got 'fig00_not_registered'
+
     Notebook: 00_index.ipynb
     """
     if not isinstance(name, str) or name not in _FUNCTIONS:
@@ -101,6 +120,13 @@ def unregister_figure(name: str) -> None:
 
 def registered(name: str) -> Callable:
     """The function registered as figure ``name``.
+
+    Examples
+    --------
+    >>> import rotorlib.paper.figures as figures
+    >>> from rotorlib.paper.figures.registry import registered
+    >>> registered("fig09_bearing_comparison") is figures.fig09_bearing_comparison
+    True
 
     Notebook: 00_index.ipynb
     """
