@@ -6,7 +6,9 @@ Public API (SI units throughout: m, kg, N, s, rad/s, K); ``rotorlib.__all__`` li
   :func:`load_table4` (viscoelastic sheets, Eq. 1-5); your own material from DMA data:
   :func:`read_dma_csv`, :func:`fit_fractional_material` (:class:`MaterialFit`), the five-parameter
   :class:`PritzMaterial`
-* rotor model: :class:`ShaftSection`, :class:`Disc`, :class:`Rotor`; :func:`rotor_example`  (Sec. 3)
+* rotor model: :class:`ShaftSection`, :class:`Disc`, :class:`Rotor`; :func:`rotor_example`  (Sec. 3);
+  the shaft element a Rotor is meshed with: the base :class:`ShaftElement`, the default
+  :class:`TimoshenkoElement` (3-node)
 * supports (:mod:`rotorlib.supports`): the base :class:`Spring` of every support element;
   :class:`LinearBearing`, :class:`SleeveBearing`, :class:`VESupport`,
   :class:`JournalBearing`, :class:`LossFactorBearing`, springs :class:`LinearSpring`,
@@ -35,6 +37,7 @@ Examples
 [56.2, 56.8]
 """
 from .dma import read_dma_csv
+from .element import ShaftElement, TimoshenkoElement
 from .material import FractionalMaterial, load_table4, material_example
 from .material_fit import MaterialFit, fit_fractional_material
 from .modal import Modes, auxiliary_campbell, campbell, crossings, modal_analysis, natural_frequencies_fd
@@ -76,11 +79,13 @@ __all__ = [  # sorted (plain sorted(): upper case first); one name a line
     "Rotor",
     "RotorSystem",
     "STEEL",
+    "ShaftElement",
     "ShaftSection",
     "ShearSheet",
     "SleeveBearing",
     "Spring",
     "TimeResponse",
+    "TimoshenkoElement",
     "Unbalance",
     "VESupport",
     "auxiliary_campbell",

@@ -317,6 +317,19 @@ def _quadratic(x):
         return float(np.sum((x - 0.3) ** 2))
 
 
+class _IsotropicUserSpring(rl.Spring):
+    """A user spring with only the two required methods and isotropic = True (Spring's default scalar())."""
+
+    isotropic = True
+
+    def dynamic(self, omega, spin=None):
+        w = rl.checks.speeds("omega", omega)
+        return (1e6 + 1j * w)[:, None, None] * np.eye(2)
+
+    def static(self):
+        return 1e6 * np.eye(2)
+
+
 def _dyn(obj, omega=OMEGA):
     """A constructed spring or support, evaluated on the short grid (the result must be finite)."""
     f = getattr(obj, "dynamic_stiffness", None) or obj.dynamic
@@ -389,6 +402,12 @@ ENTRIES = [
           shape=_shape(lambda kw: (_n(kw["omega"]), 2, 2))),
     Entry("LinearSpring.scalar", lambda omega: rl.LinearSpring(1e7, cxx=10.0).scalar(omega), dict(omega=OMEGA)),
     Entry("LinearBearing", lambda **kw: _dyn(rl.LinearBearing(**kw)), dict(kxx=1e7, kzz=3e7, cxx=10.0, czz=20.0)),
+    Entry("Spring.scalar", lambda omega: _IsotropicUserSpring().scalar(omega), dict(omega=OMEGA),
+          shape=_shape(lambda kw: (_n(kw["omega"]),))),
+    Entry("TimoshenkoElement", lambda shear_points, length: rl.TimoshenkoElement(shear_points).matrices(
+        length, rl.ShaftSection(length, 0.02))[1], dict(shear_points=2, length=0.1), shape=_shape(lambda kw: (12, 12))),
+    Entry("ShaftElement", lambda n_elements: rl.Rotor([rl.ShaftSection(0.5, 0.02)], n_elements=n_elements,
+                                                     element=rl.TimoshenkoElement(3)).K, dict(n_elements=3)),
     Entry("LossFactorSpring", lambda **kw: _dyn(rl.LossFactorSpring(**kw)), dict(kxx=1e6, eta=0.2, kzz=2e6)),
     Entry("LossFactorSpring.laplace", lambda s: rl.LossFactorSpring(1e6, 0.2).laplace(s),
           dict(s=np.array([1j, -2.0 + 30j]))),
