@@ -4,17 +4,17 @@ A spring is a 2x2 complex dynamic stiffness on the translations (x, z) of the po
 (a rotor node or a support mass) to the next point of its chain (:class:`rotorlib.ChainSupport`).
 The rest of rotorlib reads a spring only through the members declared here:
 
-==================  ==========================================================  ==================
-member              read by                                                     default
-==================  ==========================================================  ==================
-``dynamic``         every frequency-domain path (GEP, DOF addition, response)   abstract
-``static``          static sag and deflection (:meth:`ChainSupport.static_deflection`)  abstract
-``laplace``         exact complex modes (:func:`rotorlib.complex_modes`)        raises TypeError
-``viscous``         modal analysis without a trial frequency, continuation      False
-``kc``              the (K, C) of a viscous spring (modal analysis, pencils)    raises TypeError
-``isotropic``       the scalar shortcuts (Eq. (10) closed form)                 False
-``scalar``          the one complex stiffness of an isotropic spring            ``dynamic[:, 0, 0]``
-==================  ==========================================================  ==================
+* ``dynamic(omega, spin=None)`` -- every frequency-domain path (GEP, DOF addition, responses);
+  abstract;
+* ``static()`` -- the static sag and deflection (:meth:`rotorlib.ChainSupport.static_deflection`);
+  abstract;
+* ``laplace(s, spin=None)`` -- the exact complex modes (:func:`rotorlib.complex_modes`); default:
+  a TypeError saying what to implement;
+* ``viscous`` -- modal analysis without a trial frequency, continuation in spin; default False;
+* ``kc(spin)`` -- the (K, C) of a viscous spring; default: a TypeError;
+* ``isotropic`` -- the scalar shortcuts (the closed form of Eq. (10)); default False;
+* ``scalar(omega)`` -- the one complex stiffness of an isotropic spring; default
+  ``dynamic(omega)[:, 0, 0]``.
 
 A class that leaves ``dynamic`` or ``static`` out cannot be instantiated (a TypeError naming
 what is missing); the defaults are the conservative choices: not viscous (the modal analysis
