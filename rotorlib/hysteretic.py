@@ -16,13 +16,9 @@ Notebook: 04_support_models.ipynb
 import numpy as np
 
 from . import checks
-from .supports import ChainSupport
+from .supports import ChainSupport, _omega  # _omega: the frequency check of every spring
 
 MAX_LOSS_FACTOR = 10.0  #: largest loss factor eta [-] accepted (rubbers reach ~1-2)
-
-
-def _omega(omega):
-    return checks.speeds("omega", omega)
 
 
 class LossFactorSpring:

@@ -268,6 +268,7 @@ class FractionalMaterial:
         return (self.G1 - self.G0) * r0 * s / (self.G0 + (self.G0 + self.G1) * r0 * c + self.G1 * r0 ** 2)
 
 
+TABLE4_MATERIALS = ("Butylic", "Neoprene")  #: the paper's Table 4 materials, by name (data/table4_vem.csv)
 TABLE4_COLUMNS = ("material", "G0_MPa", "G1_MPa", "b1_s_beta", "beta", "phi1", "phi2_K", "T0_K",
                   "T_valid_min_K", "T_valid_max_K")
 
@@ -282,6 +283,11 @@ def load_table4(path=None):
         material, finite numbers. A missing file, a header-only file, a duplicated material, a
         duplicated or missing column (the validity range T_valid_min_K, T_valid_max_K included)
         raises ValueError. Material names are read as text.
+
+    Examples
+    --------
+    >>> sorted(load_table4()) == sorted(TABLE4_MATERIALS)
+    True
 
     Notebook: 01_viscoelastic_material.ipynb
     """

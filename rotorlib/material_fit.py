@@ -77,7 +77,7 @@ class MaterialFit:
 
     Examples
     --------
-    >>> from rotorlib.paper.bench_fit import round_trip
+    >>> from rotorlib.bench.fit import round_trip
     >>> fit = round_trip("Neoprene", noise=0.01, seed=3)["fit"]
     >>> fit.model, len(fit.isotherms), sorted(fit.confidence) == sorted(set(fit.parameters) - {"T0"})
     ('four', 11, True)

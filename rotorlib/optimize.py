@@ -16,6 +16,8 @@ from scipy.optimize import differential_evolution, minimize
 from . import checks
 from .threads import single_threaded
 
+SEED = 20150508  #: the workbook's one seed (the paper's publication date): every optimisation, rotorlib.stability's start vectors
+
 MAX_POPSIZE = 1000   #: largest population multiplier of the global stage [-]
 MAX_ITER = 100000    #: largest iteration / evaluation budget of either stage [-]
 MAX_DIM = 1000       #: largest number of design variables [-]

@@ -112,6 +112,7 @@ from scipy.linalg.lapack import dgehrd, dormqr, zgbtrf, zgbtrs
 
 from . import checks
 from .modal import Modes, _whirl
+from .optimize import SEED  # the Newton start vectors' seed (results are deterministic)
 from .system import RotorSystem
 from .threads import single_threaded
 
@@ -130,7 +131,6 @@ CLUSTER = 1e-8         #: relative distance under which two eigenvalues are one 
 INDEPENDENT = 1e-3     #: eigenvector part outside the cluster's span that makes it a new (multiple) eigenvector
 N_CAUCHY = 8           #: points of the Cauchy-integral derivative of the springs
 R_CAUCHY = 0.02        #: its radius relative to |s| (truncation ~ R_CAUCHY^N_CAUCHY, rounding ~ eps / R_CAUCHY)
-SEED = 20150508        #: seed of the Newton start vectors (results are deterministic)
 ENERGY_CHECK = 1e-8     #: largest backward error of a mode handed to energy_balance on its system [-]
 MAX_COUNT_POINTS = 500_000  #: most phase samples the count of one region may need (~0.5 kB each: ~0.25 GB, ~3 s)
 

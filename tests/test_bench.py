@@ -1,4 +1,4 @@
-"""rotorlib.bench: structure and accuracy of the benchmark on a reduced grid (NOT timed).
+"""rotorlib.bench (the paper section, rotorlib.paper.bench.routes, and the command line): structure and accuracy of the benchmark on a reduced grid (NOT timed).
 
 No test here depends on how fast the machine is: the timings are only checked for being
 positive and finite numbers, the accuracies against the direct DOF-addition solution
@@ -10,7 +10,8 @@ import math
 import numpy as np
 import pytest
 
-from rotorlib.paper import bench
+from rotorlib.bench import main, section_names
+from rotorlib.paper.bench import routes as bench
 
 N_SPEEDS = 50  # reduced grid (same speed range as the paper's 1000-speed grid)
 ROUTES = ("modal_dof", "direct", "gep_modal", "gep_modal_residual", "gep_modal_all", "lowrank")
@@ -77,7 +78,7 @@ def test_format_table(res):
 
 def test_main_writes_json(tmp_path, capsys):
     out = tmp_path / "bench.json"
-    assert bench.main(["--sections", "paper", "--quick", "--runs", "1", "--n-speeds", "20", "--json", str(out)]) == 0
+    assert main(["--sections", "paper", "--quick", "--runs", "1", "--n-speeds", "20", "--json", str(out)]) == 0
     data = json.loads(out.read_text())["paper"]
     assert data["settings"]["runs"] == 1 and data["settings"]["quick"] is True
     assert set(data["cases"]) == {"didactic", "commercial"}
@@ -92,9 +93,9 @@ def test_bad_input():
     with pytest.raises(ValueError, match="n_speeds"):
         bench.cases.speed_grid("didactic", 1)
     with pytest.raises(SystemExit):
-        bench.main(["--runs", "0"])
+        main(["--runs", "0"])
     with pytest.raises(SystemExit):
-        bench.main(["--sections", "paper,nonsense"])
+        main(["--sections", "paper,nonsense"])
 
 
 def test_bench_browser_section_reads_the_latency_file(tmp_path, monkeypatch, capsys):
@@ -102,12 +103,22 @@ def test_bench_browser_section_reads_the_latency_file(tmp_path, monkeypatch, cap
     it is missing (it starts no browser)."""
     import json
     monkeypatch.setenv("ROTORLIB_BENCH_DIR", str(tmp_path))
-    assert bench.main(["--sections", "browser"]) == 0
+    assert main(["--sections", "browser"]) == 0
     assert "not measured" in capsys.readouterr().out
     data = {"schema": 1, "target_ms": 100.0, "latency_ms": {"didactic": {"h1": {"median_ms": 80.0, "max_ms": 90.0, "moves": 6},
                                                                           "T": {"median_ms": 120.0, "max_ms": 130.0, "moves": 6}}}}
     (tmp_path / "browser-latency.json").write_text(json.dumps(data))
-    assert bench.main(["--sections", "browser", "--json", str(tmp_path / "b.json")]) == 0
+    assert main(["--sections", "browser", "--json", str(tmp_path / "b.json")]) == 0
     out = capsys.readouterr().out
     assert "didactic" in out and " NO" in out and " yes" in out
     assert json.loads((tmp_path / "b.json").read_text())["browser"]["latency_ms"]["didactic"]["T"]["median_ms"] == 120.0
+
+
+def test_sections_registered_in_order():
+    """The general benches register from rotorlib.bench, the paper's from rotorlib.paper.bench; the
+    command line runs them in this order."""
+    assert section_names() == ("paper", "general", "stability", "service", "fit", "time", "browser")
+    from rotorlib.bench import sections
+    where = {s.name: s.run.__module__ for s in sections()}
+    assert where["general"] == "rotorlib.bench.general" and where["fit"] == "rotorlib.bench.fit"
+    assert {where[k] for k in ("paper", "stability", "service", "time", "browser")} == {"rotorlib.paper.bench"}

@@ -38,7 +38,7 @@ import urllib.request
 
 import pytest
 
-from rotorlib.paper import bench_browser
+from rotorlib.paper.bench import browser as bench_browser
 
 pytestmark = pytest.mark.browser
 

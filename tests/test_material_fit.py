@@ -9,10 +9,10 @@ import pytest
 import rotorlib as rl
 from rotorlib.dma import example_path, read_dma_csv
 from rotorlib.material_fit import POOR_FIT_RMS, WLF_SHIFT_TOL, fit_fractional_material
-from rotorlib.paper.bench_fit import PARAMETERS, dma_like, round_trip
+from rotorlib.bench.fit import PARAMETERS, dma_like, round_trip
 from rotorlib.pritz import PritzMaterial
 
-N_SEEDS = 10   # per material here (20 trials a parameter); the 200-seed figure is measured by bench_fit.coverage
+N_SEEDS = 10   # per material here (20 trials a parameter); the 200-seed figure is measured by rotorlib.bench.fit.coverage
 
 
 @pytest.fixture(scope="module")
@@ -24,7 +24,7 @@ def trips():
 def test_round_trip_modulus_within_noise(trips):
     """The fitted G', G'' agree with the true ones within the noise over the data's range (every trial:
     the largest error over the data's points and a denser grid stays inside 2.5 sigma of the noise -- 2.08 at worst
-    over the 400 trials of bench_fit.coverage(200);
+    over the 400 trials of rotorlib.bench.fit.coverage(200);
     the median trial inside 1 sigma), and the rms residual is the noise's standard deviation."""
     ratios = []
     for name, rs in trips.items():
@@ -213,9 +213,9 @@ def test_complex_modes_with_a_five_parameter_sheet():
 
 
 def test_bench_fit_section():
-    from rotorlib.paper import bench
-    from rotorlib.paper.bench_fit import format_fit, run_fit
-    assert "fit" in bench.SECTIONS
+    from rotorlib import bench
+    from rotorlib.bench.fit import format_fit, run_fit
+    assert "fit" in bench.section_names()
     r = run_fit(runs=1)
     assert r["n_points"] == 210 and r["four_s"] > 0 and r["five_s"] > 0
     assert r["five_rms_log10"] < r["four_rms_log10"]

@@ -290,7 +290,7 @@ def test_strain_with_area_scales_with_thickness():
 
 # ---------------------------------------------------------------------------- benchmark plumbing (not timed)
 def test_bench_service_structure():
-    from rotorlib.paper import bench_service
+    from rotorlib.paper.bench import service as bench_service
     r = bench_service.run_service(runs=1, calls=2, quick=True)
     for k in ("robust_objective_s", "nominal_objective_s", "robust_optimum_s", "nominal_optimum_s", "pareto_front_s"):
         assert np.isfinite(r[k]) and r[k] > 0, k

@@ -13,7 +13,7 @@
 * ``campbell(track=True)``: on a rotor whose forward and backward branches cross, each
   column keeps one whirl direction and a monotonic frequency; sorted columns (track=False)
   swap -- the control that shows the check can fail.
-* ``rotorlib.paper.bench_general`` runs end to end on a small rotor (no timing asserted).
+* ``rotorlib.bench.general`` runs end to end on a small rotor (no timing asserted).
 
 Notebooks: 05_campbell.ipynb, 06_modal_response.ipynb
 """
@@ -23,7 +23,7 @@ import pytest
 import rotorlib.modal as modal
 import rotorlib.paper as paper
 from rotorlib.modal import campbell, mac, modal_analysis
-from rotorlib.paper import bench_general
+from rotorlib.bench import general as bench_general
 from rotorlib.response import BandedLayout, response_direct
 from rotorlib.rotor import Disc, Rotor, ShaftSection
 from rotorlib.supports import LinearBearing, support_example
@@ -39,7 +39,7 @@ def relmax(a, b):
 
 @pytest.fixture(scope="module")
 def general():
-    """bench_general's 324-DOF rotor (two discs, one isotropic and one anisotropic bearing)."""
+    """rotorlib.bench.general's 324-DOF rotor (two discs, one isotropic and one anisotropic bearing)."""
     return bench_general.general_system()
 
 

@@ -415,7 +415,7 @@ def test_no_warning_on_the_paper_cases(ve_opt):
 
 
 def test_bench_structure():
-    from rotorlib.paper import bench_stability
+    from rotorlib.paper.bench import stability as bench_stability
     res = bench_stability.bench_complex_modes(runs=1)
     assert set(res) == set(bench_stability.bench_cases())
     for v in res.values():

@@ -16,7 +16,8 @@ import pytest
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from rotorlib.paper import bench_browser, results
+from rotorlib.paper import results
+from rotorlib.paper.bench import browser as bench_browser
 from rotorlib.paper import explorer as widgets
 from rotorlib.paper.figures import explorer as explorer_figures
 from rotorlib.units import celsius_to_kelvin, kelvin_to_celsius

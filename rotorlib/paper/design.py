@@ -25,13 +25,13 @@ from functools import lru_cache
 import numpy as np
 
 from .. import checks
-from ..material import FractionalMaterial
+from ..material import TABLE4_MATERIALS, FractionalMaterial
 from ..optimize import check_bounds, hybrid_minimize
 from ..units import celsius_to_kelvin
 from . import cases, results
 from .objective import AreaObjective, SupportObjective, check_area_bounds, default_area_bounds  # noqa: F401
 
-MATERIALS = ("Butylic", "Neoprene")  #: the Table 4 materials
+MATERIALS = TABLE4_MATERIALS  #: the Table 4 materials
 STRAIN_LIMIT = float(cases.assumption("common", "strain_limit"))  #: [-] linear-viscoelastic shear-strain limit
 BAND_STEP = float(cases.assumption("common", "band_step"))        #: [K] largest coarse-grid spacing
 REFINE_STEPS = 6       #: exact parabolic refinement steps per candidate maximum

@@ -10,7 +10,7 @@
   message line;
 * :func:`time_update` -- median computation time of one update [s]; :func:`time_redraw` --
   median in-kernel time to update the artists, render and encode the changed pixels [s].
-  (The browser's share is measured by ``tests/test_browser.py``, :mod:`rotorlib.paper.bench_browser`.)
+  (The browser's share is measured by ``tests/test_browser.py``, :mod:`rotorlib.paper.bench.browser`.)
 
 Units are converted here, at the edge (:mod:`rotorlib.units`): the widgets speak mm, kg, degC,
 rpm and um; everything below is SI. One :class:`~rotorlib.paper.objective.SupportObjective`
@@ -41,12 +41,12 @@ from functools import lru_cache
 import numpy as np
 
 from .. import checks
-from ..material import load_table4
+from ..material import TABLE4_MATERIALS, load_table4
 from ..units import celsius_to_kelvin, kelvin_to_celsius, m_to_mm, m_to_um, mm_to_m, rad_s_to_rpm
 from . import cases, results
 from .figures.explorer import ExplorerFigure, live_figure, plot_explorer, plot_temperature_sweep  # noqa: F401
 
-MATERIALS = ("Butylic", "Neoprene")  #: Table 4 materials offered by the explorer
+MATERIALS = TABLE4_MATERIALS  #: Table 4 materials offered by the explorer
 #: where the temperature range comes from (shown next to the T control)
 VALIDITY_SOURCE = "assumed: data/assumptions.csv, row common,vem_validity"
 BAND_C = (0.0, 50.0)  #: degC, the service band of the robust objective (the band readout line)

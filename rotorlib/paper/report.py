@@ -3,11 +3,11 @@
 Notebook: 00_index.ipynb
 """
 import json
-import time
 
 import numpy as np
 
 from .. import checks
+from ..bench.timing import median_time
 from ..response import response_modal_dof
 from ..threads import single_threaded
 from ..units import rpm_to_rad_s
@@ -178,13 +178,9 @@ DOF_STRIDE = 10          #: the DOF-addition modal route is timed on every DOF_S
 
 
 def _median_time(fun, runs):
-    """Median and all wall times [s] of ``runs`` calls of fun() (time.perf_counter)."""
-    t = []
-    for _ in range(int(runs)):
-        t0 = time.perf_counter()
-        fun()
-        t.append(time.perf_counter() - t0)
-    return float(np.median(t)), t
+    """Median and all wall times [s] of ``runs`` calls of fun() (the bench's one timer)."""
+    med, times, _ = median_time(fun, runs)
+    return med, times
 
 
 @single_threaded
@@ -198,7 +194,7 @@ def timings(n_calls=200, runs=TIMING_RUNS, setup_runs=SETUP_RUNS):
       paper's "about 20 min"), timed on every ``DOF_STRIDE``-th speed and scaled up (its cost
       is linear in the number of speeds); median of ``runs`` runs.
     * ``gep_modal_s``: the paper's GEP route, Eq. (33)-(36) in the primary system's modal basis
-      truncated at ``sqrt|lambda| <= TRUNCATION x top speed`` (as :mod:`rotorlib.paper.bench`),
+      truncated at ``sqrt|lambda| <= TRUNCATION x top speed`` (as :mod:`rotorlib.paper.bench.routes`),
       per design; ``gep_modal_setup_s`` the one-off primary modes (Eq. 30-32).
     * ``gep_lowrank_s``: the exact low-rank GEP per call (``timeit``-style, ``n_calls`` calls per
       run); ``gep_lowrank_setup_s`` its one-off set-up (the primary receptances on the grid,
@@ -219,10 +215,10 @@ def timings(n_calls=200, runs=TIMING_RUNS, setup_runs=SETUP_RUNS):
     dict of float / list, seconds (and the settings used).
 
     Notebook: 00_index.ipynb (run time of ``python -m rotorlib.paper``); the full benchmark of
-    the routes is :mod:`rotorlib.paper.bench` (notebook 07).
+    the routes is :mod:`rotorlib.paper.bench.routes` (notebook 07).
     """
     from ..response import PrimarySystem, response_gep_modal
-    from .bench import TRUNCATION
+    from .bench.routes import TRUNCATION
     from .objective import REFERENCE_STIFFNESS, SupportObjective
 
     n_calls = checks.integer("n_calls", n_calls, low=1)

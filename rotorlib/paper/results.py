@@ -12,13 +12,12 @@ import numpy as np
 
 from .. import checks
 from ..modal import modal_analysis
-from ..optimize import OptimizationResult, hybrid_minimize
+from ..optimize import SEED, OptimizationResult, hybrid_minimize  # SEED: every optimisation's seed
 from ..response import LowRankGEP, Response, response_direct, transmissibility
 from ..units import rad_s_to_rpm
 from . import cases
 from .objective import REFERENCE_STIFFNESS, AreaObjective, SupportObjective
 
-SEED = 20150508  #: seed of every optimisation in the workbook (the paper's publication date)
 SAG_LIMIT = cases.assumption("common", "sag_limit")  #: m, constrained optimum (data/assumptions.csv)
 
 

@@ -73,7 +73,7 @@ def plot_shift_factors(fit):
 
     Examples
     --------
-    >>> from rotorlib.paper.bench_fit import round_trip
+    >>> from rotorlib.bench.fit import round_trip
     >>> fig, ax = plot_shift_factors(round_trip("Butylic", 0.02, 1)["fit"])
     >>> ax.get_ylabel()
     'log10 a_T [-]'
@@ -111,7 +111,7 @@ def plot_fit_nomogram(fit, title=None):
 
     Examples
     --------
-    >>> from rotorlib.paper.bench_fit import round_trip
+    >>> from rotorlib.bench.fit import round_trip
     >>> fig, ax = plot_fit_nomogram(round_trip("Butylic", 0.02, 1)["fit"])
     >>> ax[0].get_xscale()
     'log'
@@ -158,7 +158,7 @@ def plot_residuals(fit):
 
     Examples
     --------
-    >>> from rotorlib.paper.bench_fit import round_trip
+    >>> from rotorlib.bench.fit import round_trip
     >>> fig, ax = plot_residuals(round_trip("Butylic", 0.02, 1)["fit"])
     >>> len(ax.lines[0].get_xdata())
     110

@@ -1,4 +1,4 @@
-"""Speed of the design-for-service computations (issue 9), for ``python -m rotorlib.bench``.
+"""Speed of the design-for-service computations (notebook 12), for ``python -m rotorlib.bench --sections service``.
 
 Timed in this process with :func:`time.perf_counter`, medians over ``runs``:
 
@@ -10,24 +10,18 @@ Timed in this process with :func:`time.perf_counter`, medians over ``runs``:
 * a 40-point Pareto front peak vs sag (didactic, :func:`rotorlib.paper.design.pareto_front`,
   including its unconstrained optimum).
 
-Targets (issue 9): robust objective <= 2 ms, robust optimum <= 10 s, 40-point front <= 60 s.
+Targets: robust objective <= 2 ms, robust optimum <= 10 s, 40-point front <= 60 s.
 :func:`run_service` returns every number (SI, seconds), :func:`format_service` renders it.
 Nothing here is asserted on time (tests only check the structure).
 
 Notebook: 12_design_for_service.ipynb
 """
-import statistics
+from ... import checks
+from ...bench.timing import median_time
+from ...optimize import hybrid_minimize
+from .. import design, results
 
-from ..optimize import hybrid_minimize
-from . import design, results
-from .bench import _timed
-
-TARGETS_S = {"robust_objective": 2e-3, "robust_optimum": 10.0, "pareto_front_40": 60.0}  #: issue 9
-
-
-def _median(fun, runs):
-    times, out = _timed(fun, runs)      # the bench's one timer (rotorlib/paper/bench.py)
-    return float(statistics.median(times)), times, out
+TARGETS_S = {"robust_objective": 2e-3, "robust_optimum": 10.0, "pareto_front_40": 60.0}  #: s, notebook 12
 
 
 def run_service(runs=3, calls=50, quick=False, case="didactic"):
@@ -53,25 +47,24 @@ def run_service(runs=3, calls=50, quick=False, case="didactic"):
 
     Notebook: 12_design_for_service.ipynb
     """
-    from .. import checks
     runs = checks.integer("runs", runs, 1, 1000)
     calls = checks.integer("calls", calls, 1, 10 ** 6)
     f = results.objective(case)
     F = design.BandObjective(f)
     x = results.optimum(case).x.copy()
     F(x), f(x)                                                       # warm up
-    t_rob = _median(lambda: F(x), calls)[0]
-    t_nom = _median(lambda: f(x), calls)[0]
+    t_rob = median_time(lambda: F(x), calls)[0]
+    t_nom = median_time(lambda: f(x), calls)[0]
     de = dict(maxiter=2, popsize=4) if quick else {}
-    t_ropt, _, r = _median(lambda: hybrid_minimize(F, F.bounds, seed=results.SEED, batch=F.batch, **de), runs)
-    t_nopt, _, _ = _median(lambda: hybrid_minimize(f, f.bounds, seed=results.SEED, batch=f.batch, **de), runs)
+    t_ropt, _, r = median_time(lambda: hybrid_minimize(F, F.bounds, seed=results.SEED, batch=F.batch, **de), runs)
+    t_nopt, _, _ = median_time(lambda: hybrid_minimize(f, f.bounds, seed=results.SEED, batch=f.batch, **de), runs)
     n_points = 3 if quick else 40
 
     def front():
         results._optimum.cache_clear()                                   # time the front's unconstrained optimum too
         return design.pareto_front(case, n_points=n_points,
                                    de_options=dict(popsize=4, maxiter=2, tol=1e-2) if quick else None)
-    t_front, _, pf = _median(front, runs)
+    t_front, _, pf = median_time(front, runs)
     out = {"case": case, "runs": runs, "calls": calls, "quick": bool(quick), "band_K": list(F.band),
            "n_temperatures": len(F.temperatures),
            "robust_objective_s": t_rob, "nominal_objective_s": t_nom, "robust_over_nominal": t_rob / t_nom,
@@ -102,7 +95,3 @@ def format_service(result):
              f"| Pareto front, {r['pareto_points']} points | {r['pareto_front_s']:.1f} s | - | - | 60 s | "
              f"{ok[m['pareto_front_40']]} |"]
     return "\n".join(lines) + "\n"
-
-
-if __name__ == "__main__":   # pragma: no cover
-    print(format_service(run_service()))

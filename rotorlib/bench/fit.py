@@ -20,14 +20,14 @@ tests/test_material_fit.py repeats the study on 10 seeds per material.
 
 Notebook: 17_your_material.ipynb
 """
-import statistics
-import time
-
 import numpy as np
 
+from .. import checks
 from ..dma import example_path, read_dma_csv
 from ..material import material_example
 from ..material_fit import fit_fractional_material
+from .registry import Options, register
+from .timing import median_time
 
 TARGET_FIT_S = 5.0          #: s, a fit of ~200 points
 PARAMETERS = ("G0", "G1", "b1", "beta", "phi1", "phi2")
@@ -135,15 +135,11 @@ def run_fit(runs=3):
 
     Notebook: 17_your_material.ipynb
     """
+    runs = checks.integer("runs", runs, low=1)
     df = read_dma_csv(example_path())
-    out = {"n_points": int(len(df)), "target_s": TARGET_FIT_S, "runs": int(runs)}
+    out = {"n_points": int(len(df)), "target_s": TARGET_FIT_S, "runs": runs}
     for model in ("four", "five"):
-        times = []
-        for _ in range(runs):
-            t0 = time.perf_counter()
-            fit = fit_fractional_material(df, model=model)
-            times.append(time.perf_counter() - t0)
-        out[f"{model}_s"] = float(statistics.median(times))
+        out[f"{model}_s"], times, fit = median_time(lambda: fit_fractional_material(df, model=model), runs)
         out[f"{model}_times_s"] = times
         out[f"{model}_rms_log10"] = fit.rms_log10
     out["meets_target"] = bool(max(out["four_s"], out["five_s"]) <= TARGET_FIT_S)
@@ -169,3 +165,9 @@ def format_fit(res):
         f"| four-parameter (Eq. 5) | {res['four_s']:.2f} | {res['four_rms_log10']:.4f} | {res['target_s']:g} |",
         f"| five-parameter (Pritz) | {res['five_s']:.2f} | {res['five_rms_log10']:.4f} | {res['target_s']:g} |",
     ])
+
+
+@register("fit", order=50, help="fitting the fractional model to the 210-point public DMA data set")
+def _section(options: Options) -> tuple[dict, str]:
+    res = run_fit(runs=min(options.runs, 3))
+    return res, format_fit(res)

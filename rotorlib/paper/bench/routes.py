@@ -22,45 +22,41 @@ Each time is wall time from :func:`time.perf_counter` in this process (route 4: 
 :class:`~rotorlib.system.RotorSystem` for the design and taking the peak, as route 4 does.
 The hybrid optimisation of the didactic rotor (Eq. 37-39, global + local) is timed as well.
 
-``python -m rotorlib.bench [--json FILE] [--runs N] [--quick]`` prints the table;
+``python -m rotorlib.bench --sections paper [--json FILE] [--runs N] [--quick]`` prints the table;
 :func:`run_benchmark` returns every number (SI, times in seconds) and :func:`format_table`
 renders it as markdown.
 
 Notebook: 07_gep_response.ipynb
 """
-import argparse
-import json
-import os
-import platform
-import sys
 import time
 import timeit
 
 import numpy as np
 
-from ..optimize import hybrid_minimize
-from ..response import (
+from ... import checks
+from ...bench.environment import environment
+from ...bench.timing import format_seconds, stats, timed
+from ...optimize import hybrid_minimize
+from ...response import (
     PrimarySystem,
     response_direct,
     response_gep_modal,
     response_modal_dof,
 )
-from . import cases
-from .objective import (
+from .. import cases
+from ..objective import (
     REFERENCE_STIFFNESS,
     SupportObjective,
     commercial_objective,
     didactic_objective,
 )
-from .results import SEED
+from ..results import SEED
 
 TRUNCATION = 2.0  #: route (3) keeps the primary modes with sqrt|lambda| <= TRUNCATION x top speed
 QUICK_STRIDE = 10  #: with quick=True, route (1) runs on every QUICK_STRIDE-th speed
 TIMEIT_NUMBER = 200  #: calls of route (4) per timed run
 TARGET_CALL_S = 0.5e-3  #: s, target time of one objective call (route 4)
 TARGET_OPT_S = 5.0  #: s, target time of the didactic hybrid optimisation
-ENV_THREAD_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS",
-                   "VECLIB_MAXIMUM_THREADS", "NUMEXPR_NUM_THREADS", "GOTO_NUM_THREADS")
 
 METHODS = {
     "modal_dof": ("(1) DOF addition, modes at every speed", "Eq. (26)-(28)"),
@@ -72,85 +68,7 @@ METHODS = {
 }
 
 
-# ---------------------------------------------------------------------------- environment
-def environment():
-    """BLAS/LAPACK, thread settings and CPU of this process, as a JSON-ready dict.
-
-    From ``numpy.show_config(mode="dicts")`` (and ``threadpoolctl`` if importable; it is not
-    a dependency), the thread environment variables and the CPU count.
-
-    Notebook: 07_gep_response.ipynb
-    """
-    import scipy
-    info = {"python": sys.version.split()[0], "platform": platform.platform(), "numpy": np.__version__,
-            "scipy": scipy.__version__, "cpu_count": os.cpu_count(),
-            "env": {k: os.environ.get(k) for k in ENV_THREAD_VARS}}
-    try:
-        info["cpu_affinity"] = len(os.sched_getaffinity(0))
-    except (AttributeError, OSError):  # pragma: no cover - not on Linux
-        info["cpu_affinity"] = None
-    info["cpu_model"] = platform.processor() or None
-    try:
-        with open("/proc/cpuinfo") as fh:
-            for line in fh:
-                if line.startswith("model name"):
-                    info["cpu_model"] = line.split(":", 1)[1].strip()
-                    break
-    except OSError:  # pragma: no cover - not on Linux
-        pass
-    try:
-        cfg = np.show_config(mode="dicts")
-        deps = cfg.get("Build Dependencies", {})
-        info["blas"] = {
-            k: {"name": deps.get(k, {}).get("name"), "version": deps.get(k, {}).get("version"),
-                "configuration": deps.get(k, {}).get("openblas configuration")}
-            for k in ("blas", "lapack")}
-        simd = cfg.get("SIMD Extensions", {})
-        info["simd_found"] = simd.get("found")
-    except Exception as exc:  # pragma: no cover - very old numpy
-        info["blas"] = {"error": repr(exc)}
-    try:
-        import threadpoolctl
-        info["threadpoolctl"] = threadpoolctl.threadpool_info()
-    except ImportError:
-        info["threadpoolctl"] = None
-    return info
-
-
-def format_environment(env):
-    """One-paragraph text of :func:`environment` (BLAS, threads, CPU)."""
-    b = env.get("blas", {}).get("blas", {}) or {}
-    threads = ", ".join(f"{k}={v}" for k, v in env["env"].items() if v is not None) or "none set"
-    lines = [f"Python {env['python']}, NumPy {env['numpy']}, SciPy {env['scipy']} on {env['platform']}",
-             f"BLAS/LAPACK: {b.get('name')} {b.get('version')} ({b.get('configuration')})",
-             f"Thread variables: {threads}",
-             f"CPUs: {env['cpu_count']} (usable {env['cpu_affinity']}), {env['cpu_model']}"]
-    if env.get("threadpoolctl"):
-        lines.append("threadpoolctl: " + "; ".join(f"{p.get('internal_api')} {p.get('version')} "
-                                                   f"threads={p.get('num_threads')}"
-                                                   for p in env["threadpoolctl"]))
-    else:
-        lines.append("threadpoolctl: not installed")
-    return "\n".join(lines)
-
-
 # ---------------------------------------------------------------------------- helpers
-def _stats(times):
-    t = np.asarray(times, dtype=float)
-    return {"times_s": t.tolist(), "median_s": float(np.median(t)), "min_s": float(t.min()),
-            "max_s": float(t.max()), "runs": int(len(t))}
-
-
-def _timed(fun, runs):
-    """Call fun() runs times; return (list of wall times [s], last result)."""
-    times, out = [], None
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        out = fun()
-        times.append(time.perf_counter() - t0)
-    return times, out
-
-
 def _accuracy(q, q_ref):
     """max|q - q_ref| / max|q_ref| over the grid and both probe components, and the peak's relative error."""
     a, a_ref = np.max(np.abs(q)), np.max(np.abs(q_ref))
@@ -193,20 +111,20 @@ def _bench_design(case, x, omega, runs, quick, lowrank_f, primary, keep_all_mode
             return r.q, float(np.max(r.amplitude))
         return run
 
-    t2, (q_ref, _) = _timed(direct, nrun)
-    t1, (q1, _) = _timed(modal_dof, nrun)
+    t2, (q_ref, _) = timed(direct, nrun)
+    t1, (q1, _) = timed(modal_dof, nrun)
     lam = primary.modes()[0]
     wmax3 = TRUNCATION * top
     gep_modal = gep(wmax3)
     gep_modal()  # warm-up (sub-second)
-    t3, (q3, _) = _timed(gep_modal, nrun)
+    t3, (q3, _) = timed(gep_modal, nrun)
     gep_res = gep(wmax3, residual=True)
     gep_res()  # warm-up (the residual flexibility K_p^-1 is computed inside each run)
-    t3r, (q3r, _) = _timed(gep_res, nrun)
+    t3r, (q3r, _) = timed(gep_res, nrun)
     # 'all modes': max_frequency above the highest mode keeps every mode (exact)
     w_all = 2.0 * float(np.sqrt(np.max(np.abs(lam))))
     if keep_all_modes:
-        t3b, (q3b, _) = _timed(gep(w_all), nrun)
+        t3b, (q3b, _) = timed(gep(w_all), nrun)
 
     # route (4): the objective call; the response for the accuracy from the same solver
     lowrank_f(x)  # warm-up
@@ -217,23 +135,23 @@ def _bench_design(case, x, omega, runs, quick, lowrank_f, primary, keep_all_mode
     q4, _ = lowrank_f.response(x)
     peak4 = float(lowrank_f(x))
 
-    out["direct"] = {**_stats(t2), "n_speeds_timed": len(omega), **_accuracy(q_ref, q_ref)}
-    out["modal_dof"] = {**_stats(t1), "n_speeds_timed": len(w1), "speed_stride": stride,
+    out["direct"] = {**stats(t2), "n_speeds_timed": len(omega), **_accuracy(q_ref, q_ref)}
+    out["modal_dof"] = {**stats(t1), "n_speeds_timed": len(w1), "speed_stride": stride,
                         **_accuracy(q1, q_ref[idx])}
     n_kept = int(np.sum(np.sqrt(np.abs(lam)) <= wmax3))
-    out["gep_modal"] = {**_stats(t3), "n_speeds_timed": len(omega), "n_modes": n_kept,
+    out["gep_modal"] = {**stats(t3), "n_speeds_timed": len(omega), "n_modes": n_kept,
                         "n_modes_total": int(len(lam)), "max_frequency_rad_s": wmax3,
                         "truncation_rule": f"sqrt|lambda| <= {TRUNCATION:g} x top speed",
                         **_accuracy(q3, q_ref)}
-    out["gep_modal_residual"] = {**_stats(t3r), "n_speeds_timed": len(omega), "n_modes": n_kept,
+    out["gep_modal_residual"] = {**stats(t3r), "n_speeds_timed": len(omega), "n_modes": n_kept,
                                  "n_modes_total": int(len(lam)), "max_frequency_rad_s": wmax3,
                                  "truncation_rule": f"sqrt|lambda| <= {TRUNCATION:g} x top speed + residual",
                                  **_accuracy(q3r, q_ref)}
     if keep_all_modes:
-        out["gep_modal_all"] = {**_stats(t3b), "n_speeds_timed": len(omega), "n_modes": int(len(lam)),
+        out["gep_modal_all"] = {**stats(t3b), "n_speeds_timed": len(omega), "n_modes": int(len(lam)),
                                 "n_modes_total": int(len(lam)), "max_frequency_rad_s": w_all,
                                 "truncation_rule": "all modes", **_accuracy(q3b, q_ref)}
-    out["lowrank"] = {**_stats(per_call), "n_speeds_timed": len(omega),
+    out["lowrank"] = {**stats(per_call), "n_speeds_timed": len(omega),
                       "calls_per_run": TIMEIT_NUMBER if time_it else 10, **_accuracy(q4, q_ref),
                       "objective_value_m": peak4}
     # full-grid time of every route (route 1 extrapolated per speed in quick mode)
@@ -260,7 +178,7 @@ def _bench_optimisation(case, omega, n_speeds, runs, warmup=True):
             continue
         setup.append(t1 - t0)
         times.append(t2 - t1)
-    return {**_stats(times), "setup_median_s": float(np.median(setup)),
+    return {**stats(times), "setup_median_s": float(np.median(setup)),
             "total_median_s": float(np.median(np.asarray(setup) + np.asarray(times))),
             "x": res.x.tolist(), "fun_m": float(res.fun), "nfev_global": int(res.nfev_global),
             "nfev_local": int(res.nfev_local), "objective_evaluations": int(f.ncalls), "seed": SEED,
@@ -297,9 +215,7 @@ def run_benchmark(runs=5, quick=False, n_speeds=None, case_names=cases.CASES, op
 
     Notebook: 07_gep_response.ipynb
     """
-    runs = int(runs)
-    if runs < 1:
-        raise ValueError(f"runs [-] must be an integer >= 1; got {runs!r}")
+    runs = checks.integer("runs", runs, low=1)
     t_start = time.perf_counter()
     results = {"settings": {"runs": runs, "quick": bool(quick), "quick_stride": QUICK_STRIDE if quick else 1,
                             "n_speeds": None if n_speeds is None else int(n_speeds), "seed": SEED,
@@ -315,7 +231,7 @@ def run_benchmark(runs=5, quick=False, n_speeds=None, case_names=cases.CASES, op
         c = {"n_speeds": int(len(omega)), "speed_range_rad_s": [float(omega[0]), float(omega[-1])],
              "probe_m": float(cases.probe(case)), "n_dof_rotor": None, "n_dof_composed": None}
         # setup of (4): the objective (primary receptances on the grid)
-        t_set4, f = _timed(lambda: _objective(case, omega, n_speeds), max(1, min(runs, 3)))
+        t_set4, f = timed(lambda: _objective(case, omega, n_speeds), max(1, min(runs, 3)))
         x_mid = f.bounds.mean(axis=1)
         c["design_mid"] = x_mid.tolist()
         c["n_dof_rotor"], c["n_dof_composed"] = int(f.system.n), int(f.system.n_composed)
@@ -325,8 +241,8 @@ def run_benchmark(runs=5, quick=False, n_speeds=None, case_names=cases.CASES, op
             p = PrimarySystem(f.system, REFERENCE_STIFFNESS[case])
             p.modes()
             return p
-        t_set3, primary = _timed(prim, max(1, min(runs, 3)))
-        c["setup"] = {"gep_modal": _stats(t_set3), "lowrank": _stats(t_set4),
+        t_set3, primary = timed(prim, max(1, min(runs, 3)))
+        c["setup"] = {"gep_modal": stats(t_set3), "lowrank": stats(t_set4),
                       "reference_stiffness_N_m": [REFERENCE_STIFFNESS[case].real, REFERENCE_STIFFNESS[case].imag]}
         c["design"] = _bench_design(case, x_mid, omega, runs, quick, f, primary)
         d = c["design"]
@@ -363,16 +279,6 @@ def run_benchmark(runs=5, quick=False, n_speeds=None, case_names=cases.CASES, op
 
 
 # ---------------------------------------------------------------------------- output
-def _fmt_t(t):
-    if t >= 1.0:
-        return f"{t:.2f} s"
-    if t >= 1e-3:
-        return f"{t * 1e3:.1f} ms"
-    if t >= 1e-5:
-        return f"{t * 1e6:.0f} µs"
-    return f"{t * 1e6:.2f} µs"
-
-
 def format_table(results):
     """Markdown tables of :func:`run_benchmark` results: routes per rotor, optimum, optimisation, targets.
 
@@ -400,15 +306,15 @@ def format_table(results):
             if k == "lowrank":
                 label += f" [per call, {v['calls_per_run']} calls/run]"
             if k == "modal_dof" and v["extrapolated"]:
-                label += f" [every {v['speed_stride']}th speed; full grid ≈ {_fmt_t(v['full_grid_s'])}]"
+                label += f" [every {v['speed_stride']}th speed; full grid ≈ {format_seconds(v['full_grid_s'])}]"
             setup = {"gep_modal": c["setup"]["gep_modal"]["median_s"],
                      "gep_modal_all": c["setup"]["gep_modal"]["median_s"],
                      "gep_modal_residual": c["setup"]["gep_modal"]["median_s"],
                      "lowrank": c["setup"]["lowrank"]["median_s"]}.get(k)
             acc = (("reference", "reference") if k == "direct"
                    else (f"{v['max_rel_diff']:.1e}", f"{v['peak_rel_diff']:.1e}"))
-            lines.append(f"| {label} | {eq} | {'-' if setup is None else _fmt_t(setup)} | {_fmt_t(v['median_s'])} "
-                         f"| {_fmt_t(v['min_s'])} | {_fmt_t(v['max_s'])} | {v['runs']} | {_fmt_t(v['per_speed_s'])} "
+            lines.append(f"| {label} | {eq} | {'-' if setup is None else format_seconds(setup)} | {format_seconds(v['median_s'])} "
+                         f"| {format_seconds(v['min_s'])} | {format_seconds(v['max_s'])} | {v['runs']} | {format_seconds(v['per_speed_s'])} "
                          f"| {v['ratio_to_modal_dof']:.2e} | {acc[0]} | {acc[1]} |")
         r = c["ratios"]
         lines.append("")
@@ -438,15 +344,15 @@ def format_table(results):
         for case, o in results["optimisation"].items():
             x = o["x"]
             est = o.get("estimated_time_with_modal_dof_s")
-            lines.append(f"| {case} | {_fmt_t(o['median_s'])} | {_fmt_t(o['min_s'])} | {_fmt_t(o['max_s'])} "
-                         f"| {o['runs']} | {_fmt_t(o['setup_median_s'])} | {o['objective_evaluations']} "
+            lines.append(f"| {case} | {format_seconds(o['median_s'])} | {format_seconds(o['min_s'])} | {format_seconds(o['max_s'])} "
+                         f"| {o['runs']} | {format_seconds(o['setup_median_s'])} | {o['objective_evaluations']} "
                          f"(DE {o['nfev_global']}, NM {o['nfev_local']}) "
                          f"| {x[0] * 1e3:.2f} mm, {x[1] * 1e3:.2f} mm, {x[2]:.2f} kg | {o['fun_m'] * 1e6:.4g} µm "
                          f"| {'-' if est is None else f'{est / 3600:.2f} h'} |")
         lines.append("")
     if results.get("targets"):
         lines.append("**Targets:** " + "; ".join(
-            f"{k}: {_fmt_t(v['value_s'])} ≤ {_fmt_t(v['target_s'])} → {'met' if v['met'] else 'NOT met'}"
+            f"{k}: {format_seconds(v['value_s'])} ≤ {format_seconds(v['target_s'])} → {'met' if v['met'] else 'NOT met'}"
             for k, v in results["targets"].items()))
         lines.append("")
     notes = [f"Route (3) keeps the primary modes with sqrt|λ| ≤ {s['truncation_factor']:g} × top speed; "
@@ -458,115 +364,3 @@ def format_table(results):
                      "extrapolated per speed.")
     lines += notes
     return "\n".join(lines)
-
-
-SECTIONS = ("paper", "general", "stability", "service", "fit", "time", "browser")  #: sections of ``python -m rotorlib.bench``, in order
-
-
-def _section_general(runs):
-    from .bench_general import format_general, run_general
-    res = run_general(runs=runs)
-    return res, format_general(res)
-
-
-def _section_stability(runs):
-    from .bench_stability import bench_complex_modes
-    from .bench_stability import format_table as fmt
-    res = bench_complex_modes(runs=runs)
-    return res, fmt(res)
-
-
-def _section_service(runs):
-    from .bench_service import format_service, run_service
-    res = run_service(runs=min(runs, 3))
-    return res, format_service(res)
-
-
-def _section_fit(runs):
-    from .bench_fit import format_fit, run_fit
-    res = run_fit(runs=min(runs, 3))
-    return res, format_fit(res)
-
-
-def _section_time(runs):
-    from .bench_time import format_time, run_time
-    res = run_time(runs=min(runs, 3))
-    return res, format_time(res)
-
-
-def _section_browser():
-    """The in-browser slider latency, read from the file ``pytest -m browser`` writes (no browser is
-    started here): (dict or None, text)."""
-    from . import bench_browser
-    path = bench_browser.find_latency_file()
-    if path is None:
-        return None, (f"not measured: no {bench_browser.FILE_NAME} in $ROTORLIB_BENCH_DIR or the current directory "
-                      "(`pytest -m browser` writes it)")
-    return bench_browser.read_browser_latency(path), bench_browser.format_browser_latency(path)
-
-
-def main(argv=None):
-    """Command line: ``python -m rotorlib.bench [--sections S,...] [--json FILE] [--runs N] [--quick]``.
-
-    Sections: ``paper`` (the objective four ways on both paper rotors, and the hybrid optimisation),
-    ``general`` (a 324-DOF rotor that is not the paper's: today's dense paths against the banded
-    response and shift-invert modes), ``stability`` (:func:`rotorlib.complex_modes` on the paper
-    rotors), ``service`` (the robust objective over 0-50 degC, a robust optimum, a 40-point Pareto
-    front), ``fit`` (fitting the fractional model to the 210-point public DMA data set, notebook 17). Every time is a median of ``--runs`` runs in this process; ratios compare routes
-    timed in the same run.
-
-    Notebook: 07_gep_response.ipynb
-    """
-    ap = argparse.ArgumentParser(prog="python -m rotorlib.bench", description=__doc__.splitlines()[0])
-    ap.add_argument("--sections", default=",".join(SECTIONS),
-                    help=f"comma-separated sections to run (default all: {','.join(SECTIONS)})")
-    ap.add_argument("--json", metavar="FILE", help="write every number (SI, seconds) to FILE as JSON")
-    ap.add_argument("--runs", type=int, default=5, help="timed runs per method (default 5; 3 for the general rotor)")
-    ap.add_argument("--quick", action="store_true",
-                    help=f"route (1) on every {QUICK_STRIDE}th speed only (full-grid time extrapolated)")
-    ap.add_argument("--n-speeds", type=int, default=None, metavar="N",
-                    help="speeds in the grid (same range; default the paper's 1000) -- for tests")
-    a = ap.parse_args(argv)
-    if a.runs < 1:
-        ap.error("--runs must be >= 1")
-    sections = [x.strip() for x in a.sections.split(",") if x.strip()]
-    unknown = sorted(set(sections) - set(SECTIONS))
-    if unknown or not sections:
-        ap.error(f"--sections must be a comma-separated subset of {','.join(SECTIONS)}; got {a.sections!r}")
-    t0 = time.perf_counter()
-    out = {"environment": environment()}
-    print(format_environment(out["environment"]))
-    print()
-    for name in SECTIONS:
-        if name not in sections:
-            continue
-        if name == "paper":
-            res = run_benchmark(runs=a.runs, quick=a.quick, n_speeds=a.n_speeds)
-            text = format_table(res)
-        elif name == "general":
-            res, text = _section_general(min(a.runs, 3))
-        elif name == "stability":
-            res, text = _section_stability(a.runs)
-        elif name == "service":
-            res, text = _section_service(a.runs)
-        elif name == "fit":
-            res, text = _section_fit(a.runs)
-        elif name == "time":
-            res, text = _section_time(a.runs)
-        else:
-            res, text = _section_browser()
-        out[name] = res
-        print(f"## {name}\n")
-        print(text)
-        print(flush=True)
-    out["wall_time_s"] = time.perf_counter() - t0
-    print(f"Benchmark wall time: {out['wall_time_s']:.1f} s")
-    if a.json:
-        with open(a.json, "w") as fh:
-            json.dump(out, fh, indent=1, default=str)
-        print(f"Wrote {a.json}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

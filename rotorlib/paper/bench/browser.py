@@ -202,15 +202,3 @@ def format_browser_latency(path=None, markdown=False):
     widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(head)]
     fmt = "  ".join(f"{{:{'<' if i < 2 else '>'}{w}}}" for i, w in enumerate(widths))
     return "\n".join([note, fmt.format(*head)] + [fmt.format(*r) for r in rows])
-
-
-def main():
-    """Print the table (or a one-line note when no file has been written yet)."""
-    try:
-        print(format_browser_latency())
-    except ValueError as e:
-        print(f"browser latency: not measured ({e})")
-
-
-if __name__ == "__main__":
-    main()

@@ -1,6 +1,6 @@
 """Speed of :func:`rotorlib.complex_modes`: all modes in the region at one spin, paper rotors.
 
-Targets (issue 8): <= 50 ms for the didactic rotor on the VE optimum (0-500 Hz), <= 200 ms for
+Targets (notebook 11): <= 50 ms for the didactic rotor on the VE optimum (0-500 Hz), <= 200 ms for
 the commercial rotor (0-200 Hz). Each case is timed ``runs`` times (wall time,
 :func:`time.perf_counter`, and process CPU time, :func:`time.process_time`) after one untimed
 warm-up call; the medians are reported with the number of modes found, the argument-principle
@@ -9,7 +9,7 @@ point of the auxiliary Campbell diagram, :func:`rotorlib.modal.modal_analysis` o
 system at one trial frequency (a dense state-space eigenproblem of the DOF-added system), in the
 same process: ``ratio_to_baseline`` = complex_modes / that.
 
-``python -m rotorlib.paper.bench_stability [--runs N] [--json FILE]`` prints the table;
+``python -m rotorlib.bench --sections stability [--runs N] [--json FILE]`` prints the table;
 :func:`bench_complex_modes` returns the numbers (SI, times in s), with the BLAS thread variables of
 the process. The problems are small (n <= 400): on a shared, oversubscribed machine run with
 ``OPENBLAS_NUM_THREADS=1``, since multi-threaded BLAS then only adds contention (measured 5-20 x
@@ -17,17 +17,16 @@ slower at a load of ~10 on 2 cores).
 
 Notebook: 11_stability.ipynb
 """
-import argparse
-import json
 import os
 import time
 
 import numpy as np
 
-from ..modal import modal_analysis
-from ..stability import complex_modes
-from ..units import RPM
-from . import cases
+from ... import checks
+from ...modal import modal_analysis
+from ...stability import complex_modes
+from ...units import RPM
+from .. import cases
 
 DIDACTIC_OPTIMUM = (0.020, 0.020, 15.09)   #: paper-style didactic VE optimum (h1 [m], h2 [m], m [kg]), about
 COMMERCIAL_VE = (0.010, 0.010, 50.0)       #: a commercial VE design (h1 [m], h2 [m], m [kg]) inside the bounds
@@ -36,8 +35,8 @@ TARGETS_S = {"didactic": 0.050, "commercial": 0.200}
 
 def _journal_in_ve(design):
     """Commercial rotor with the journal bearing mounted in the VE support (film -> shell -> sheets)."""
-    from ..supports import ChainSupport
-    from ..system import RotorSystem
+    from ...supports import ChainSupport
+    from ...system import RotorSystem
     sj, sv = cases.system("commercial", "journal"), cases.system("commercial", "ve", design=design)
     sups = [(sj.rotor.nodes[node], ChainSupport([j.springs[0], v.springs[1], v.springs[2]], list(v.masses),
                                                 name="journal in VE support"))
@@ -85,9 +84,7 @@ def bench_complex_modes(runs=5, didactic_design=DIDACTIC_OPTIMUM, commercial_des
 
     Notebook: 11_stability.ipynb
     """
-    runs = int(runs)
-    if runs < 1:
-        raise ValueError(f"runs [-] must be an integer >= 1; got {runs!r}")
+    runs = checks.integer("runs", runs, low=1)
     out = {}
     threads = {k: os.environ.get(k) for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")}
     for name, (rotor, system, spin, f_max) in bench_cases(didactic_design, commercial_design).items():
@@ -125,21 +122,3 @@ def format_table(results):
                      f"{v['min_s'] * 1e3:.1f} ms | {v['cpu_median_s'] * 1e3:.1f} ms | {v['ratio_to_baseline']:.1f} | "
                      f"{v['target_s'] * 1e3:.0f} ms {'met' if v['met'] else 'MISSED'} |")
     return "\n".join(lines)
-
-
-def main(argv=None):
-    """Command line: print the table (and write JSON with ``--json FILE``)."""
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--runs", type=int, default=5)
-    p.add_argument("--json", default=None, help="write the results to this JSON file")
-    a = p.parse_args(argv)
-    res = bench_complex_modes(a.runs)
-    print(format_table(res))
-    if a.json:
-        with open(a.json, "w") as fh:
-            json.dump(res, fh, indent=2)
-    return res
-
-
-if __name__ == "__main__":
-    main()

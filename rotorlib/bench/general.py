@@ -1,4 +1,4 @@
-"""Speed on a general rotor (not the paper's): today's dense reference paths against the new ones.
+"""The ``general`` section of ``python -m rotorlib.bench``: a general rotor, the dense paths against the fast ones.
 
 The rotor (:func:`general_system`): a 1 m, 50 mm steel shaft in 40 Timoshenko elements
 (81 nodes, 324 DOFs), two rigid discs, two linear bearings (one of them anisotropic) with
@@ -38,7 +38,8 @@ from ..rotor import Disc, Rotor, ShaftSection
 from ..supports import LinearBearing
 from ..system import RotorSystem, Unbalance
 from ..threads import single_threaded
-from .bench import _stats, _timed
+from .registry import Options, register
+from .timing import format_seconds, stats, timed
 
 SHAFT_LENGTH = 1.0       #: m
 SHAFT_DIAMETER = 0.05    #: m
@@ -160,11 +161,11 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
     # ---------------------------------------------------------------- unbalance response
     def resp(method):
         return lambda: response_direct(s, omega, method=method)
-    t_new, r_new = _timed(resp("banded"), runs)
-    t_old, r_old = _timed(resp("dense"), runs)
+    t_new, r_new = timed(resp("banded"), runs)
+    t_old, r_old = timed(resp("dense"), runs)
     diff = float(np.max(np.abs(r_new.q - r_old.q)) / np.max(np.abs(r_old.q)))
-    task = {"label": f"unbalance response, {n_speeds} speeds (all DOFs)", "today": _stats(t_old),
-            "new": _stats(t_new), "accuracy": {"max_rel_diff": diff}}
+    task = {"label": f"unbalance response, {n_speeds} speeds (all DOFs)", "today": stats(t_old),
+            "new": stats(t_new), "accuracy": {"max_rel_diff": diff}}
     if memory:
         task["today"]["peak_memory_bytes"] = _peak_memory(resp("dense"))
         task["new"]["peak_memory_bytes"] = _peak_memory(resp("banded"))
@@ -174,22 +175,22 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
     def modes(method):
         return lambda: modal_analysis(s, spin1, n_modes=n_modes, method=method)
     modes("shift-invert")()                          # warm-up (layout cache, LAPACK handles)
-    t_new, m_new = _timed(modes("shift-invert"), runs)
-    t_old, m_old = _timed(modes("dense"), runs)
+    t_new, m_new = timed(modes("shift-invert"), runs)
+    t_old, m_old = timed(modes("dense"), runs)
     res["tasks"]["modal"] = {
-        "label": f"modal analysis, one speed, {n_modes} modes", "today": _stats(t_old), "new": _stats(t_new),
+        "label": f"modal analysis, one speed, {n_modes} modes", "today": stats(t_old), "new": stats(t_new),
         "accuracy": {"max_rel_diff_eigenvalues": float(np.max(np.abs(m_new.eigenvalues / m_old.eigenvalues - 1))),
                      "whirl_equal": m_new.whirl == m_old.whirl}}
 
     # ---------------------------------------------------------------- Campbell
     def camp(method, track):
         return lambda: campbell(s, spins, n_modes=n_modes, method=method, track=track)
-    t_new, (f_new, _) = _timed(camp("shift-invert", True), runs)
-    t_old, (f_old, _) = _timed(camp("dense", False), runs)
+    t_new, (f_new, _) = timed(camp("shift-invert", True), runs)
+    t_old, (f_old, _) = timed(camp("dense", False), runs)
     same_set = float(np.max(np.abs(np.sort(f_new, axis=1) / f_old - 1)))
     f_exact, _ = campbell(s, spins, n_modes=n_modes, method="shift-invert", track=True, warm=False)
     res["tasks"]["campbell"] = {
-        "label": f"Campbell, {n_spins} speeds, {n_modes} modes", "today": _stats(t_old), "new": _stats(t_new),
+        "label": f"Campbell, {n_spins} speeds, {n_modes} modes", "today": stats(t_old), "new": stats(t_new),
         "accuracy": {"max_rel_diff_sorted_frequencies": same_set,
                      "max_rel_diff_warm_vs_exact_tracked": float(np.max(np.abs(f_new / f_exact - 1)))},
         "note": "today: dense eig, columns sorted by frequency; new: warm-started continuation from the previous "
@@ -201,12 +202,12 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
 
     def camp_half(method, track, warm=True):
         return lambda: campbell(s_half, spins, n_modes=n_modes, method=method, track=track, warm=warm)
-    t_new, (f_new, _) = _timed(camp_half("shift-invert", True), runs)
-    t_old, (f_old, _) = _timed(camp_half("dense", False), runs)
-    _, (f_exact, _) = _timed(camp_half("shift-invert", True, warm=False), 1)
+    t_new, (f_new, _) = timed(camp_half("shift-invert", True), runs)
+    t_old, (f_old, _) = timed(camp_half("dense", False), runs)
+    _, (f_exact, _) = timed(camp_half("shift-invert", True, warm=False), 1)
     res["tasks"]["campbell_coarse"] = {
         "label": f"Campbell, {n_spins} speeds, {n_modes} modes, {s_half.rotor.n_elements} elements "
-                 f"({s_half.n_composed} DOFs)", "today": _stats(t_old), "new": _stats(t_new),
+                 f"({s_half.n_composed} DOFs)", "today": stats(t_old), "new": stats(t_new),
         "accuracy": {"max_rel_diff_sorted_frequencies": float(np.max(np.abs(np.sort(f_new, axis=1) / f_old - 1))),
                      "max_rel_diff_warm_vs_exact_tracked": float(np.max(np.abs(f_new / f_exact - 1)))},
         "note": "today: dense eig, columns sorted; new: warm-started continuation (rotorlib.continuation), tracked"}
@@ -216,7 +217,7 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
         if "peak_memory_bytes" in v["new"]:
             v["memory_ratio"] = v["today"]["peak_memory_bytes"] / max(v["new"]["peak_memory_bytes"], 1)
     if import_runs:
-        res["import"] = _stats(import_time(import_runs))
+        res["import"] = stats(import_time(import_runs))
     res["wall_time_s"] = time.perf_counter() - t0
     return res
 
@@ -231,13 +232,10 @@ def format_general(result):
              f"medians of {result['settings']['runs']} runs, one process.", "",
              "| task | today (dense) | new | today / new | accuracy |", "|---|---|---|---|---|"]
 
-    def t(x):
-        return f"{x * 1e3:.1f} ms" if x < 1 else f"{x:.2f} s"
-
     for v in result["tasks"].values():
         acc = ", ".join(f"{k} {val:.1e}" if isinstance(val, float) else f"{k} {val}"
                         for k, val in v["accuracy"].items())
-        old, new = t(v["today"]["median_s"]), t(v["new"]["median_s"])
+        old, new = format_seconds(v["today"]["median_s"]), format_seconds(v["new"]["median_s"])
         if "peak_memory_bytes" in v["new"]:
             old += f", {v['today']['peak_memory_bytes'] / 2 ** 20:.0f} MiB"
             new += f", {v['new']['peak_memory_bytes'] / 2 ** 20:.1f} MiB"
@@ -246,9 +244,11 @@ def format_general(result):
             ratio += f" (memory {v['memory_ratio']:.0f}x)"
         lines.append(f"| {v['label']} | {old} | {new} | {ratio} | {acc} |")
     if "import" in result:
-        lines.append(f"| import rotorlib | {t(result['import']['median_s'])} | (same) | - | - |")
+        lines.append(f"| import rotorlib | {format_seconds(result['import']['median_s'])} | (same) | - | - |")
     return "\n".join(lines)
 
 
-if __name__ == "__main__":  # pragma: no cover - manual use; the lead wires it into python -m rotorlib.bench
-    print(format_general(run_general(runs=int(sys.argv[1]) if len(sys.argv) > 1 else 5)))
+@register("general", order=20, help="a 324-DOF general rotor: dense paths against banded response and shift-invert modes")
+def _section(options: Options) -> tuple[dict, str]:
+    res = run_general(runs=min(options.runs, 3))
+    return res, format_general(res)

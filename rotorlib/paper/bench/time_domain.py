@@ -21,12 +21,12 @@ import time
 
 import numpy as np
 
-from ..rotor import Rotor
-from ..system import RotorSystem
-from ..time_response import time_response
-from ..units import rpm_to_rad_s
-from . import cases, results, time_cases
-from .bench import _timed
+from ...bench.timing import timed as _timed
+from ...rotor import Rotor
+from ...system import RotorSystem
+from ...time_response import time_response
+from ...units import rpm_to_rad_s
+from .. import cases, results, time_cases
 
 TARGETS_S = {"didactic_ve_runup_3s": 5.0, "commercial_nonlinear_2s": 20.0}
 
@@ -37,7 +37,7 @@ def _median(fun, runs):
 
 
 def _baseline():
-    from ..threads import single_threaded
+    from ...threads import single_threaded
     with single_threaded():
         return _baseline_run()
 
@@ -64,7 +64,7 @@ def run_time(runs=1, quick=False):
     th, r2 = _median(lambda: time_response(s, half, spin[: len(half)], 0.4), runs)
     out["didactic_ve_runup_half"] = dict(seconds=th, steps=r2.n_steps)
     Tn = 0.2 if quick else 2.0
-    from .stability_maps import onset_rpm
+    from ..stability_maps import onset_rpm
     w = rpm_to_rad_s(1.05 * onset_rpm("commercial", "journal"))
     tn, rn = _median(lambda: time_cases.whip_run(w, Tn, rtol=1e-6), 1)
     out["commercial_nonlinear_2s"] = dict(seconds=tn, steps=rn.n_steps, step_s=rn.step, factorisations=rn.n_factor,
