@@ -21,6 +21,7 @@ Notebook: 00_index.ipynb
 """
 import math
 from pathlib import Path
+from typing import NoReturn
 
 import numpy as np
 
@@ -83,7 +84,7 @@ def describe(value):
     return f"array of shape {arr.shape}"
 
 
-def message(name, unit, requirement, got=None, note=""):
+def message(name: str, unit: str | None, requirement: str, got: object = None, note: str = "") -> str:
     """The house-style message ``"{name} [{unit}] must {requirement}{note}; got {got}"``.
 
     ``unit`` None leaves the bracket out (for non-numeric parameters such as ``kind``).
@@ -93,12 +94,13 @@ def message(name, unit, requirement, got=None, note=""):
     return f"{head} must {requirement}{note}{tail}"
 
 
-def fail(name, unit, requirement, got=None, note="", kind=ValueError):
+def fail(name: str, unit: str | None, requirement: str, got: object = None, note: str = "",
+         kind: type[Exception] = ValueError) -> NoReturn:
     """Raise ``kind`` (ValueError or InputTypeError) with :func:`message`."""
     raise kind(message(name, unit, requirement, got, note))
 
 
-def error(text, kind=ValueError):
+def error(text: str, kind: type[Exception] = ValueError) -> NoReturn:
     """Raise ``kind`` with a free-form message (for relations between parameters that name
     every parameter involved, e.g. ``inner_diameter [m] must be < outer_diameter``)."""
     raise kind(text)
@@ -414,6 +416,47 @@ def one_of(name, value, options):
             else repr(options[0])
         fail(name, None, f"be {listed}", repr(value) if isinstance(value, (str, int, float)) else describe(value))
     return value
+
+
+def member(name, value, options, what=None, note=""):
+    """``value`` must be one of ``options`` (a tuple, list, set or the keys of a dict); returns it.
+
+    The message is ``"{name} must be one of {what}{note}; got {value!r}"``, ``what`` defaulting to
+    ``tuple(options)``. Unlike :func:`one_of`, the test is ``value in options`` (a NumPy string
+    matches), and an unhashable or array value is refused with the same message.
+
+    >>> member("case", "didactic", ("didactic", "commercial"))
+    'didactic'
+    >>> member("case", "big", ("didactic", "commercial"))
+    Traceback (most recent call last):
+    ...
+    ValueError: case must be one of ('didactic', 'commercial'); got 'big'
+    """
+    try:
+        ok = not isinstance(value, (bool, np.bool_)) and bool(value in options)
+    except (TypeError, ValueError):          # unhashable (a list against a dict) or an array
+        ok = False
+    if not ok:
+        listed = repr(tuple(options)) if what is None else what
+        fail(name, None, f"be one of {listed}{note}", repr(value) if np.ndim(value) == 0 else describe(value))
+    return value
+
+
+def one_speed(name, value, unit="rad/s"):
+    """A single speed or frequency [rad/s]: finite, >= 0, <= :data:`MAX_SPEED`; a one-element array
+    is accepted. Returns float.
+
+    >>> one_speed("spin", [300.0])
+    300.0
+    >>> one_speed("spin", [1.0, 2.0])
+    Traceback (most recent call last):
+    ...
+    ValueError: spin [rad/s] must be a single speed; got 2 values
+    """
+    v = grid(name, value, unit)
+    if v.size != 1:
+        fail(name, unit, "be a single speed", f"{v.size} values")
+    return float(v[0])
 
 
 def sequence(name, value, what):

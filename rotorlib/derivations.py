@@ -163,9 +163,7 @@ def timoshenko_pinned_exact(mode, length, E, G, rho, area, inertia, kappa):
 
     Notebook: 02_timoshenko_element.ipynb
     """
-    n = int(mode)
-    if n < 1:
-        raise ValueError(f"mode [-] must be an integer >= 1; got {mode!r}")
+    n = checks.integer("mode", mode, low=1)
     L = checks.positive("length", length, "m")
     k = n * np.pi / L
     kGA = kappa * G * area

@@ -92,7 +92,7 @@ class FractionalMaterial:
         checks.positive_scalar("G0", self.G0, "Pa")
         checks.positive_scalar("G1", self.G1, "Pa")
         if not self.G1 > self.G0:
-            raise ValueError(f"G1 [Pa] must be > G0 (glassy above rubbery modulus); got G0={self.G0!r}, G1={self.G1!r}")
+            checks.fail("G1", "Pa", "be > G0 (glassy above rubbery modulus)", f"G0={self.G0!r}, G1={self.G1!r}")
         checks.positive_scalar("b1", self.b1, "s^beta")
         checks.in_range("beta", self.beta, "-", 0.0, 1.0, high_open=False)
         checks.positive_scalar("phi1", self.phi1, "-")
@@ -101,13 +101,13 @@ class FractionalMaterial:
         if self.T_valid is not None:
             tv = checks.finite("T_valid", self.T_valid, "K")
             if tv.shape != (2,) or not self.T_min < tv[0] < tv[1]:
-                raise ValueError(f"T_valid [K] must be (low, high) with T0 - phi2 = {self.T_min:.2f} K < low < high; "
-                                 f"got {self.T_valid!r}")
+                checks.fail("T_valid", "K", f"be (low, high) with T0 - phi2 = {self.T_min:.2f} K < low < high",
+                            repr(self.T_valid))
             object.__setattr__(self, "T_valid", (float(tv[0]), float(tv[1])))
         if self.f_valid is not None:
             fv = checks.finite("f_valid", self.f_valid, "Hz")
             if fv.shape != (2,) or not 0 < fv[0] < fv[1]:
-                raise ValueError(f"f_valid [Hz] must be (low, high) with 0 < low < high; got {self.f_valid!r}")
+                checks.fail("f_valid", "Hz", "be (low, high) with 0 < low < high", repr(self.f_valid))
             object.__setattr__(self, "f_valid", (float(fv[0]), float(fv[1])))
 
     @property
@@ -130,19 +130,18 @@ class FractionalMaterial:
         """
         T = checks.finite("T", T, "K")
         if T.ndim != 0:
-            raise ValueError(f"T [K] must be a single temperature; got shape {T.shape}")
+            checks.fail("T", "K", "be a single temperature", f"shape {T.shape}")
         T = checks.real_scalar("T", T, "K", high=checks.LIMITS["K"][1])
         if T <= self.T_min:
-            raise ValueError(
-                f"T [K] must be > T0 - phi2 = {self.T_min:.2f} K (WLF singularity of {self.name}); got {T!r}")
+            checks.fail("T", "K", f"be > T0 - phi2 = {self.T_min:.2f} K (WLF singularity of {self.name})", repr(T))
         if T <= 0.0:
-            raise ValueError(f"T [K] must be > 0 K (absolute zero; the WLF singularity T0 - phi2 = "
-                             f"{self.T_min:.2f} K of {self.name} lies below it); got {T!r}")
+            checks.fail("T", "K", f"be > 0 K (absolute zero; the WLF singularity T0 - phi2 = "
+                        f"{self.T_min:.2f} K of {self.name} lies below it)", repr(T))
         # 1e-9 K of slack: a range edge given in degC (e.g. celsius_to_kelvin(-20.0) = 253.14999999999998 K) is inside
         if self.T_valid is not None and not self.T_valid[0] - 1e-9 <= T <= self.T_valid[1] + 1e-9:
             lo, hi = self.T_valid
-            raise ValueError(f"T [K] must be in [{lo:g}, {hi:g}] K, the validity range of the {self.name} fit "
-                             f"({lo - 273.15:.0f} to {hi - 273.15:.0f} degC); got {T!r}")
+            checks.fail("T", "K", f"be in [{lo:g}, {hi:g}] K, the validity range of the {self.name} fit "
+                        f"({lo - 273.15:.0f} to {hi - 273.15:.0f} degC)", repr(T))
         return T
 
     def validity_range(self):
@@ -316,6 +315,5 @@ def material_example(name="Butylic"):
     Notebook: 01_viscoelastic_material.ipynb
     """
     table = load_table4()
-    if not isinstance(name, str) or name not in table:
-        raise ValueError(f"name must be one of the Table 4 materials {sorted(table)}; got {name!r}")
+    checks.member("name", name, table, what=f"the Table 4 materials {sorted(table)}")
     return table[name]

@@ -86,8 +86,8 @@ def system_matrices(system, spin, trial_omega=None):
     r = system.rotor
     if trial_omega is None:
         if not all(getattr(s, "viscous", False) is True for _, s in system.supports):
-            raise ValueError("trial_omega [rad/s] is needed: some supports depend on frequency "
-                             "(use auxiliary_campbell or natural_frequencies_fd)")
+            checks.error("trial_omega [rad/s] is needed: some supports depend on frequency "
+                         "(use auxiliary_campbell or natural_frequencies_fd)")
         M, K, C = r.M.copy(), r.K.astype(complex), spin * r.G
         C = C.astype(complex)
         for node, s in system.supports:
@@ -109,10 +109,7 @@ def _whirl(system, shapes):
 
 
 def _scalar_speed(name, value):
-    v = checks.speeds(name, value)
-    if v.size != 1:
-        raise ValueError(f"{name} [rad/s] must be a single speed; got {v.size} values")
-    return float(v[0])
+    return checks.one_speed(name, value)
 
 
 METHODS = ("auto", "dense", "shift-invert")
@@ -336,7 +333,7 @@ class _ShiftInvert:
                 self.sigma, self._lu, self._piv = s, lu, piv
                 return
             self.delta *= 1.37          # an eigenvalue sits exactly on the shift: move it
-        raise ValueError("shift-invert: the dynamic stiffness is singular at every trial shift; use method='dense'")
+        checks.error("shift-invert: the dynamic stiffness is singular at every trial shift; use method='dense'")
 
     def frequency_scale(self, n_modes, rng, steps=3):
         """Rough |s| of the n_modes-th mode, from block inverse iteration on the undamped (K, M).
@@ -555,18 +552,17 @@ def modal_analysis(system, spin=0.0, trial_omega=None, n_modes=None, min_frequen
 
     Notebook: 05_campbell.ipynb
     """
-    if not isinstance(system, RotorSystem):
-        raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
+    checks.instance("system", system, RotorSystem)
     spin = _scalar_speed("spin", spin)
     if trial_omega is not None:
         trial_omega = _scalar_speed("trial_omega", trial_omega)
     if n_modes is not None:
         n_modes = checks.integer("n_modes", n_modes, low=1)
     min_frequency = checks.nonnegative_scalar("min_frequency", min_frequency, "rad/s")
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}; got {method!r}")
+    checks.member("method", method, METHODS)
     if method == "shift-invert" and n_modes is None:
-        raise ValueError("n_modes [-] is needed with method='shift-invert' (it computes the lowest n_modes modes)")
+        checks.fail("n_modes", "-", "be given with method='shift-invert'", "None",
+                    note=" (it computes the lowest n_modes modes)")
     M, C, K = system_matrices(system, spin, trial_omega)
     use_si = method == "shift-invert" or (method == "auto" and n_modes is not None
                                            and 2 * M.shape[0] > AUTO_SHIFT_INVERT)
@@ -886,8 +882,7 @@ def crossings(trial_omegas, aux, system=None, spin=None, refine=True, xtol=1e-8)
         checks.fail("aux", "rad/s", "be an array of real frequencies", checks.describe(aux), kind=checks.InputTypeError)
     aux = aux.astype(float)
     if aux.ndim != 2 or aux.shape[0] != len(trial_omegas):
-        raise ValueError(f"aux [rad/s] must have shape (n_trial, n_modes) with n_trial = {len(trial_omegas)}; "
-                         f"got {aux.shape}")
+        checks.fail("aux", "rad/s", f"have shape (n_trial, n_modes) with n_trial = {len(trial_omegas)}", f"{aux.shape}")
     out = []
     for i in range(aux.shape[1]):
         d = aux[:, i] - trial_omegas

@@ -59,8 +59,8 @@ class PritzMaterial(FractionalMaterial):
     def __post_init__(self):
         super().__post_init__()
         if self.stress_order is None:
-            raise ValueError("stress_order [-] must be given (the order alpha of the stress derivative, "
-                             "0 < alpha <= beta)")
+            checks.fail("stress_order", "-", "be given (the order alpha of the stress derivative, 0 < alpha <= beta)",
+                        "None")
         checks.in_range("stress_order", self.stress_order, "-", 0.0, float(self.beta), high_open=False)
 
     def shear_modulus_laplace(self, s, T):

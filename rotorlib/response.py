@@ -64,9 +64,7 @@ def _dynamic_matrix(M, G1, K, omega):
 
 
 def _check_system(system):
-    if not isinstance(system, RotorSystem):
-        raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
-    return system
+    return checks.instance("system", system, RotorSystem)
 
 
 def _compatible(a, b):
@@ -82,7 +80,7 @@ def _outputs(system, probe, dofs, n_max=None):
     if dofs is not None:
         d = np.atleast_1d(checks.finite("dofs", dofs, "-"))
         if d.ndim != 1 or d.size == 0 or np.any(d != np.round(d)) or np.any(d < 0) or np.any(d >= n_max):
-            raise ValueError(f"dofs [-] must be a 1-D list of integer DOF indices in [0, {n_max - 1}]; got {dofs!r}")
+            checks.fail("dofs", "-", f"be a 1-D list of integer DOF indices in [0, {n_max - 1}]", repr(dofs))
         return d.astype(int)
     if probe is None:
         return np.arange(system.n)
@@ -158,7 +156,8 @@ class BandedLayout:
         pi, pj = self.position[np.asarray(i)], self.position[np.asarray(j)]
         b = self.bandwidth
         if np.any(np.abs(pi - pj) > b):
-            raise ValueError("entry outside the band of the composed system")
+            checks.error("i, j must index entries inside the band of the composed system (|position i - position j| "
+                         f"<= bandwidth {b}); got a distance {int(np.max(np.abs(pi - pj)))}")
         return 2 * b + pi - pj, pj
 
     def to_band(self, A):
@@ -247,8 +246,8 @@ def _solve_band(lay, zt, rhs):
     b = lay.bandwidth
     _, _, x, info = _zgbsv(b, b, zt.T, rhs, overwrite_ab=True, overwrite_b=True)
     if info > 0:
-        raise ValueError("the dynamic stiffness is singular at a speed omega [rad/s] of the grid (an undamped "
-                         "resonance falls exactly on it); add damping or move the grid")
+        checks.error("the dynamic stiffness is singular at a speed omega [rad/s] of the grid (an undamped "
+                     "resonance falls exactly on it); add damping or move the grid")
     return x
 
 
@@ -297,8 +296,7 @@ def response_direct(system, omega, probe=None, dofs=None, method="banded"):
     _check_system(system)
     omega = checks.speeds("omega", omega)
     system.check_restrained(omega, "the response")
-    if method not in ("banded", "dense"):
-        raise ValueError(f"method must be 'banded' or 'dense'; got {method!r}")
+    checks.one_of("method", method, ("banded", "dense"))
     out = _outputs(system, probe, dofs, n_max=system.n_composed)
     q = np.empty((len(omega), len(out)), dtype=complex)
     if method == "dense":
@@ -320,8 +318,8 @@ def response_direct(system, omega, probe=None, dofs=None, method="banded"):
             for i in range(len(w)):
                 q[a + i] = _solve_band(lay, Z[i], F[i])[pos_out]
     if not np.all(np.isfinite(q)):
-        raise ValueError("response_direct: the response overflowed (non-finite); omega [rad/s] must stay in a "
-                         f"physical range, got up to {float(np.max(omega))!r}")
+        checks.fail("omega", "rad/s", "stay in a physical range", f"up to {float(np.max(omega))!r}",
+                    note=" (response_direct: the response overflowed, non-finite)")
     return Response(omega, q, out)
 
 
@@ -381,15 +379,15 @@ class PrimarySystem:
     """
 
     def __init__(self, system, reference_stiffness=DEFAULT_REFERENCE):
-        if not isinstance(system, RotorSystem):
-            raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
+        checks.instance("system", system, RotorSystem)
         kr = checks.complex_scalar("reference_stiffness", reference_stiffness, "N/m")
         if not system.supports:
-            raise ValueError("system must have at least one support: the GEP primary system puts its reference "
-                             "springs on the support DOFs (use response_direct for a free-free rotor)")
+            checks.fail("system", None, "have at least one support", "a system without supports",
+                        note=": the GEP primary system puts its reference springs on the support DOFs (use "
+                             "response_direct for a free-free rotor)")
         if not np.isfinite(kr) or abs(kr) == 0 or kr.real <= 0 or abs(kr) > checks.LIMITS["N/m"][1]:
-            raise ValueError(f"reference_stiffness [N/m] must be finite with a positive real part and a magnitude "
-                             f"<= {checks.LIMITS['N/m'][1]!r}; got {kr!r}")
+            checks.fail("reference_stiffness", "N/m", "be finite with a positive real part and a magnitude "
+                        f"<= {checks.LIMITS['N/m'][1]!r}", repr(kr))
         self.system = system
         self.k_ref = kr
         r = system.rotor
@@ -476,7 +474,8 @@ def response_gep_modal(system, omega, probe=None, dofs=None, n_modes=None, max_f
     system.check_restrained(omega, "the response")
     out = _outputs(system, probe, dofs)
     if primary is not None and not (isinstance(primary, PrimarySystem) and _compatible(primary.system, system)):
-        raise ValueError("primary must be a PrimarySystem built on the same rotor and support nodes as system")
+        checks.fail("primary", None, "be a PrimarySystem built on the same rotor and support nodes as system",
+                    type(primary).__name__ if not isinstance(primary, PrimarySystem) else "one built on another system")
     prim = primary if primary is not None else PrimarySystem(system, reference_stiffness)
     if max_frequency is not None:
         max_frequency = checks.positive_scalar("max_frequency", max_frequency, "rad/s")
@@ -488,7 +487,8 @@ def response_gep_modal(system, omega, probe=None, dofs=None, n_modes=None, max_f
     elif max_frequency is not None:
         keep = np.nonzero(np.sqrt(np.abs(lam)) <= max_frequency)[0]
         if len(keep) == 0:
-            raise ValueError("max_frequency [rad/s] keeps no mode; raise it")
+            checks.error(f"max_frequency [rad/s] keeps no mode (the lowest primary mode is at "
+                         f"{float(np.sqrt(np.min(np.abs(lam)))):.6g} rad/s); raise it; got {max_frequency!r}")
     else:
         keep = np.arange(len(lam))
     lam, Theta, Psi = lam[keep], Theta[:, keep], Psi[:, keep]
@@ -641,8 +641,7 @@ class LowRankGEP:
         S = checks.complex_bounded("S", S, "N/m")
         nf, s = len(self.omega), self.r // 2
         if S.shape != (nf, s, 2, 2):
-            raise ValueError(f"S [N/m] must have shape (n_speeds, n_supports, 2, 2) = {(nf, s, 2, 2)}; "
-                             f"got {S.shape}")
+            checks.fail("S", "N/m", f"have shape (n_speeds, n_supports, 2, 2) = {(nf, s, 2, 2)}", f"{S.shape}")
         Sp = np.zeros((nf, self.r, self.r), dtype=complex)
         for j in range(s):
             Sp[:, 2 * j:2 * j + 2, 2 * j:2 * j + 2] = S[:, j] - self.k_ref * np.eye(2)
@@ -660,10 +659,8 @@ class LowRankGEP:
         """
         k = checks.complex_bounded("k", k, "N/m")
         if k.shape != (len(self.omega), self.r // 2):
-            raise ValueError(f"k [N/m] must have shape (n_speeds, n_supports) = {(len(self.omega), self.r // 2)}; "
-                             f"got {k.shape}")
-        if not np.all(np.isfinite(k)):
-            raise ValueError("k [N/m] must be finite (no NaN or inf)")
+            checks.fail("k", "N/m", f"have shape (n_speeds, n_supports) = {(len(self.omega), self.r // 2)}",
+                        f"{k.shape}")
         if self.forward_ok:
             return self._solve_forward(k)
         sp = np.repeat(k - self.k_ref, 2, axis=1)                # (nf, r)
@@ -695,7 +692,8 @@ class LowRankGEP:
         Returns the forward support coordinates y0, y1 (..., nf) and the outputs (..., o, nf).
         """
         if self._h is None:
-            raise ValueError("forward_two_supports needs a system with exactly two supports; use solve_blocks")
+            checks.error(f"forward_two_supports needs a system with exactly two supports; this one has {self.r // 2} "
+                         "(use solve_blocks)")
         s0, s1 = checks.complex_bounded("s0", s0, "N/m"), checks.complex_bounded("s1", s1, "N/m")
         for name, v in (("s0", s0), ("s1", s1)):
             if v.ndim == 0 or v.shape[-1] != len(self.omega):
@@ -719,8 +717,8 @@ class LowRankGEP:
         """Response of ``system`` (default: the one given) on the grid, as a :class:`Response`."""
         system = self.system if system is None else _check_system(system)
         if system is not self.system and not _compatible(system, self.system):
-            raise ValueError("system must share the rotor, support nodes and unbalances of the LowRankGEP's system "
-                             "(its receptances are precomputed); build a new LowRankGEP")
+            checks.fail("system", None, "share the rotor, support nodes and unbalances of the LowRankGEP's system",
+                        "another system", note=" (its receptances are precomputed); build a new LowRankGEP")
         S = system.support_stiffness_blocks(self.omega)
         q, _ = self.solve_blocks(S)
         return Response(self.omega, q, self.out)
@@ -744,14 +742,13 @@ def transmissibility(system, omega, q_rotor, direction="z"):
     """
     _check_system(system)
     omega = checks.speeds("omega", omega, allow_zero=False)
-    if direction not in ("x", "z"):
-        raise ValueError(f"direction must be 'x' or 'z'; got {direction!r}")
+    checks.one_of("direction", direction, ("x", "z"))
     k = 0 if direction == "x" else 1
     q_rotor = checks.finite_complex("q_rotor", q_rotor, "m")
     r = len(system.support_dofs)
     if q_rotor.ndim != 2 or q_rotor.shape[0] != len(omega) or q_rotor.shape[1] not in (system.n, r):
-        raise ValueError(f"q_rotor [m] must have shape ({len(omega)}, {system.n}) (all rotor DOFs) or "
-                         f"({len(omega)}, {r}) (support DOFs); got {q_rotor.shape}")
+        checks.fail("q_rotor", "m", f"have shape ({len(omega)}, {system.n}) (all rotor DOFs) or "
+                    f"({len(omega)}, {r}) (support DOFs)", f"{q_rotor.shape}")
     if q_rotor.shape[1] == system.n:
         qs = q_rotor[:, system.support_dofs]
     else:

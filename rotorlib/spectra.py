@@ -49,16 +49,18 @@ def waterfall(t, spin, x, window_s, n_windows=40):
     spin = checks.finite("spin", spin, "rad/s")
     x = np.asarray(checks.finite_complex("x", x, "m"))
     if t.ndim != 1 or spin.shape != t.shape or x.shape != t.shape or len(t) < 4:
-        raise ValueError(f"t [s], spin [rad/s] and x [m] must be 1-D of the same length >= 4; got {t.shape}, "
-                         f"{spin.shape}, {x.shape}")
+        checks.error(f"t [s], spin [rad/s] and x [m] must be 1-D of the same length >= 4; got {t.shape}, "
+                     f"{spin.shape}, {x.shape}")
     dt = np.diff(t)
     if not np.allclose(dt, dt[0], rtol=1e-6, atol=0):
-        raise ValueError("t [s] must be equally spaced")
+        j = int(np.argmax(np.abs(dt - dt[0])))
+        checks.fail("t", "s", "be equally spaced (relative tolerance 1e-6)", f"a step of {dt[j]!r} s at index {j + 1} "
+                    f"after steps of {dt[0]!r} s")
     dt = float(dt[0])
     window_s = checks.positive_scalar("window_s", window_s, "s")
     m = int(round(window_s / dt))
     if not 4 <= m <= len(t):
-        raise ValueError(f"window_s [s] must be between 4 samples and the run's length {t[-1] - t[0]:g} s; got {window_s!r}")
+        checks.fail("window_s", "s", f"be between 4 samples and the run's length {t[-1] - t[0]:g} s", repr(window_s))
     n_windows = checks.integer("n_windows", n_windows, 1, 1000)
     starts = np.linspace(0, len(t) - m, n_windows).round().astype(int)
     win = np.hanning(m)

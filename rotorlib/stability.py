@@ -226,8 +226,8 @@ class _Springs:
                 i += 1
         if not np.all(np.isfinite(out)):
             bad = z[~np.isfinite(out).reshape(z.shape + (-1,)).all(axis=-1)]
-            raise ValueError(f"a support spring's laplace(s, spin) [N/m] is not finite at s = {bad.flat[0]!r} 1/s "
-                             f"({bad.size} points): its continuation has a singularity there")
+            checks.error(f"a support spring's laplace(s, spin) [N/m] is not finite at s = {bad.flat[0]!r} 1/s "
+                         f"({bad.size} points): its continuation has a singularity there")
         return out
 
     def derivatives(self, z):
@@ -392,8 +392,10 @@ class _Reduced:
             LK = np.linalg.cholesky(Kp)
             LM = np.linalg.cholesky(rotor.M)
         except np.linalg.LinAlgError:
-            raise ValueError("complex_modes needs a rotor whose mass matrix is positive definite and whose stiffness "
-                             "is positive definite once held at two nodes (a connected shaft)") from None
+            LK = LM = None
+        if LK is None or LM is None:
+            checks.error("complex_modes needs a rotor whose mass matrix is positive definite and whose stiffness "
+                         "is positive definite once held at two nodes (a connected shaft)")
         X = sla.solve_triangular(LM, LK, lower=True)                       # L_M^-1 L_K
         Y = sla.solve_triangular(LM, rotor.G, lower=True)
         Gh = sla.solve_triangular(LM, Y.T, lower=True).T                   # L_M^-1 G L_M^-T
@@ -482,8 +484,8 @@ class _Reduced:
             done[id(sup)] = (S, ph_j)
         dK[:, np.arange(self.r), np.arange(self.r)] -= self.kref
         if not np.all(np.isfinite(dK)):
-            raise ValueError("a support's Laplace-domain stiffness [N/m] is not finite on the search contour; "
-                             "its continuation has a singularity in the region")
+            checks.error("a support's Laplace-domain stiffness [N/m] is not finite on the search contour; "
+                         "its continuation has a singularity in the region")
         F = self.eye + dK @ H
         phase += np.angle(np.linalg.det(F))
         if len(near):
@@ -940,16 +942,12 @@ def complex_modes(system, spin, f_max_hz, zeta_max=0.5, f_min_hz=1.0):
 
     Notebook: 11_stability.ipynb
     """
-    if not isinstance(system, RotorSystem):
-        raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
-    spin_a = checks.speeds("spin", spin)
-    if spin_a.size != 1:
-        raise ValueError(f"spin [rad/s] must be a single speed; got {spin_a.size} values")
-    spin = float(spin_a[0])
+    checks.instance("system", system, RotorSystem)
+    spin = checks.one_speed("spin", spin)
     f_min_hz = checks.positive_scalar("f_min_hz", f_min_hz, "Hz", bounds=(1e-3, checks.MAX_SPEED / (2 * np.pi)))
     f_max_hz = checks.real_scalar("f_max_hz", f_max_hz, "Hz", high=checks.MAX_SPEED / (2 * np.pi))
     if not f_max_hz > f_min_hz:
-        raise ValueError(f"f_max_hz [Hz] must be > f_min_hz = {f_min_hz!r} Hz; got {f_max_hz!r}")
+        checks.fail("f_max_hz", "Hz", f"be > f_min_hz = {f_min_hz!r} Hz", repr(f_max_hz))
     zeta_max = checks.in_range("zeta_max", zeta_max, "-", 0.0, 1.0)
     # every support must be continuable: fail early, naming it
     for _, sup in system.supports:
@@ -1086,14 +1084,12 @@ def energy_balance(system, modes):
 
     Notebook: 11_stability.ipynb
     """
-    if not isinstance(system, RotorSystem):
-        raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
-    if not isinstance(modes, ComplexModes):
-        raise ValueError(f"modes must be a ComplexModes (from complex_modes); got {type(modes).__name__}")
+    checks.instance("system", system, RotorSystem)
+    checks.instance("modes", modes, ComplexModes, "a ComplexModes (from complex_modes)")
     s = modes.eigenvalues
     if modes.shapes.shape != (system.n_composed, len(s)):
-        raise ValueError(f"modes must be complex_modes of this system: their shapes have {modes.shapes.shape[0]} DOFs, "
-                         f"the system has {system.n_composed}")
+        checks.fail("modes", None, f"be complex_modes of this system: their shapes have {modes.shapes.shape[0]} DOFs, "
+                    f"the system has {system.n_composed}")
     Mc, Gc, Kc = system.composed_laplace(s, modes.spin)
     n = system.n
     # the modes must be eigenpairs of this system at modes.spin (not of another design or spin)
@@ -1103,9 +1099,9 @@ def energy_balance(system, modes):
                                           + np.abs(s[i]) * modes.spin * np.abs(Gc).sum(0).max()
                                           + np.abs(Kc[i]).sum(0).max()) * np.linalg.norm(q, 1))
         if not be <= ENERGY_CHECK:
-            raise ValueError(f"modes must be complex_modes of this system at spin {modes.spin!r} rad/s: mode {i} "
-                             f"({s[i].imag / (2 * np.pi):.4g} Hz) has a backward error {be:.1e} on it "
-                             f"(> {ENERGY_CHECK:g}); were they computed for another system, design or spin?")
+            checks.fail("modes", None, f"be complex_modes of this system at spin {modes.spin!r} rad/s",
+                        f"mode {i} ({s[i].imag / (2 * np.pi):.4g} Hz) with a backward error {be:.1e} on it "
+                        f"(> {ENERGY_CHECK:g}); were they computed for another system, design or spin?")
     Kr = np.zeros_like(Mc)
     Kr[:n, :n] = system.rotor.K
     E = np.empty(len(s))

@@ -42,9 +42,12 @@ def _initial_limit():
     if raw.strip().lower() == "none":
         return None
     try:
-        return checks.integer("ROTORLIB_BLAS_THREADS", int(raw), low=1)
+        value = int(raw)
     except (TypeError, ValueError):
-        raise ValueError(f"ROTORLIB_BLAS_THREADS [-] must be an integer >= 1 or 'none'; got {raw!r}") from None
+        value = 0
+    if value < 1:
+        checks.fail("ROTORLIB_BLAS_THREADS", "-", "be an integer >= 1 or 'none'", repr(raw))
+    return checks.integer("ROTORLIB_BLAS_THREADS", value, low=1)
 
 
 _limit = [_initial_limit()]

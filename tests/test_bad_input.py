@@ -656,7 +656,7 @@ def test_objective_batch_reports_the_bad_member():
     assert msg.endswith("got nan")
 
 
-# ---------------------------------------------------------------------- the cases of issue 10, one by one
+# ---------------------------------------------------------------------- the reported silent-answer cases, one by one
 ISSUE_CASES = {
     # complex where real is meant: a numpy complex stiffness used to lose its imaginary part (ComplexWarning)
     "complex stiffness": (lambda: LinearSpring(np.complex128(1e7 + 1e5j)), r"^kxx \[N/m\] must be real"),

@@ -2,7 +2,7 @@
 
 Every name of ``rotorlib.__all__`` (constructors, functions and their main methods) and the public
 functions and objective methods of ``rotorlib.paper`` is called with valid arguments of which one
-(sometimes two) is replaced by an adversarial value of a family the issue lists: NaN and +-inf,
+(sometimes two) is replaced by an adversarial value of a family of rotorlib/checks.py: NaN and +-inf,
 zero, negative, denormal and huge magnitudes (overflow), complex where real is meant, arrays
 where scalars are meant (and scalars where arrays are), wrong shapes, empty, unsorted and
 duplicated grids, text, None, booleans, foreign objects, absurd counts, corrupt CSV files --

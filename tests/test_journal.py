@@ -353,7 +353,7 @@ def test_unrepresentable_operating_point():
 
 
 # --------------------------------------------------------------------------
-# The calibrated bearing of data/assumptions.csv (issue 8)
+# The calibrated bearing of data/assumptions.csv (notebook 09)
 # --------------------------------------------------------------------------
 def _walther_nu(nu40, nu100, T_degC):
     """Kinematic viscosity [mm^2/s] on the ASTM D341 (Walther) line through the 40 and 100 degC values."""

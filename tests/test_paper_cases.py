@@ -172,7 +172,7 @@ def test_golden_didactic_ve_optimum(didactic_optimum):
 
 def test_golden_didactic_sag_constrained_optimum():
     o = results.optimum("didactic", sag_limit=1e-3)
-    assert o.fun * 1e6 == pytest.approx(19.737705139, rel=1e-6)   # sag with the support's weight (issue 9)
+    assert o.fun * 1e6 == pytest.approx(19.737705139, rel=1e-6)   # sag with the support's weight (notebook 12)
     assert o.feasible and o.sag_m <= 1e-3
 
 

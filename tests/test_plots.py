@@ -1,4 +1,4 @@
-"""Figures: the phase shown on amplitude/phase plots, and the layout faults issue 11 found.
+"""Figures: the phase shown on amplitude/phase plots, and the layout faults a review of the figures found.
 
 The phase checks compare with numpy's own angle (the displayed phase must equal it modulo
 360 deg) on phasor paths built here; the layout checks measure the drawn figures (text

@@ -1,5 +1,5 @@
 """Reproducibility: a seeded optimisation is bit-identical; two runs of the main job give
-byte-identical summary.json (issue 5)."""
+byte-identical summary.json (the main job, ``python -m rotorlib.paper``)."""
 import subprocess
 import sys
 

@@ -1,4 +1,4 @@
-"""Design for service (issue 9): the sag with the support's own weight, the temperature-band objective,
+"""Design for service (notebook 12, rotorlib/paper/design.py): the sag with the support's own weight, the temperature-band objective,
 the robust optimum, the sheet-area variable, infeasible sag limits, the Pareto front, bounds flags and
 the sheet strain. Validated against hand formulas, an independent static FE solve, dense temperature
 sweeps, direct DOF addition and analytic limits."""
@@ -18,7 +18,7 @@ BUT = load_table4()["Butylic"]
 
 # ---------------------------------------------------------------------------- static sag with own weight
 def test_static_deflection_is_the_hand_formula():
-    """W / k_b + (W + m_bs g) h1 / (G0 A) + (W + (m_bs + m) g) h2 / (G0 A) (issue 9 definition)."""
+    """W / k_b + (W + m_bs g) h1 / (G0 A) + (W + (m_bs + m) g) h2 / (G0 A) (the definition of notebook 12)."""
     kb, mbs, m, A, h1, h2, W = 2e7, 1.3, 7.0, 0.01, 4e-3, 9e-3, 250.0
     s = VESupport(LinearSpring(kb), mbs, ShearSheet(BUT, A, h1), m, ShearSheet(BUT, A, h2))
     g = GRAVITY
@@ -53,7 +53,7 @@ def test_system_sag_equals_static_fe_solve_of_the_composed_system(case):
 
 
 def test_optima_sag_with_weight_matches_the_issue():
-    """Issue 9: with the support's weight the didactic optimum sags about 6 mm (not 4.16 mm), the
+    """Notebook 12: with the support's weight the didactic optimum sags about 6 mm (not 4.16 mm), the
     commercial one about 35 mm."""
     d = results.objective("didactic").static_sag(results.optimum("didactic").x)
     c = results.objective("commercial").static_sag(results.optimum("commercial").x)

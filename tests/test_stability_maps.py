@@ -1,4 +1,4 @@
-"""Stability maps of the paper's cases (issue 8, sections 2-3): rotorlib.paper.stability_maps.
+"""Stability maps of the paper's cases (notebook 11): rotorlib.paper.stability_maps.
 
 Validated against what the maps do not compute themselves:
 

@@ -1,4 +1,4 @@
-"""Design for service (issue 9): a support that survives its temperature band and carries its own weight.
+"""Design for service (notebook 12): a support that survives its temperature band and carries its own weight.
 
 * :class:`BandObjective` -- the worst peak over a temperature band [T_lo, T_hi] (max over T of the
   peak over speed), evaluated exactly: a coarse temperature grid (spacing <= ``band_step``,

@@ -79,10 +79,9 @@ def register_material(mat):
     Notebook: 17_your_material.ipynb
     """
     from ..material import FractionalMaterial
-    if not isinstance(mat, FractionalMaterial):
-        raise ValueError(f"material must be a FractionalMaterial; got {type(mat).__name__}")
+    checks.instance("material", mat, FractionalMaterial)
     if mat.name in MATERIALS:
-        raise ValueError(f"material.name must differ from the Table 4 names {MATERIALS}; got {mat.name!r}")
+        checks.fail("material.name", None, f"differ from the Table 4 names {MATERIALS}", repr(mat.name))
     _USER_MATERIALS[mat.name] = mat
     return mat.name
 
@@ -107,8 +106,7 @@ def material(name):
     if name in _USER_MATERIALS:
         return _USER_MATERIALS[name]
     mats = _materials()
-    if name not in mats:
-        raise ValueError(f"material_name must be one of {sorted(mats)}; got {name!r}")
+    checks.member("material_name", name, mats, what=repr(sorted(mats)))
     return mats[name]
 
 
@@ -151,8 +149,8 @@ def check_temperature_c(T_C, material_name):
     T = float(checks.finite("T", T_C, "degC"))
     lo, hi = temperature_range_c(material_name)
     if not lo <= T <= hi:
-        raise ValueError(f"T [degC] must be in [{lo:g}, {hi:g}] for {material_name}, the stated validity range of "
-                         f"its Table 4 fit ({VALIDITY_SOURCE}); got {T!r}")
+        checks.fail("T", "degC", f"be in [{lo:g}, {hi:g}] for {material_name}, the stated validity range of "
+                    f"its Table 4 fit ({VALIDITY_SOURCE})", repr(T))
     return T
 
 
@@ -164,8 +162,7 @@ def check_inputs(h1_mm, h2_mm, m_kg, T_C, material_name, case):
 
     Notebook: 10_explorer.ipynb
     """
-    if case not in cases.CASES:
-        raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
+    checks.member("case", case, cases.CASES)
     b = design_bounds_display(case)
     h1 = checks.in_range("h1", h1_mm, "mm", *b["h1_mm"], low_open=False, high_open=False)
     h2 = checks.in_range("h2", h2_mm, "mm", *b["h2_mm"], low_open=False, high_open=False)
@@ -237,8 +234,8 @@ def explorer_state(h1_mm, h2_mm, m_kg, T_C, material_name="Butylic", case="didac
     tr = ve_transmissibility(f, x, xU)
     amp = np.abs(q)
     if not (np.all(np.isfinite(amp)) and np.all(np.isfinite(tr))):
-        raise ValueError(f"the response is not finite for h1 = {h1} mm, h2 = {h2} mm, m = {m} kg, T = {T} degC, "
-                         f"{material_name}")
+        checks.error(f"the response is not finite for h1 = {h1} mm, h2 = {h2} mm, m = {m} kg, T = {T} degC, "
+                     f"{material_name}")
     a = amp.max(axis=1)
     i = int(np.argmax(a))
     rpm = rad_s_to_rpm(f.omega)
@@ -322,7 +319,8 @@ def parse_number(name, unit, text):
         try:
             return float(text.strip())
         except ValueError:
-            raise ValueError(f"{name} [{unit}] must be a real number; got {text!r}") from None
+            pass
+        checks.fail(name, unit, "be a real number", repr(text))
     return float(checks.finite(name, text, unit))
 
 
@@ -477,8 +475,7 @@ def _make_ui_class():
         """See :func:`explorer`."""
 
         def __init__(self, case="didactic", band_peak=None):
-            if case not in cases.CASES:
-                raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
+            checks.member("case", case, cases.CASES)
             self.case, self.band_peak = case, band_peak
             self.state, self.rejection, self.errors, self.rejections = None, None, [], {}
             self.compute_ms, self.last_render = None, None
@@ -662,7 +659,7 @@ def _make_ui_class():
                     self._hold, box.value, self._hold = True, "", False
                 box.value = text
             else:
-                raise ValueError(f"name must be one of {CONTROLS}; got {name!r}")
+                checks.fail("name", None, f"be one of {CONTROLS}", repr(name))
             return self.state
 
         def update(self):

@@ -1,4 +1,4 @@
-"""Stability maps of the paper's cases: every mode's log decrement against spin (issue 8).
+"""Stability maps of the paper's cases: every mode's log decrement against spin (notebook 11).
 
 A map holds, at each spin speed of a grid up to three times the paper's range (didactic
 0-45 000 rpm, commercial 0-30 000 rpm), *every* eigenvalue of the free vibration in the region
@@ -39,7 +39,7 @@ N_SPEEDS = 12                                             #: speeds of a map (st
 N_SPEEDS_KIND = {"journal_sensitivity": 8}                #: coarser grid for the summary-only map
 ONSET_XTOL_RPM = 1.0                                      #: rpm, tolerance of the onset root
 MAP_KINDS = {"didactic": ("roller", "roller_sheet", "ve", "ve_sag_limited"),
-             "commercial": ("journal", "ve", "journal_ve")}   #: the maps of issue 8, section 2
+             "commercial": ("journal", "ve", "journal_ve")}   #: the maps of notebook 11
 SUMMARY_KINDS = {"didactic": MAP_KINDS["didactic"],
                  "commercial": MAP_KINDS["commercial"] + ("journal_sensitivity",)}  #: kinds in summary.json
 LABELS = {"roller": "roller bearing", "roller_sheet": "roller bearing + VE sheet", "ve": "VE support (optimum)",
@@ -73,17 +73,15 @@ def map_system(case, kind, design_override=None):
     d = design(case, kind)
     if design_override is not None:
         if d is None:
-            raise ValueError(f"design_override is only for the VE kinds ('ve', 've_sag_limited', 'journal_ve'); "
-                             f"got kind {kind!r}")
+            checks.fail("design_override", None, "be None unless kind is a VE kind ('ve', 've_sag_limited', "
+                        "'journal_ve')", f"a design with kind {kind!r}")
         d = tuple(float(v) for v in design_override)
     return cases.system(case, "ve" if kind == "ve_sag_limited" else kind, design=d)
 
 
 def _check(case, kind):
-    if case not in SUMMARY_KINDS:
-        raise ValueError(f"case must be one of {tuple(SUMMARY_KINDS)}; got {case!r}")
-    if kind not in SUMMARY_KINDS[case]:
-        raise ValueError(f"kind must be one of {SUMMARY_KINDS[case]} for case {case!r}; got {kind!r}")
+    checks.member("case", case, tuple(SUMMARY_KINDS))
+    checks.member("kind", kind, SUMMARY_KINDS[case], note=f" for case {case!r}")
 
 
 @dataclass
@@ -236,12 +234,12 @@ def stability_map(case, kind, n_speeds=None, max_rpm=None, f_max_hz=None, design
     vmax = MAP_RPM[case] if max_rpm is None else float(checks.positive("max_rpm", max_rpm, "rpm"))
     fmax = MAP_HZ[case] if f_max_hz is None else float(checks.positive("f_max_hz", f_max_hz, "Hz"))
     if not fmax > F_MIN_HZ:
-        raise ValueError(f"f_max_hz [Hz] must be > f_min = {F_MIN_HZ} Hz; got {fmax!r}")
+        checks.fail("f_max_hz", "Hz", f"be > f_min = {F_MIN_HZ} Hz", repr(fmax))
     d = None
     if design is not None:
         d = checks.finite("design", design, "m, m, kg")
         if d.shape != (3,):
-            raise ValueError(f"design must be (h1 [m], h2 [m], m [kg]), shape (3,); got shape {d.shape}")
+            checks.fail("design", "m, m, kg", "be (h1 [m], h2 [m], m [kg]), shape (3,)", f"shape {d.shape}")
         d = tuple(float(v) for v in d)
     return _cached_map(case, kind, int(n), vmax, fmax, d)
 
@@ -264,8 +262,7 @@ def summary(case, maps=None):
 
     Notebook: 11_stability.ipynb
     """
-    if case not in SUMMARY_KINDS:
-        raise ValueError(f"case must be one of {tuple(SUMMARY_KINDS)}; got {case!r}")
+    checks.member("case", case, tuple(SUMMARY_KINDS))
     maps = {} if maps is None else dict(maps)
     out = {}
     for kind in SUMMARY_KINDS[case]:
@@ -278,7 +275,7 @@ def summary(case, maps=None):
 
 
 # ---------------------------------------------------------------------------------------------
-# The journal bearing in a VE support, optimised for stability (issue 8, section 3)
+# The journal bearing in a VE support, optimised for stability (notebook 11)
 OPT_SPEEDS_RPM = (15000.0, 30000.0)   #: rpm, speeds at which the optimisation evaluates the margin
 OPT_SETTINGS = dict(popsize=4, maxiter=6, tol=1e-3, local_maxfev=30, local_xatol=1e-3, local_fatol=1e-3)  #: DE / NM
 

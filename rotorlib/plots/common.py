@@ -4,6 +4,7 @@ Every function here returns matplotlib objects and never calls plt.show().
 """
 import matplotlib.pyplot as plt
 
+from .. import checks
 from ..units import m_to_um, rad_s_to_hz, rad_s_to_rpm  # noqa: F401
 
 FIGSIZE = (7.0, 4.2)
@@ -71,7 +72,7 @@ def readable_log_ticks(axis, fmt="{:g}"):
     ax = axis.axes
     lo, hi = sorted(ax.get_xlim() if axis is ax.xaxis else ax.get_ylim())   # the getters apply autoscaling
     if not (lo > 0 and np.isfinite(hi)):
-        raise ValueError(f"axis must be a log axis with positive finite limits; got ({lo!r}, {hi!r})")
+        checks.fail("axis", None, "be a log axis with positive finite limits", f"({lo!r}, {hi!r})")
     span = np.log10(hi / lo)
     decades = range(int(np.floor(np.log10(lo))), int(np.ceil(np.log10(hi))) + 1)
 

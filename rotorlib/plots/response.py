@@ -61,7 +61,7 @@ def display_phase_deg(q, slack=PHASE_SLACK_DEG):
     """
     q = checks.finite_complex("q", q, "m")
     if q.ndim != 1:
-        raise ValueError(f"q [m] must be a 1-D array of phasors along the speed axis; got shape {q.shape}")
+        checks.fail("q", "m", "be a 1-D array of phasors along the speed axis", f"shape {q.shape}")
     slack = checks.in_range("slack", slack, "deg", 0.0, 180.0, low_open=False)
     if q.size == 0:
         return np.zeros(0)
@@ -111,7 +111,7 @@ def amplitude_phase_plot(curves, component=1, title=None, max_rpm=None, min_um=N
     Notebooks: 06_modal_response.ipynb, 07_gep_response.ipynb
     """
     if component not in (0, 1):
-        raise ValueError(f"component must be 0 (x, u) or 1 (z, w); got {component!r}")
+        checks.fail("component", None, "be 0 (x, u) or 1 (z, w)", repr(component))
     fig, (a, p) = amplitude_phase_axes(title)
     right = 0.0
     for label, resp, style in curves:

@@ -23,6 +23,8 @@ import os
 import pathlib
 import platform
 
+from ... import checks
+
 FILE_NAME = "browser-latency.json"  #: written by tests/test_browser.py
 TARGET_MS = 100.0  #: ms, goal for the median latency of every control (notebook 10, section 5)
 
@@ -154,13 +156,15 @@ def read_browser_latency(path=None):
     if p.is_dir():
         p = p / FILE_NAME
     if not p.exists():
-        raise ValueError(f"path must name an existing {FILE_NAME} (written by `pytest -m browser`); got {str(p)!r}")
+        checks.fail("path", None, f"name an existing {FILE_NAME} (written by `pytest -m browser`)", repr(str(p)))
     try:
-        data = json.loads(p.read_text())
+        data, bad = json.loads(p.read_text()), None
     except json.JSONDecodeError as e:
-        raise ValueError(f"path {str(p)!r} is not valid JSON: {e}") from None
+        data, bad = None, str(e)
+    if bad is not None:
+        checks.fail("path", None, "be a valid JSON file", f"{str(p)!r}, which is not valid JSON ({bad})")
     if not isinstance(data, dict) or data.get("schema") != 1 or not isinstance(data.get("latency_ms"), dict):
-        raise ValueError(f"path {str(p)!r} must hold a schema-1 browser latency file (keys 'schema', 'latency_ms')")
+        checks.fail("path", None, "hold a schema-1 browser latency file (keys 'schema', 'latency_ms')", repr(str(p)))
     return data
 
 

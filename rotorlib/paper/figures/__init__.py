@@ -1,9 +1,9 @@
-"""The paper's figures, one function per figure: each computes what it needs with the paper
-defaults (:mod:`rotorlib.paper`), accepts precomputed data as keyword arguments, returns
+"""The workbook's figures, one function per figure: the paper's (Figs. 1-12), the stability figures
+beyond it (13-14), the design for service and the explorer's. Each computes what it needs with the
+paper defaults (:mod:`rotorlib.paper`), accepts precomputed data as keyword arguments, returns
 ``(fig, ax)`` and never shows. Drawing primitives live in :mod:`rotorlib.plots`.
 
-Notebooks: 01_viscoelastic_material.ipynb ... 11_stability.ipynb (each figure's docstring
-names its notebook)
+Notebooks: 01_viscoelastic_material.ipynb ... 13_pareto_and_area.ipynb (each figure's docstring names its notebook)
 """
 from .campbell import fig05a_campbell, fig05b_auxiliary_campbell, fig05c_campbell_3d  # noqa: F401
 from .mesh import fig08_didactic_mesh, fig11_commercial_mesh  # noqa: F401

@@ -13,6 +13,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import LogLocator, NullFormatter
 
+from ... import checks
 from ...plots.common import COLORS, new_figure
 
 FIGSIZE = (11.0, 4.0)  #: in, the explorer figure
@@ -270,7 +271,7 @@ def png_rgba(pixels, level=1):
     import zlib
     a = np.asarray(pixels)
     if a.dtype != np.uint8 or a.ndim != 3 or a.shape[2] != 4:
-        raise ValueError(f"pixels must be an (h, w, 4) uint8 array; got {a.dtype} of shape {a.shape}")
+        checks.fail("pixels", None, "be an (h, w, 4) uint8 array", f"{a.dtype} of shape {a.shape}")
     h, w, _ = a.shape
     raw = np.zeros((h, 4 * w + 1), np.uint8)          # each row: filter type 0, then RGBA bytes
     raw[:, 1:] = a.reshape(h, 4 * w)

@@ -20,6 +20,7 @@ from functools import lru_cache
 import numpy as np
 from matplotlib.colors import LinearSegmentedColormap, Normalize, TwoSlopeNorm
 
+from ... import checks
 from ...plots.common import new_figure, plt
 from ...stability import complex_modes
 from ...units import rad_s_to_hz, rad_s_to_rpm, rpm_to_rad_s
@@ -119,8 +120,7 @@ def fig14a_campbell_damping(modes=None, spins_rpm=None, max_hz=100.0, crossings=
     if modes is None:
         modes = campbell_damping_modes(None, tuple(float(v) for v in spins_rpm), float(max_hz))
     if len(modes) != len(spins_rpm):
-        raise ValueError(f"modes must hold one ComplexModes per speed of spins_rpm ({len(spins_rpm)}); "
-                         f"got {len(modes)}")
+        checks.fail("modes", None, f"hold one ComplexModes per speed of spins_rpm ({len(spins_rpm)})", f"{len(modes)}")
     fig, ax = new_figure()
     x = np.concatenate([np.full(len(m), v) for m, v in zip(modes, spins_rpm)])
     f = np.concatenate([m.frequency_hz for m in modes])
