@@ -76,7 +76,7 @@ class PencilFamily:
         self.bM, self.bK0, self.bG = (_band(layout, X) for X in (r.M, r.K, r.G))
         self.nM = float(abs(self.M).sum(axis=0).max())
         b = layout.bandwidth
-        rows, cols, self._nodes = [], [], []
+        self._nodes = []
         for node, _ in system.supports:
             d = np.array([4 * node, 4 * node + 1])
             pi, pj = layout.position[d][:, None], layout.position[d][None, :]
@@ -136,8 +136,8 @@ class Pencil:
 
     def __init__(self, layout, M, C, K):
         self.layout = layout
-        self.N = N = M.shape[0]
-        b = self.b = layout.bandwidth
+        self.N = M.shape[0]
+        self.b = layout.bandwidth
         self.M, self.C, self.K = (sp.csr_array(np.asarray(X, dtype=complex)) for X in (M, C, K))
         self.norms = tuple(float(abs(X).sum(axis=0).max()) for X in (self.M, self.C, self.K))
         self._bands = [_band(layout, X) for X in (M, C, K)]

@@ -185,7 +185,8 @@ def test_orbit_matches_a_sampled_orbit(u, w):
     assert abs(o.semi_major - r.max()) <= 1e-6 * scale
     assert abs(o.semi_minor - r.min()) <= 1e-6 * scale + 1e-3 * (o.semi_major - o.semi_minor)
     area = 0.5 * np.sum(z[:-1] * x[1:] - x[:-1] * z[1:])   # > 0: turning from +z toward +x
-    assert area == pytest.approx(math.pi * (o.forward_radius ** 2 - o.backward_radius ** 2), abs=1e-7 * scale ** 2)   # polygon area: O(N^-2)
+    # polygon area: O(N^-2)
+    assert area == pytest.approx(math.pi * (o.forward_radius ** 2 - o.backward_radius ** 2), abs=1e-7 * scale ** 2)
     if o.semi_major > 0 and o.semi_major - o.semi_minor > 1e-6 * o.semi_major:   # a defined major axis
         at = np.exp(1j * o.phase)
         point = np.array([np.real(u * at), np.real(w * at)])

@@ -1,4 +1,5 @@
-"""rotorlib.bench (the paper section, rotorlib.paper.bench.routes, and the command line): structure and accuracy of the benchmark on a reduced grid (NOT timed).
+"""rotorlib.bench (the command line) and the paper section (rotorlib.paper.bench.routes): structure and
+accuracy of the benchmark on a reduced grid (NOT timed).
 
 No test here depends on how fast the machine is: the timings are only checked for being
 positive and finite numbers, the accuracies against the direct DOF-addition solution
@@ -105,8 +106,9 @@ def test_bench_browser_section_reads_the_latency_file(tmp_path, monkeypatch, cap
     monkeypatch.setenv("ROTORLIB_BENCH_DIR", str(tmp_path))
     assert main(["--sections", "browser"]) == 0
     assert "not measured" in capsys.readouterr().out
-    data = {"schema": 1, "target_ms": 100.0, "latency_ms": {"didactic": {"h1": {"median_ms": 80.0, "max_ms": 90.0, "moves": 6},
-                                                                          "T": {"median_ms": 120.0, "max_ms": 130.0, "moves": 6}}}}
+    data = {"schema": 1, "target_ms": 100.0,
+            "latency_ms": {"didactic": {"h1": {"median_ms": 80.0, "max_ms": 90.0, "moves": 6},
+                                        "T": {"median_ms": 120.0, "max_ms": 130.0, "moves": 6}}}}
     (tmp_path / "browser-latency.json").write_text(json.dumps(data))
     assert main(["--sections", "browser", "--json", str(tmp_path / "b.json")]) == 0
     out = capsys.readouterr().out

@@ -144,7 +144,7 @@ CORRUPT_TABLES = [
 def mutations(v):
     """Adversarial replacements (family, value) for a valid argument value ``v`` (a fresh list each call)."""
     nan, inf = math.nan, math.inf
-    T, N, O, Z, C, A, S, E, U, K, W = ("wrong type", "NaN/inf", "overflow/underflow", "zero/negative",
+    T, N, O, Z, C, A, S, E, U, K, W = ("wrong type", "NaN/inf", "overflow/underflow", "zero/negative",  # noqa: E741
                                        "complex for real", "array for scalar", "wrong shape", "empty",
                                        "unsorted/duplicated", "absurd count", "near-valid")
     typ = [(T, None), (T, "1.0"), (T, True), (T, object())]

@@ -1,4 +1,4 @@
-"""Design for service (notebook 12, rotorlib/paper/design.py): the sag with the support's own weight, the temperature-band objective,
+"""Design for service (notebook 12): the sag with the support's own weight, the temperature-band objective,
 the robust optimum, the sheet-area variable, infeasible sag limits, the Pareto front, bounds flags and
 the sheet strain. Validated against hand formulas, an independent static FE solve, dense temperature
 sweeps, direct DOF addition and analytic limits."""

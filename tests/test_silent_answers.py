@@ -46,7 +46,8 @@ def test_absolute_zero():
 def test_paper_system_refuses_arguments_it_would_ignore():
     raises(lambda: paper.system("didactic", "roller", design="garbage"), r"design .* applies to kinds 've' and 'journal_ve' only")
     raises(lambda: paper.system("didactic", "roller", material=BUT), r"material applies to the kinds with viscoelastic sheets")
-    raises(lambda: paper.system("didactic", "ve", design=(5e-3, 5e-3, 5.0), material="x"), r"material must be a FractionalMaterial")
+    raises(lambda: paper.system("didactic", "ve", design=(5e-3, 5e-3, 5.0), material="x"),
+           r"material must be a FractionalMaterial")
     raises(lambda: paper.system("didactic", "ve", design=(5e-3, 5e-3, 5.0), temperature_K=[298.0, 300.0]),
            r"temperature_K \[K\] must be a single")
     raises(lambda: paper.system("commercial", "roller_sheet"), r"kind 'roller_sheet' exists for case 'didactic' only")
@@ -118,4 +119,5 @@ def test_energy_balance_refuses_modes_of_another_system():
 def test_bounded_work_is_refused_up_front():
     s = rl.rotor_example()
     raises(lambda: rl.complex_modes(s, 0.0, 500.0, zeta_max=1e-5), r"zeta_max \[-\] must be large enough")
-    raises(lambda: rl.campbell(s, np.linspace(0, 100, __import__("rotorlib.modal").modal.MAX_SPINS + 1), n_modes=2), r"spins \[rad/s\] must hold at most")
+    raises(lambda: rl.campbell(s, np.linspace(0, 100, __import__("rotorlib.modal").modal.MAX_SPINS + 1), n_modes=2),
+           r"spins \[rad/s\] must hold at most")

@@ -359,7 +359,8 @@ def test_dashboard_command_and_notebook():
     with pytest.raises(ValueError, match="extra must be a sequence of str"):
         dashboard.voila_arguments([9999])
     env = dashboard.voila_environment({})
-    assert (pathlib.Path(env["JUPYTER_PATH"].split(os.pathsep)[0]) / "voila" / "templates" / "rotorlib" / "index.html.j2").is_file()
+    templates = pathlib.Path(env["JUPYTER_PATH"].split(os.pathsep)[0]) / "voila" / "templates"
+    assert (templates / "rotorlib" / "index.html.j2").is_file()
     nb = json.loads(dashboard.NOTEBOOK.read_text())
     code = [c for c in nb["cells"] if c["cell_type"] == "code"]
     assert len(code) == 1 and "display_live()" in "".join(code[0]["source"]) and not code[0]["outputs"]

@@ -420,8 +420,9 @@ def explorer(case="didactic", band_peak=band_peak, material=None):
     ExplorerUI (an ipywidgets.VBox)
         ``.state`` the last state shown; ``.rejection`` the message of the last rejected input
         (None after an accepted one); ``.rejections`` {control: message} of the boxes whose last
-        typed value was refused (cleared when that control takes a value); ``.last_error`` the last exception raised inside a callback
-        (never cleared: any one is a bug) with ``.last_traceback``; ``.errors`` all of them;
+        typed value was refused (cleared when that control takes a value); ``.last_error`` the last
+        exception raised inside a callback (never cleared: any one is a bug) with ``.last_traceback``;
+        ``.errors`` all of them;
         ``.set(name, value)`` acts as a user typing ``value`` into a control.
 
     Notebook: 10_explorer.ipynb

@@ -313,8 +313,9 @@ def format_table(results):
                      "lowrank": c["setup"]["lowrank"]["median_s"]}.get(k)
             acc = (("reference", "reference") if k == "direct"
                    else (f"{v['max_rel_diff']:.1e}", f"{v['peak_rel_diff']:.1e}"))
-            lines.append(f"| {label} | {eq} | {'-' if setup is None else format_seconds(setup)} | {format_seconds(v['median_s'])} "
-                         f"| {format_seconds(v['min_s'])} | {format_seconds(v['max_s'])} | {v['runs']} | {format_seconds(v['per_speed_s'])} "
+            fs = format_seconds
+            lines.append(f"| {label} | {eq} | {'-' if setup is None else fs(setup)} | {fs(v['median_s'])} "
+                         f"| {fs(v['min_s'])} | {fs(v['max_s'])} | {v['runs']} | {fs(v['per_speed_s'])} "
                          f"| {v['ratio_to_modal_dof']:.2e} | {acc[0]} | {acc[1]} |")
         r = c["ratios"]
         lines.append("")
@@ -344,7 +345,8 @@ def format_table(results):
         for case, o in results["optimisation"].items():
             x = o["x"]
             est = o.get("estimated_time_with_modal_dof_s")
-            lines.append(f"| {case} | {format_seconds(o['median_s'])} | {format_seconds(o['min_s'])} | {format_seconds(o['max_s'])} "
+            fs = format_seconds
+            lines.append(f"| {case} | {fs(o['median_s'])} | {fs(o['min_s'])} | {fs(o['max_s'])} "
                          f"| {o['runs']} | {format_seconds(o['setup_median_s'])} | {o['objective_evaluations']} "
                          f"(DE {o['nfev_global']}, NM {o['nfev_local']}) "
                          f"| {x[0] * 1e3:.2f} mm, {x[1] * 1e3:.2f} mm, {x[2]:.2f} kg | {o['fun_m'] * 1e6:.4g} µm "
