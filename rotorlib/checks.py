@@ -21,9 +21,18 @@ Notebook: 00_index.ipynb
 """
 import math
 from pathlib import Path
-from typing import NoReturn
+from collections.abc import Iterable, Sequence
+from typing import Any, Literal, NoReturn, TypeVar
 
 import numpy as np
+from numpy.typing import NDArray
+
+T = TypeVar("T")
+FloatArray = NDArray[np.float64]      #: a float array returned by the checks
+ComplexArray = NDArray[np.complex128]  #: a complex array returned by the checks
+FloatOrArray = float | np.ndarray          #: a real scalar or array (what a scalar-or-array check returns)
+ComplexOrArray = complex | np.ndarray    #: a complex scalar or array
+Bounds = Literal["unit"] | tuple[float | None, float | None] | None  #: a range: the unit's LIMITS, (low, high) or none
 
 MAX_SPEED = 1e7          #: rad/s, upper bound of every speed / frequency grid (~1e8 rpm; Omega^2 stays finite)
 MIN_SPEED = 1e-6         #: rad/s, lower bound of a strictly positive speed grid (Omega^2 must not underflow)
@@ -56,7 +65,7 @@ class InputTypeError(TypeError, ValueError):
 
 
 # ====================================================================== message building
-def _num(v):
+def _num(v: object) -> str:
     """A number as plain Python text (no ``np.float64(...)`` wrapper)."""
     if isinstance(v, (bool, np.bool_)):
         return repr(bool(v))
@@ -69,7 +78,7 @@ def _num(v):
     return repr(v)
 
 
-def describe(value):
+def describe(value: Any) -> str:
     """Short text for a value in a message: a number, ``array of shape (2,)``, a type name."""
     if value is None or isinstance(value, (str, bytes, bool, np.bool_, int, float, complex, np.number)):
         return _num(value)
@@ -106,7 +115,7 @@ def error(text: str, kind: type[Exception] = ValueError) -> NoReturn:
     raise kind(text)
 
 
-def _range_text(low, high, low_open=False, high_open=False):
+def _range_text(low: float | None, high: float | None, low_open: bool = False, high_open: bool = False) -> str:
     if low is not None and high is not None:
         return f"in {'(' if low_open else '['}{_num(low)}, {_num(high)}{')' if high_open else ']'}"
     if low is not None:
@@ -118,7 +127,7 @@ def _range_text(low, high, low_open=False, high_open=False):
 _REAL_SCALARS = (float, int, np.float64, np.float32, np.int64, np.int32)
 
 
-def _numeric_objects(raw):
+def _numeric_objects(raw: np.ndarray) -> bool:
     """True for an object array whose entries are all real numbers (e.g. a list of numpy scalars)."""
     if raw.dtype.kind != "O":
         return False
@@ -126,12 +135,12 @@ def _numeric_objects(raw):
                for v in raw.ravel())
 
 
-def _not_real(name, unit, value):
+def _not_real(name: str, unit: str, value: Any) -> NoReturn:
     fail(name, unit, "be a real number", describe(value) if not isinstance(value, (str, bytes)) else repr(value),
          kind=InputTypeError)
 
 
-def finite(name, value, unit="-"):
+def finite(name: str, value: Any, unit: str = "-") -> FloatArray:
     """Return ``value`` as a float array (any shape); raise if it is not real or not finite.
 
     Strings, booleans, ``None`` and objects are refused (InputTypeError); so is a complex value
@@ -157,7 +166,7 @@ def finite(name, value, unit="-"):
     return arr
 
 
-def real_values(name, value, unit="-"):
+def real_values(name: str, value: Any, unit: str = "-") -> FloatArray:
     """Return ``value`` as a float array; like :func:`finite` (no text, bool, None, objects or complex
     with a non-zero imaginary part) but NaN and inf pass through (unit conversions of padded data)."""
     if type(value) in _REAL_SCALARS:
@@ -165,7 +174,7 @@ def real_values(name, value, unit="-"):
     return _real_array(name, value, unit, " (a complex value would lose its imaginary part)")
 
 
-def _real_array(name, value, unit, complex_note):
+def _real_array(name: str, value: Any, unit: str, complex_note: str) -> FloatArray:
     """``value`` (not a plain number) as a float array: text, bool, None, objects, ragged sequences
     and complex values with a non-zero imaginary part are refused (InputTypeError); NaN and inf pass."""
     if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
@@ -187,13 +196,14 @@ def _real_array(name, value, unit, complex_note):
         _not_real(name, unit, value)
 
 
-def _limits(unit, bounds):
+def _limits(unit: str, bounds: Bounds) -> tuple[float | None, float | None]:
     if bounds == "unit":
         return LIMITS.get(unit, (None, None))
     return (None, None) if bounds is None else bounds
 
 
-def _check_bounds(name, arr, unit, low, high, note=""):
+def _check_bounds(name: str, arr: np.ndarray, unit: str, low: float | None, high: float | None,
+                  note: str = "") -> None:
     if low is None and high is None:
         return
     bad = np.zeros(arr.shape, dtype=bool)
@@ -207,7 +217,7 @@ def _check_bounds(name, arr, unit, low, high, note=""):
              note=note or " (the physical range of the unit; beyond it derived quantities over- or underflow)")
 
 
-def _sign_check(name, arr, unit, strict, note=""):
+def _sign_check(name: str, arr: np.ndarray, unit: str, strict: bool, note: str = "") -> None:
     if arr.size == 0:
         fail(name, unit, "hold at least one value", "an empty array")
     bad = arr <= 0 if strict else arr < 0
@@ -216,7 +226,7 @@ def _sign_check(name, arr, unit, strict, note=""):
         fail(name, unit, "be > 0" if strict else "be >= 0", _num(v), note=note)
 
 
-def positive(name, value, unit, bounds="unit"):
+def positive(name: str, value: Any, unit: str, bounds: Bounds = "unit") -> Any:
     """Finite and > 0 (scalar or array; returns float or array), inside the unit's :data:`LIMITS`
     (``bounds="unit"``), ``bounds=(low, high)`` or unbounded (``bounds=None``)."""
     arr = finite(name, value, unit)
@@ -225,7 +235,7 @@ def positive(name, value, unit, bounds="unit"):
     return float(arr) if arr.ndim == 0 else arr
 
 
-def nonnegative(name, value, unit, bounds="unit"):
+def nonnegative(name: str, value: Any, unit: str, bounds: Bounds = "unit") -> Any:
     """Finite and >= 0 (scalar or array), bounded as :func:`positive`."""
     arr = finite(name, value, unit)
     _sign_check(name, arr, unit, strict=False)
@@ -234,12 +244,13 @@ def nonnegative(name, value, unit, bounds="unit"):
     return float(arr) if arr.ndim == 0 else arr
 
 
-def _scalar(name, arr, unit, value):
+def _scalar(name: str, arr: np.ndarray, unit: str, value: Any) -> None:
     if arr.ndim != 0:
         fail(name, unit, "be a single number (a scalar)", describe(value), kind=InputTypeError)
 
 
-def real_scalar(name, value, unit="-", low=None, high=None, low_open=False, high_open=False, note=""):
+def real_scalar(name: str, value: Any, unit: str = "-", low: float | None = None, high: float | None = None,
+                low_open: bool = False, high_open: bool = False, note: str = "") -> float:
     """A finite real scalar (not an array, not complex), optionally inside [low, high]; returns float."""
     arr = finite(name, value, unit)
     _scalar(name, arr, unit, value)
@@ -251,7 +262,8 @@ def real_scalar(name, value, unit="-", low=None, high=None, low_open=False, high
     return v
 
 
-def positive_scalar(name, value, unit, bounds="unit", note="", spell_out=False):
+def positive_scalar(name: str, value: Any, unit: str, bounds: Bounds = "unit", note: str = "",
+                    spell_out: bool = False) -> float:
     """A finite real scalar > 0 inside the unit's :data:`LIMITS` (see :func:`positive`); returns float.
 
     ``spell_out``: a value that is not a finite real scalar gets the one message
@@ -271,7 +283,7 @@ def positive_scalar(name, value, unit, bounds="unit", note="", spell_out=False):
     return float(arr)
 
 
-def nonnegative_scalar(name, value, unit, bounds="unit", note=""):
+def nonnegative_scalar(name: str, value: Any, unit: str, bounds: Bounds = "unit", note: str = "") -> float:
     """A finite real scalar >= 0 (upper bound from the unit's :data:`LIMITS`); returns float."""
     arr = finite(name, value, unit)
     _scalar(name, arr, unit, value)
@@ -280,12 +292,13 @@ def nonnegative_scalar(name, value, unit, bounds="unit", note=""):
     return float(arr)
 
 
-def in_range(name, value, unit, low, high, low_open=True, high_open=True):
+def in_range(name: str, value: Any, unit: str, low: float | None, high: float | None, low_open: bool = True,
+             high_open: bool = True) -> float:
     """Finite real scalar inside (low, high) (open or closed ends as asked); returns float."""
     return real_scalar(name, value, unit, low, high, low_open, high_open)
 
 
-def finite_complex(name, value, unit="-"):
+def finite_complex(name: str, value: Any, unit: str = "-") -> ComplexArray:
     """Return ``value`` as a complex array; raise if any entry is NaN or infinite or not a number."""
     if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
         fail(name, unit, "be a complex (or real) number", describe(value) if not isinstance(value, (str, bytes))
@@ -305,7 +318,7 @@ def finite_complex(name, value, unit="-"):
     return arr
 
 
-def complex_bounded(name, value, unit):
+def complex_bounded(name: str, value: Any, unit: str) -> ComplexArray:
     """A complex array, finite, with every |entry| <= the upper bound of the unit's :data:`LIMITS`."""
     arr = finite_complex(name, value, unit)
     high = LIMITS.get(unit, (None, None))[1]
@@ -316,14 +329,14 @@ def complex_bounded(name, value, unit):
     return arr
 
 
-def complex_scalar(name, value, unit="-"):
+def complex_scalar(name: str, value: Any, unit: str = "-") -> complex:
     """A finite complex (or real) scalar; returns complex."""
     arr = finite_complex(name, value, unit)
     _scalar(name, arr, unit, value)
     return complex(arr)
 
 
-def integer(name, value, low=None, high=None, count=True):
+def integer(name: str, value: Any, low: int | None = None, high: int | None = None, count: bool = True) -> int:
     """A whole number (int, or a float with no fractional part) in [low, high] and, for a ``count``
     (sizes, iterations), <= :data:`MAX_COUNT`; returns int."""
     if isinstance(value, (bool, np.bool_)) or value is None or isinstance(value, (str, bytes)):
@@ -354,8 +367,9 @@ def integer(name, value, low=None, high=None, count=True):
 
 
 # ====================================================================== grids and shapes
-def grid(name, value, unit="rad/s", allow_zero=True, increasing=False, max_value=MAX_SPEED, max_size=MAX_GRID,
-         note="", min_positive=MIN_SPEED):
+def grid(name: str, value: Any, unit: str = "rad/s", allow_zero: bool = True, increasing: bool = False,
+         max_value: float | None = MAX_SPEED, max_size: int = MAX_GRID, note: str = "",
+         min_positive: float | None = MIN_SPEED) -> FloatArray:
     """A 1-D grid of speeds or frequencies: non-empty, finite, >= 0 (or >= ``min_positive`` > 0 without
     ``allow_zero``), <= ``max_value``, at most ``max_size`` points, strictly increasing if ``increasing``.
     A scalar becomes a one-point grid. Returns a float array."""
@@ -382,12 +396,12 @@ def grid(name, value, unit="rad/s", allow_zero=True, increasing=False, max_value
     return arr
 
 
-def speeds(name, value, allow_zero=True):
+def speeds(name: str, value: Any, allow_zero: bool = True) -> FloatArray:
     """1-D grid of finite speeds/frequencies in rad/s: non-empty, >= 0 (or > 0), <= :data:`MAX_SPEED`."""
     return grid(name, value, "rad/s", allow_zero=allow_zero)
 
 
-def shape(name, value, expected, unit="-"):
+def shape(name: str, value: Any, expected: Sequence[int | None], unit: str = "-") -> np.ndarray:
     """Check ``np.shape(value) == expected`` (entries None match any length); returns the array."""
     arr = np.asarray(value)
     ok = arr.ndim == len(expected) and all(e is None or e == s for e, s in zip(expected, arr.shape))
@@ -397,7 +411,7 @@ def shape(name, value, expected, unit="-"):
     return arr
 
 
-def instance(name, value, cls, what=None):
+def instance(name: str, value: T, cls: type | tuple[type, ...], what: str | None = None) -> T:
     """``value`` must be an instance of ``cls`` (a class or tuple); InputTypeError otherwise."""
     if not isinstance(value, cls):
         if what is None:
@@ -407,7 +421,7 @@ def instance(name, value, cls, what=None):
     return value
 
 
-def one_of(name, value, options):
+def one_of(name: str, value: T, options: Sequence[object]) -> T:
     """``value`` must be one of ``options`` (strings or numbers); returns it."""
     ok = isinstance(value, (str, int, float)) and not isinstance(value, bool) and any(
         type(value) is type(o) and value == o for o in options)
@@ -418,7 +432,8 @@ def one_of(name, value, options):
     return value
 
 
-def member(name, value, options, what=None, note=""):
+def member(name: str, value: T, options: Iterable[Any], what: str | None = None,
+           note: str = "") -> T:
     """``value`` must be one of ``options`` (a tuple, list, set or the keys of a dict); returns it.
 
     The message is ``"{name} must be one of {what}{note}; got {value!r}"``, ``what`` defaulting to
@@ -432,17 +447,18 @@ def member(name, value, options, what=None, note=""):
     ...
     ValueError: case must be one of ('didactic', 'commercial'); got 'big'
     """
+    v: Any = value
     try:
-        ok = not isinstance(value, (bool, np.bool_)) and bool(value in options)
+        ok = not isinstance(v, (bool, np.bool_)) and bool(v in options)
     except (TypeError, ValueError):          # unhashable (a list against a dict) or an array
         ok = False
     if not ok:
         listed = repr(tuple(options)) if what is None else what
-        fail(name, None, f"be one of {listed}{note}", repr(value) if np.ndim(value) == 0 else describe(value))
+        fail(name, None, f"be one of {listed}{note}", repr(v) if np.ndim(v) == 0 else describe(v))
     return value
 
 
-def one_speed(name, value, unit="rad/s"):
+def one_speed(name: str, value: Any, unit: str = "rad/s") -> float:
     """A single speed or frequency [rad/s]: finite, >= 0, <= :data:`MAX_SPEED`; a one-element array
     is accepted. Returns float.
 
@@ -459,14 +475,14 @@ def one_speed(name, value, unit="rad/s"):
     return float(v[0])
 
 
-def sequence(name, value, what):
+def sequence(name: str, value: Any, what: str) -> tuple[Any, ...]:
     """A list or tuple (or other non-string iterable) -> tuple; InputTypeError otherwise."""
     if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__"):
         fail(name, None, f"be a sequence of {what}", type(value).__name__, kind=InputTypeError)
     return tuple(value)
 
 
-def callable_(name, value):
+def callable_(name: str, value: T) -> T:
     """``value`` must be callable."""
     if not callable(value):
         fail(name, None, "be callable", type(value).__name__, kind=InputTypeError)
@@ -474,7 +490,8 @@ def callable_(name, value):
 
 
 # ====================================================================== files
-def csv_table(path, columns, name="path", key=None, numeric=()):
+def csv_table(path: str | Path, columns: Sequence[str], name: str = "path", key: str | None = None,
+              numeric: Sequence[str] = ()) -> Any:
     """Read a CSV data table with pandas and check it: the file exists, it has the ``columns``,
     at least one data row, no duplicated ``key`` and finite numbers in the ``numeric`` columns.
     Returns the DataFrame."""

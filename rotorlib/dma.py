@@ -25,11 +25,15 @@ Notebook: 17_your_material.ipynb
 """
 import re
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from . import checks
 from .units import GPA, MPA, ZERO_CELSIUS
+
+if TYPE_CHECKING:                      # pandas is imported where a table is read (import time)
+    import pandas as pd
 
 MODULUS_UNITS = {"Pa": 1.0, "kPa": 1e3, "MPa": MPA, "GPa": GPA, "N/m^2": 1.0, "N/m2": 1.0,
                  "N/mm^2": MPA, "N/mm2": MPA}            #: Pa per unit
@@ -84,7 +88,7 @@ def _is_number(text):
 EXAMPLE_FILE = "dma_pyvisco_freq_raw.csv"   #: the shipped public DMA data set (data/README.md, *DMA data*)
 
 
-def example_path(name=EXAMPLE_FILE):
+def example_path(name: str = EXAMPLE_FILE) -> Path:
     """Path of a data file shipped with rotorlib (default: the public DMA data set of data/README.md).
 
     Looks in the installed data directory, then in the repository's data/ beside the package.
@@ -104,7 +108,8 @@ def example_path(name=EXAMPLE_FILE):
     checks.fail("name", None, "be a data file shipped in data/", repr(name))
 
 
-def read_dma_csv(path, *, modulus=None, units=None, temperature_tolerance=DEFAULT_TEMPERATURE_TOLERANCE):
+def read_dma_csv(path: str | Path, *, modulus: str | None = None, units: dict[str, str] | None = None,
+                 temperature_tolerance: float = DEFAULT_TEMPERATURE_TOLERANCE) -> "pd.DataFrame":
     """Read a DMA table (frequency, temperature, storage and loss modulus or loss factor) into SI.
 
     Parameters
@@ -171,7 +176,7 @@ def read_dma_csv(path, *, modulus=None, units=None, temperature_tolerance=DEFAUL
     unit_line = [str(c).strip() for c in raw.iloc[1]]
     has_unit_line = not any(_is_number(u) for u in unit_line if u)
     first = 2 if has_unit_line else 1
-    cols = {}
+    cols: dict[str, Any] = {}
     for j, full in enumerate(names):
         base, unit = _split_unit(full)
         if has_unit_line:
@@ -256,7 +261,7 @@ def read_dma_csv(path, *, modulus=None, units=None, temperature_tolerance=DEFAUL
         checks.fail("path", None, "hold at least two isotherms (temperatures more than "
                                   f"temperature_tolerance = {tol:g} K apart)", f"{src} with one")
     # duplicates: one frequency twice in an isotherm
-    seen = {}
+    seen: dict[Any, int] = {}
     for i in range(len(f)):
         key = (int(iso[i]), float(np.round(np.log10(f[i]), 9)))
         if key in seen:

@@ -7,8 +7,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import checks
+from .checks import ComplexOrArray, FloatOrArray
 from .units import MPA
 
 def _data_dir():
@@ -83,8 +85,8 @@ class FractionalMaterial:
     phi1: float
     phi2: float
     T0: float
-    T_valid: tuple = None
-    f_valid: tuple = None
+    T_valid: tuple | None = None
+    f_valid: tuple | None = None
 
     def __post_init__(self):
         if not isinstance(self.name, str):
@@ -115,7 +117,7 @@ class FractionalMaterial:
         """WLF singularity T0 - phi2 [K]; valid temperatures are strictly above it."""
         return self.T0 - self.phi2
 
-    def check_temperature(self, T):
+    def check_temperature(self, T: float) -> float:
         """Return T [K] as float, raising ValueError at or below absolute zero, at or below the WLF
         singularity T0 - phi2, or outside the fit's validity range ``T_valid`` (when stated).
 
@@ -128,10 +130,10 @@ class FractionalMaterial:
         ...
         ValueError: T [K] must be in [253.15, 353.15] K, the validity range of the Butylic fit (-20 to 80 degC); got 5000.0
         """
-        T = checks.finite("T", T, "K")
-        if T.ndim != 0:
-            checks.fail("T", "K", "be a single temperature", f"shape {T.shape}")
-        T = checks.real_scalar("T", T, "K", high=checks.LIMITS["K"][1])
+        Ta = checks.finite("T", T, "K")
+        if Ta.ndim != 0:
+            checks.fail("T", "K", "be a single temperature", f"shape {Ta.shape}")
+        T = checks.real_scalar("T", Ta, "K", high=checks.LIMITS["K"][1])
         if T <= self.T_min:
             checks.fail("T", "K", f"be > T0 - phi2 = {self.T_min:.2f} K (WLF singularity of {self.name})", repr(T))
         if T <= 0.0:
@@ -144,14 +146,14 @@ class FractionalMaterial:
                         f"({lo - 273.15:.0f} to {hi - 273.15:.0f} degC)", repr(T))
         return T
 
-    def validity_range(self):
+    def validity_range(self) -> tuple[float, float]:
         """(low, high) temperature [K] over which the fit is trusted: ``T_valid``, or (just above
         the WLF singularity, inf) when none is stated."""
         if self.T_valid is None:
             return (float(np.nextafter(max(self.T_min, 0.0), np.inf)), float("inf"))
         return self.T_valid
 
-    def check_service_temperature(self, T):
+    def check_service_temperature(self, T: float) -> float:
         """Return T [K] as float, raising ValueError outside :meth:`validity_range` (and at or below
         the WLF singularity).
 
@@ -159,7 +161,7 @@ class FractionalMaterial:
         """
         return self.check_temperature(T)
 
-    def shift_factor(self, T):
+    def shift_factor(self, T: float) -> float:
         """WLF shift factor alpha(T) [-], Eq. (2). alpha < 1 above T0 (warmer = softer)."""
         T = self.check_temperature(T)
         try:
@@ -167,12 +169,12 @@ class FractionalMaterial:
         except OverflowError:   # within a few K of the singularity: alpha > 1.8e308
             return np.inf
 
-    def log10_shift_factor(self, T):
+    def log10_shift_factor(self, T: float) -> float:
         """log10 alpha(T) [-], Eq. (2); finite wherever T is valid (alpha itself may overflow)."""
         T = self.check_temperature(T)
         return -self.phi1 * (T - self.T0) / (T - self.T0 + self.phi2)
 
-    def reduced_frequency(self, omega, T):
+    def reduced_frequency(self, omega: ArrayLike, T: float) -> FloatOrArray:
         """Reduced frequency Omega_r = Omega alpha(T) [rad/s], Eq. (3)."""
         omega = checks.nonnegative("omega", omega, "rad/s")
         alpha = self.shift_factor(T)
@@ -180,7 +182,7 @@ class FractionalMaterial:
             return np.where(np.asarray(omega) > 0, np.inf, 0.0)
         return np.asarray(omega) * alpha
 
-    def shear_modulus(self, omega, T):
+    def shear_modulus(self, omega: ArrayLike, T: float) -> ComplexOrArray:
         """Complex shear modulus G(Omega, T) [Pa], Eq. (5).
 
         Parameters
@@ -206,7 +208,7 @@ class FractionalMaterial:
         x = np.exp(np.minimum(ln_x, 700.0)) * np.exp(0.5j * np.pi * self.beta)
         return np.where(np.isfinite(g), g, self.G1 - (self.G1 - self.G0) / (1.0 + x))[()]
 
-    def shear_modulus_laplace(self, s, T):
+    def shear_modulus_laplace(self, s: ArrayLike, T: float) -> ComplexOrArray:
         """Shear modulus continued to the complex Laplace variable s, G(s, T) [Pa].
 
         G(s, T) = (G0 + G1 b1 (s alpha(T))^beta) / (1 + b1 (s alpha(T))^beta), the analytic
@@ -240,16 +242,16 @@ class FractionalMaterial:
         x = np.where(zero, 0.0, np.exp(np.minimum(ln_x.real, 300.0) + 1j * ln_x.imag))
         return ((self.G0 + self.G1 * x) / (1.0 + x))[()]
 
-    def storage_modulus(self, omega, T):
+    def storage_modulus(self, omega: ArrayLike, T: float) -> FloatOrArray:
         """Re G(Omega, T) [Pa]."""
-        return np.real(self.shear_modulus(omega, T))
+        return np.asarray(self.shear_modulus(omega, T)).real[()]
 
-    def loss_factor(self, omega, T):
+    def loss_factor(self, omega: ArrayLike, T: float) -> FloatOrArray:
         """Loss factor eta = Im G / Re G [-]."""
-        g = self.shear_modulus(omega, T)
-        return np.imag(g) / np.real(g)
+        g = np.asarray(self.shear_modulus(omega, T))
+        return (g.imag / g.real)[()]
 
-    def peak_loss_reduced_frequency(self):
+    def peak_loss_reduced_frequency(self) -> float:
         """Reduced frequency [rad/s] at which the loss factor peaks.
 
         For the fractional model, eta(x) with x = b1 (i w)^beta peaks where
@@ -258,7 +260,7 @@ class FractionalMaterial:
         """
         return (np.sqrt(self.G0 / self.G1) / self.b1) ** (1.0 / self.beta)
 
-    def peak_loss_factor(self):
+    def peak_loss_factor(self) -> float:
         """Maximum loss factor of the model [-] (closed form, notebook 01)."""
         r = np.sqrt(self.G1 / self.G0)
         s, c = np.sin(self.beta * np.pi / 2), np.cos(self.beta * np.pi / 2)
@@ -272,7 +274,7 @@ TABLE4_COLUMNS = ("material", "G0_MPa", "G1_MPa", "b1_s_beta", "beta", "phi1", "
                   "T_valid_min_K", "T_valid_max_K")
 
 
-def load_table4(path=None):
+def load_table4(path: str | Path | None = None) -> dict[str, "FractionalMaterial"]:
     """Read Table 4 (Neoprene, Butylic) into a dict of FractionalMaterial (SI units).
 
     Parameters
@@ -305,7 +307,7 @@ def load_table4(path=None):
     return out
 
 
-def material_example(name="Butylic"):
+def material_example(name: str = "Butylic") -> "FractionalMaterial":
     """A Table 4 material (default Butylic rubber), for doctests and tests.
 
     >>> m = material_example()

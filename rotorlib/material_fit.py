@@ -21,8 +21,10 @@ of equal variance (multiplicative measurement noise) and a model that fits: with
 Notebook: 17_your_material.ipynb
 """
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import checks
 from .dma import MAX_LOSS_FACTOR, group_isotherms
@@ -30,6 +32,9 @@ from .material import FractionalMaterial
 from .pritz import PritzMaterial
 from .tts import shift_isotherms
 from .units import ZERO_CELSIUS
+
+if TYPE_CHECKING:                      # pandas is imported where a table is built (import time)
+    import pandas as pd
 
 POOR_FIT_RMS = 0.05        #: decades (12 % in modulus): rms_log10 above it is reported as a poor fit
 BOUND_TOL = 1e-3           #: a parameter within this fraction of its search span of a bound is "on a bound"
@@ -97,21 +102,21 @@ class MaterialFit:
     confidence: dict
     confidence_method: str
     rms_log10: float
-    isotherms: object
-    shift_factors: object
+    isotherms: "pd.DataFrame"
+    shift_factors: "pd.DataFrame"
     reference_isotherm: int
-    tg_k: object
+    tg_k: float | None
     residuals: np.ndarray
     data: dict
     warnings: list = field(default_factory=list)
     time_s: float = 0.0
 
     @property
-    def rms_log10_isotherms(self):
+    def rms_log10_isotherms(self) -> dict[float, float]:
         """{isotherm temperature [degC]: rms of its log10 residuals [decades]}."""
         return {round(float(t), 3): float(r) for t, r in zip(self.isotherms["temperature_c"], self.isotherms["rms_log10"])}
 
-    def summary(self):
+    def summary(self) -> str:
         """A few lines of text: the parameters with their intervals, the rms, the ranges, the warnings.
 
         Notebook: 17_your_material.ipynb
@@ -123,9 +128,9 @@ class MaterialFit:
             ci = self.confidence.get(k)
             ci_txt = f"  [{ci[0]:.4g}, {ci[1]:.4g}]" if ci is not None else "  (fixed)"
             lines.append(f"  {k:5s} = {v:.4g} {units[k]}{ci_txt}")
-        lo, hi = self.material.T_valid
-        lines.append(f"  valid {lo - ZERO_CELSIUS:.1f} to {hi - ZERO_CELSIUS:.1f} degC, "
-                     f"{self.material.f_valid[0]:g} to {self.material.f_valid[1]:g} Hz")
+        lo, hi = self.material.validity_range()          # the fit's T_valid
+        f_lo, f_hi = self.material.f_valid or (0.0, float("inf"))
+        lines.append(f"  valid {lo - ZERO_CELSIUS:.1f} to {hi - ZERO_CELSIUS:.1f} degC, {f_lo:g} to {f_hi:g} Hz")
         lines += [f"  warning: {w}" for w in self.warnings]
         return "\n".join(lines)
 
@@ -185,9 +190,12 @@ def _inputs(frequency_hz, temperature_c, storage_pa, loss_pa, modulus, isotherm)
 
 
 # ---------------------------------------------------------------------------------------------- fit
-def fit_fractional_material(frequency_hz, temperature_c=None, storage_pa=None, loss_pa=None, *, modulus=None,
-                            poisson=0.5, T_ref_c=None, name="fitted", model="four", isotherm=None,
-                            temperature_tolerance=2.0, temperature_range_c=None, seed=0):
+def fit_fractional_material(frequency_hz: "ArrayLike | pd.DataFrame", temperature_c: ArrayLike | None = None,
+                            storage_pa: ArrayLike | None = None, loss_pa: ArrayLike | None = None, *,
+                            modulus: str | None = None, poisson: float = 0.5, T_ref_c: float | None = None,
+                            name: str = "fitted", model: str = "four", isotherm: ArrayLike | None = None,
+                            temperature_tolerance: float = 2.0,
+                            temperature_range_c: tuple[float, float] | None = None, seed: int = 0) -> "MaterialFit":
     """Fit the fractional-derivative model with WLF shift (Eq. 2-5) to DMA data.
 
     Parameters
@@ -361,7 +369,7 @@ def fit_fractional_material(frequency_hz, temperature_c=None, storage_pa=None, l
     # b1 = sqrt(G0/G1) w_p^-beta: log10 b1 = (lgG0 - lgG1)/2 - beta lwp
     g_b1 = np.zeros(p)
     g_b1[:4] = [0.5, -0.5, -theta[3], -theta[2]]
-    sd_b1 = float(np.sqrt(max(g_b1 @ cov @ g_b1, 0.0)))
+    sd_b1 = float(np.sqrt(max(float(g_b1 @ cov @ g_b1), 0.0)))
     lgb1 = 0.5 * (theta[0] - theta[1]) - theta[3] * theta[2]
     params = dict(G0=mat.G0, G1=mat.G1, b1=mat.b1, beta=mat.beta, phi1=mat.phi1, phi2=mat.phi2, T0=T0)
     conf = dict(G0=(10 ** (theta[0] - tq * sd[0]), 10 ** (theta[0] + tq * sd[0])),
@@ -373,7 +381,7 @@ def fit_fractional_material(frequency_hz, temperature_c=None, storage_pa=None, l
     if five:
         g_a = np.zeros(p)
         g_a[3], g_a[6] = theta[6], theta[3]
-        sd_a = float(np.sqrt(max(g_a @ cov @ g_a, 0.0)))
+        sd_a = float(np.sqrt(max(float(g_a @ cov @ g_a), 0.0)))
         params["alpha"] = mat.stress_order
         conf["alpha"] = (mat.stress_order - tq * sd_a, mat.stress_order + tq * sd_a)
     conf = {k: (float(a), float(b)) for k, (a, b) in conf.items()}

@@ -10,9 +10,11 @@ frequency equals the trial one.
 Notebook: 05_campbell.ipynb
 """
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.linalg as sla
+from numpy.typing import ArrayLike
 from scipy.optimize import brentq, linear_sum_assignment
 
 from . import checks
@@ -50,27 +52,27 @@ class Modes:
     n_rigid: int = 0
 
     @property
-    def damped_frequency(self):
+    def damped_frequency(self) -> np.ndarray:
         """wd [rad/s]."""
         return self.eigenvalues.imag
 
     @property
-    def frequency_hz(self):
+    def frequency_hz(self) -> np.ndarray:
         """Damped natural frequencies [Hz]."""
         return self.eigenvalues.imag / (2 * np.pi)
 
     @property
-    def natural_frequency(self):
+    def natural_frequency(self) -> np.ndarray:
         """Undamped wn = |s| [rad/s]."""
         return np.abs(self.eigenvalues)
 
     @property
-    def damping_ratio(self):
+    def damping_ratio(self) -> np.ndarray:
         """zeta = -Re s / |s| [-]."""
         return -self.eigenvalues.real / np.abs(self.eigenvalues)
 
     @property
-    def log_dec(self):
+    def log_dec(self) -> np.ndarray:
         """Logarithmic decrement delta = 2 pi zeta / sqrt(1 - zeta^2) [-]."""
         z = self.damping_ratio
         return 2 * np.pi * z / np.sqrt(np.clip(1 - z ** 2, 1e-300, None))
@@ -399,7 +401,7 @@ def _orthonormal_block(Q, m, W, rng):
     return V, h, R
 
 
-_LAST = {}   #: diagnostics of the last modal_analysis: method used, Krylov dimension, restarts
+_LAST: dict[str, Any] = {}   #: diagnostics of the last modal_analysis: method used, Krylov dimension, restarts
 
 
 def _krylov(op, n_modes, min_frequency, rng):
@@ -509,7 +511,8 @@ def _modes_shift_invert(system, M, C, K, n_modes, min_frequency, seed=0):
 
 
 @single_threaded
-def modal_analysis(system, spin=0.0, trial_omega=None, n_modes=None, min_frequency=1e-3, method="auto"):
+def modal_analysis(system: RotorSystem, spin: float = 0.0, trial_omega: float | None = None, n_modes: int | None = None,
+                   min_frequency: float = 1e-3, method: str = "auto") -> "Modes":
     """Damped modes of the rotor system at a spin speed (state space, Eq. (13)-(17)).
 
     Parameters
@@ -568,7 +571,7 @@ def modal_analysis(system, spin=0.0, trial_omega=None, n_modes=None, min_frequen
                                            and 2 * M.shape[0] > AUTO_SHIFT_INVERT)
     _LAST.clear()
     # one mode more than asked, so that a double eigenvalue cut by n_modes gets its whole eigenspace
-    found = _modes_shift_invert(system, M, C, K, n_modes + 1, min_frequency) if use_si else None
+    found = _modes_shift_invert(system, M, C, K, (n_modes or 0) + 1, min_frequency) if use_si else None
     _LAST["method"] = "shift-invert" if found is not None else "dense"
     if found is None:
         found = _modes_dense(M, C, K, min_frequency)
@@ -651,7 +654,9 @@ def subspace_scores(prev, prev_groups, cur, cur_groups):
 
 
 @single_threaded
-def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="auto", progress=False, warm=True):
+def campbell(system: RotorSystem, spins: ArrayLike, n_modes: int = 6, trial_omega: float | None = None,
+             track: bool = True, method: str = "auto", progress: bool = False,
+             warm: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Campbell diagram: damped natural frequencies [rad/s] against spin, (n_spins, n_modes).
 
     For viscous supports this is exact; for frequency-dependent supports use
@@ -721,7 +726,7 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
     wh = np.full((len(spins), n_modes), "", dtype=object)
     n_rot = system.rotor.n_dof if isinstance(system, RotorSystem) else None
     prev, prev_groups = None, None
-    hist = []                 # (spin, eigenvalues, composed shapes) of the branches at the last two spins
+    hist: list[Any] = []                 # (spin, eigenvalues, composed shapes) of the branches at the last two spins
     use_warm = bool(warm) and track and isinstance(system, RotorSystem)
     lay = None
     if use_warm:
@@ -763,7 +768,7 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
             shapes[:, r] = m.shapes[:n_rot, c]
         # the branches' groups at this spin: rows that landed in one degenerate eigenspace
         member = {c: k for k, h in enumerate(clusters(m.eigenvalues)) for c in h}
-        by = {}
+        by: dict[Any, Any] = {}
         for r in range(n_modes):
             by.setdefault(member[target[r]] if r in target else ("none", r), []).append(r)
         prev, prev_groups = shapes, list(by.values())
@@ -775,7 +780,7 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
     return out, wh
 
 
-_PENCILS = {}   #: {id(system): (system, PencilFamily)} of the last systems (one entry kept)
+_PENCILS: dict[int, Any] = {}   #: {id(system): (system, PencilFamily)} of the last systems (one entry kept)
 _LAST_CAMPBELL = {"warm": 0, "exact": 0}   #: spins of the last campbell calls solved warm / exactly (diagnostics)
 
 
@@ -850,7 +855,8 @@ def _track_step(system, s, trial_omega, method, m, pool, prev, prev_groups, n_ro
 
 
 @single_threaded
-def auxiliary_campbell(system, spin, trial_omegas, n_modes=6, method="auto"):
+def auxiliary_campbell(system: RotorSystem, spin: float, trial_omegas: ArrayLike, n_modes: int = 6,
+                       method: str = "auto") -> np.ndarray:
     """Auxiliary Campbell (Fig. 5b): damped frequencies [rad/s] with K_c at each trial frequency.
 
     Returns an array (n_trial, n_modes); a true natural frequency is where a curve crosses
@@ -867,7 +873,8 @@ def auxiliary_campbell(system, spin, trial_omegas, n_modes=6, method="auto"):
     return out
 
 
-def crossings(trial_omegas, aux, system=None, spin=None, refine=True, xtol=1e-8):
+def crossings(trial_omegas: ArrayLike, aux: ArrayLike, system: RotorSystem | None = None, spin: float | None = None,
+              refine: bool = True, xtol: float = 1e-8) -> list[tuple[int, float]]:
     """True natural frequencies [rad/s] from an auxiliary Campbell: roots of w_i(W) - W.
 
     Sign changes of w_i(W) - W on the trial grid, refined with Brent's method on the
@@ -903,7 +910,8 @@ def crossings(trial_omegas, aux, system=None, spin=None, refine=True, xtol=1e-8)
 
 
 @single_threaded
-def natural_frequencies_fd(system, spin, max_frequency, n_modes=6, n_trial=60):
+def natural_frequencies_fd(system: RotorSystem, spin: float, max_frequency: float, n_modes: int = 6,
+                           n_trial: int = 60) -> np.ndarray:
     """Natural frequencies [rad/s] of a system with frequency-dependent supports at a spin.
 
     Scans the auxiliary Campbell on ``n_trial`` trial frequencies up to ``max_frequency``

@@ -10,7 +10,11 @@ Notebook: 08_optimization.ipynb
 import time
 from dataclasses import dataclass
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.optimize import differential_evolution, minimize
 
 from . import checks
@@ -23,7 +27,7 @@ MAX_ITER = 100000    #: largest iteration / evaluation budget of either stage [-
 MAX_DIM = 1000       #: largest number of design variables [-]
 
 
-def _values(name, v, shape):
+def _values(name: str, v: Any, shape: tuple[int, ...]) -> Any:
     """The value(s) an objective returned: real, of the expected shape (NaN/inf allowed: DE discards them)."""
     if type(v) is float and shape == ():
         return v
@@ -35,7 +39,7 @@ def _values(name, v, shape):
     return a.astype(float) if shape else float(a)
 
 
-def _no_nan(name, v, x, lo, span):
+def _no_nan(name: str, v: Any, x: Any, lo: np.ndarray, span: np.ndarray) -> None:
     """An objective or penalty value must not be NaN (inf is allowed: it marks a design to discard)."""
     a = np.asarray(v)
     if np.isnan(a).any():
@@ -74,7 +78,7 @@ class OptimizationResult:
     time_s: float
 
 
-def check_bounds(bounds):
+def check_bounds(bounds: ArrayLike) -> np.ndarray:
     """Bounds as an (n, 2) float array with lo < hi, finite.
 
     Notebook: 08_optimization.ipynb
@@ -96,8 +100,11 @@ def check_bounds(bounds):
 
 
 @single_threaded
-def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, maxiter=300, tol=1e-6,
-                    local_xatol=1e-5, local_fatol=1e-5, local_maxfev=400):
+def hybrid_minimize(fun: Callable[[np.ndarray], float], bounds: ArrayLike, seed: int = 0,
+                    batch: Callable[[np.ndarray], np.ndarray] | None = None,
+                    penalty: Callable[[np.ndarray], Any] | None = None, popsize: int = 15, maxiter: int = 300,
+                    tol: float = 1e-6, local_xatol: float = 1e-5, local_fatol: float = 1e-5,
+                    local_maxfev: int = 400) -> OptimizationResult:
     """Minimise ``fun`` inside ``bounds``: differential evolution, then Nelder-Mead.
 
     Parameters
@@ -142,7 +149,7 @@ def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, m
     scale = [1.0]
     count = [0]
 
-    def pen(v, x):
+    def pen(v: Any, x: np.ndarray) -> Any:
         _no_nan("fun" if batch is None or np.ndim(v) == 0 else "batch", v, x, lo, span)
         if penalty is None:
             return v
@@ -156,10 +163,10 @@ def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, m
                         f"{float(np.ravel(g)[k])!r} at x = {np.asarray(xk).tolist()!r}")
         return v * (1.0 + 100.0 * g)
 
-    raised = []     # scipy's DE re-raises an objective's ValueError / TypeError as a RuntimeError: keep ours
+    raised: list[BaseException] = []     # scipy's DE re-raises an objective's ValueError / TypeError as a RuntimeError: keep ours
 
-    def keep(f):
-        def wrapped(z):
+    def keep(f: Callable[[np.ndarray], Any]) -> Callable[[np.ndarray], Any]:
+        def wrapped(z: np.ndarray) -> Any:
             try:
                 return f(z)
             except (ValueError, TypeError) as exc:
@@ -168,16 +175,16 @@ def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, m
         return wrapped
 
     @keep
-    def fz(z):
+    def fz(z: np.ndarray) -> Any:
         count[0] += 1
         x = lo + span * np.clip(z, 0.0, 1.0)
         return pen(_values("fun", fun(x), ()), x) / scale[0]
 
-    de_kw = dict(bounds=[(0.0, 1.0)] * len(lo), rng=np.random.default_rng(seed), popsize=popsize,
+    de_kw: dict[str, Any] = dict(bounds=[(0.0, 1.0)] * len(lo), rng=np.random.default_rng(seed), popsize=popsize,
                  maxiter=maxiter, tol=tol, polish=False, init="sobol", updating="deferred")
     if batch is not None:
         @keep
-        def fzb(Z):
+        def fzb(Z: np.ndarray) -> Any:
             count[0] += Z.shape[1]
             X = lo[:, None] + span[:, None] * np.clip(Z, 0.0, 1.0)
             return pen(_values("batch", batch(X), (X.shape[1],)), X) / scale[0]

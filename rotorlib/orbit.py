@@ -17,8 +17,10 @@ Notebook: 06_modal_response.ipynb
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import checks
+from .checks import FloatOrArray
 
 LINEAR_RTOL = 1e-9  #: relative |A| - |B| below which an orbit is a straight line (whirl 'linear') [-]
 
@@ -59,7 +61,7 @@ class Orbit:
     backward_radius: np.ndarray
 
     @property
-    def ellipticity(self):
+    def ellipticity(self) -> FloatOrArray:
         """Signed minor / major ratio [-]: +1 forward circle, -1 backward circle, 0 straight line."""
         a = np.asarray(self.semi_major)
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -68,7 +70,7 @@ class Orbit:
         return r[()]
 
 
-def orbit(u, w):
+def orbit(u: ArrayLike, w: ArrayLike) -> "Orbit":
     """Orbit ellipse(s) of a node from its displacement phasors u (along x) and w (along z) [m].
 
     Parameters
@@ -138,7 +140,7 @@ def orbit(u, w):
                  phase=phase[()], forward_radius=(ra * scale)[()], backward_radius=(rb * scale)[()])
 
 
-def orbit_points(u, w, n_points=73):
+def orbit_points(u: ArrayLike, w: ArrayLike, n_points: int = 73) -> tuple[np.ndarray, np.ndarray]:
     """Sampled orbit x(t), z(t) [m] over one revolution (for plots): arrays (n_points,) + u's shape.
 
     Parameters

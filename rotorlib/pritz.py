@@ -16,8 +16,10 @@ Notebook: 17_your_material.ipynb
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import checks
+from .checks import ComplexOrArray
 from .material import FractionalMaterial
 
 
@@ -54,7 +56,8 @@ class PritzMaterial(FractionalMaterial):
     Notebook: 17_your_material.ipynb
     """
 
-    stress_order: float = None
+    stress_order: float = None  # type: ignore[assignment]  # required: __post_init__ refuses None (a default only because
+    #                                   it follows FractionalMaterial's defaulted fields)
 
     def __post_init__(self):
         super().__post_init__()
@@ -63,7 +66,7 @@ class PritzMaterial(FractionalMaterial):
                         "None")
         checks.in_range("stress_order", self.stress_order, "-", 0.0, float(self.beta), high_open=False)
 
-    def shear_modulus_laplace(self, s, T):
+    def shear_modulus_laplace(self, s: ArrayLike, T: float) -> ComplexOrArray:
         """G(s, T) [Pa] continued to the Laplace variable s [1/s] (i Omega -> s).
 
         Principal branches of (s a)^beta and (s a)^alpha, cut on the negative real axis; the
@@ -86,7 +89,7 @@ class PritzMaterial(FractionalMaterial):
         g = np.where(big, g_big, g_small)
         return np.where(zero, self.G0 + 0j, g)[()]
 
-    def shear_modulus(self, omega, T):
+    def shear_modulus(self, omega: ArrayLike, T: float) -> ComplexOrArray:
         """Complex shear modulus G(Omega, T) [Pa] at frequency omega [rad/s] >= 0 and temperature T [K].
 
         Notebook: 17_your_material.ipynb
@@ -95,7 +98,7 @@ class PritzMaterial(FractionalMaterial):
         self.check_temperature(T)
         return self.shear_modulus_laplace(1j * np.asarray(w, dtype=float), T)
 
-    def high_frequency_loss_factor(self):
+    def high_frequency_loss_factor(self) -> float:
         """Limit of the loss factor as Omega -> infinity [-]: tan((beta - alpha) pi / 2) (Pritz 2003)."""
         return np.tan((self.beta - self.stress_order) * np.pi / 2.0)
 
@@ -104,11 +107,11 @@ class PritzMaterial(FractionalMaterial):
         g = self.shear_modulus(wr, self.T0)
         return wr, g.imag / g.real
 
-    def peak_loss_reduced_frequency(self):
+    def peak_loss_reduced_frequency(self) -> float:
         """Reduced frequency [rad/s] of the loss-factor peak (numerical, 200 points a decade)."""
         wr, eta = self._eta_grid()
         return float(wr[np.argmax(eta)])
 
-    def peak_loss_factor(self):
+    def peak_loss_factor(self) -> float:
         """Largest loss factor of the model [-] (numerical, 200 points a decade of reduced frequency)."""
         return float(self._eta_grid()[1].max())

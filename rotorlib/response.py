@@ -18,6 +18,7 @@ from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg as sla
+from numpy.typing import ArrayLike
 
 from . import checks
 from .system import RotorSystem
@@ -49,11 +50,11 @@ class Response:
     dofs: np.ndarray
 
     @property
-    def amplitude(self):
+    def amplitude(self) -> np.ndarray:
         return np.abs(self.q)
 
     @property
-    def phase(self):
+    def phase(self) -> np.ndarray:
         return np.angle(self.q)
 
 
@@ -224,7 +225,7 @@ class BandedLayout:
         return Z
 
 
-_LAYOUTS = weakref.WeakKeyDictionary()
+_LAYOUTS: "weakref.WeakKeyDictionary[RotorSystem, BandedLayout]" = weakref.WeakKeyDictionary()
 
 
 def banded_layout(system):
@@ -252,7 +253,8 @@ def _solve_band(lay, zt, rhs):
 
 
 @single_threaded
-def response_direct(system, omega, probe=None, dofs=None, method="banded"):
+def response_direct(system: RotorSystem, omega: ArrayLike, probe: float | None = None, dofs: ArrayLike | None = None,
+                    method: str = "banded") -> "Response":
     """Route (2): DOF addition (Eq. (6)-(9), (25)) solved directly at each speed.
 
     Parameters
@@ -333,7 +335,8 @@ def _normalised_modes(K, Mhat):
 
 
 @single_threaded
-def response_modal_dof(system, omega, probe=None, dofs=None):
+def response_modal_dof(system: RotorSystem, omega: ArrayLike, probe: float | None = None,
+                       dofs: ArrayLike | None = None) -> "Response":
     """Route (1): the paper's DOF-addition modal route, Eq. (26)-(28).
 
     At every speed the composed system's modes are recomputed (K_c depends on Omega),
@@ -378,7 +381,7 @@ class PrimarySystem:
     Notebook: 07_gep_response.ipynb
     """
 
-    def __init__(self, system, reference_stiffness=DEFAULT_REFERENCE):
+    def __init__(self, system: RotorSystem, reference_stiffness: complex = DEFAULT_REFERENCE) -> None:
         checks.instance("system", system, RotorSystem)
         kr = checks.complex_scalar("reference_stiffness", reference_stiffness, "N/m")
         if not system.supports:
@@ -396,10 +399,10 @@ class PrimarySystem:
         sd = system.support_dofs
         self.K[sd, sd] += kr
         self.Mhat = self.M - 1j * self.G1
-        self._modes = None
+        self._modes: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     @single_threaded
-    def modes(self):
+    def modes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(lam, Theta, Psi) of Eq. (31)-(32), sorted by |lam|, Psi^T Mhat Theta = I."""
         if self._modes is None:
             lam, Theta, Psi = _normalised_modes(self.K, self.Mhat)
@@ -407,7 +410,7 @@ class PrimarySystem:
             self._modes = lam[order], Theta[:, order], Psi[:, order]
         return self._modes
 
-    def biorthogonality_defect(self):
+    def biorthogonality_defect(self) -> tuple[float, float]:
         """max |Psi^T Mhat Theta - I| and max offdiag |Psi^T K Theta| / max |lam| (should be ~1e-12)."""
         lam, Theta, Psi = self.modes()
         A = Psi.T @ self.Mhat @ Theta
@@ -442,8 +445,10 @@ class PrimarySystem:
 
 
 @single_threaded
-def response_gep_modal(system, omega, probe=None, dofs=None, n_modes=None, max_frequency=None,
-                       reference_stiffness=DEFAULT_REFERENCE, primary=None, residual=False):
+def response_gep_modal(system: RotorSystem, omega: ArrayLike, probe: float | None = None, dofs: ArrayLike | None = None,
+                       n_modes: int | None = None, max_frequency: float | None = None,
+                       reference_stiffness: complex = DEFAULT_REFERENCE, primary: "PrimarySystem | None" = None,
+                       residual: bool = False) -> "Response":
     """Route (3): GEP in the primary system's modal basis, Eq. (33)-(36).
 
     D(Omega) = -Omega^2 I + Lambda + Psi^T (K_eq(Omega) - K_ref) Theta, Q = Theta D^-1 Psi^T F.
@@ -571,7 +576,8 @@ class LowRankGEP:
     """
 
     @single_threaded
-    def __init__(self, system, omega, probe=None, dofs=None, reference_stiffness=DEFAULT_REFERENCE):
+    def __init__(self, system: RotorSystem, omega: ArrayLike, probe: float | None = None, dofs: ArrayLike | None = None,
+                 reference_stiffness: complex = DEFAULT_REFERENCE) -> None:
         self.system = system
         self.omega = checks.speeds("omega", omega)
         self.primary = PrimarySystem(system, reference_stiffness)
@@ -633,7 +639,7 @@ class LowRankGEP:
         return self._h if self.forward_ok else None
 
     @single_threaded
-    def solve_blocks(self, S):
+    def solve_blocks(self, S: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Response for support stiffness blocks S (nf, s, 2, 2) [N/m].
 
         Returns (q_out (nf, o), q_support (nf, r)).
@@ -652,7 +658,7 @@ class LowRankGEP:
         return q, xU
 
     @single_threaded
-    def solve_isotropic(self, k):
+    def solve_isotropic(self, k: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Fast path for isotropic supports: k (nf, s) complex scalar stiffnesses [N/m].
 
         Returns (q_out (nf, o), q_support (nf, r)).
@@ -685,7 +691,7 @@ class LowRankGEP:
         xU = y[:, None] * self._E[:, 0][None, :]
         return q, xU
 
-    def forward_two_supports(self, s0, s1):
+    def forward_two_supports(self, s0: ArrayLike, s1: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Closed-form 2x2 forward-whirl solve for two isotropic supports.
 
         s0, s1 : (..., nf) support stiffness minus k_ref [N/m] (any leading batch shape).
@@ -707,13 +713,13 @@ class LowRankGEP:
         q = self.h0.T - (o0 * (s0 * y0)[..., None, :] + o1 * (s1 * y1)[..., None, :])
         return y0, y1, q
 
-    def peak_isotropic(self, k):
+    def peak_isotropic(self, k: ArrayLike) -> float:
         """max over the grid and the outputs of |q| [m] for isotropic support stiffnesses k (nf, s)."""
         q, _ = self.solve_isotropic(k)
         return float(np.sqrt(np.max(q.real ** 2 + q.imag ** 2)))
 
     @single_threaded
-    def response(self, system=None):
+    def response(self, system: RotorSystem | None = None) -> "Response":
         """Response of ``system`` (default: the one given) on the grid, as a :class:`Response`."""
         system = self.system if system is None else _check_system(system)
         if system is not self.system and not _compatible(system, self.system):
@@ -724,7 +730,7 @@ class LowRankGEP:
         return Response(self.omega, q, self.out)
 
 
-def transmissibility(system, omega, q_rotor, direction="z"):
+def transmissibility(system: RotorSystem, omega: ArrayLike, q_rotor: ArrayLike, direction: str = "z") -> np.ndarray:
     """Transmissibility of each support: |F_T,j| / |sum m_k e_k Omega^2 e^{i phi_k}|, (nf, s).
 
     Parameters

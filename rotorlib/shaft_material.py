@@ -58,7 +58,8 @@ class Material:
     density: float
     name: str
 
-    def __init__(self, E, density, G=None, poisson=None, name="material"):
+    def __init__(self, E: float, density: float, G: float | None = None, poisson: float | None = None,
+                 name: str = "material") -> None:
         E = checks.positive_scalar("E", E, "Pa")
         rho = checks.positive_scalar("density", density, "kg/m^3")
         if G is not None and poisson is not None:
@@ -78,7 +79,7 @@ class Material:
             object.__setattr__(self, k, v)
 
     @classmethod
-    def steel(cls):
+    def steel(cls) -> "Material":
         """Structural steel: E = 210 GPa, nu = 0.3, rho = 7850 kg/m^3 (the workbook's default).
 
         Notebook: 03_rotor_model.ipynb

@@ -3,11 +3,13 @@
 Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
 """
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import checks
 
 
-def waterfall(t, spin, x, window_s, n_windows=40):
+def waterfall(t: ArrayLike, spin: ArrayLike, x: ArrayLike, window_s: float,
+              n_windows: int = 40) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Amplitude spectra of a signal in windows along a run: the waterfall of a run-up.
 
     Each window (Hann, ``window_s`` long, ``n_windows`` centres spread over the run) gives the
@@ -54,17 +56,17 @@ def waterfall(t, spin, x, window_s, n_windows=40):
     dt = np.diff(t)
     if not np.allclose(dt, dt[0], rtol=1e-6, atol=0):
         j = int(np.argmax(np.abs(dt - dt[0])))
-        checks.fail("t", "s", "be equally spaced (relative tolerance 1e-6)", f"a step of {dt[j]!r} s at index {j + 1} "
-                    f"after steps of {dt[0]!r} s")
-    dt = float(dt[0])
+        checks.fail("t", "s", "be equally spaced (relative tolerance 1e-6)",
+                    f"a step of {float(dt[j])!r} s at index {j + 1} after steps of {float(dt[0])!r} s")
+    step = float(dt[0])
     window_s = checks.positive_scalar("window_s", window_s, "s")
-    m = int(round(window_s / dt))
+    m = int(round(window_s / step))
     if not 4 <= m <= len(t):
         checks.fail("window_s", "s", f"be between 4 samples and the run's length {t[-1] - t[0]:g} s", repr(window_s))
     n_windows = checks.integer("n_windows", n_windows, 1, 1000)
     starts = np.linspace(0, len(t) - m, n_windows).round().astype(int)
     win = np.hanning(m)
-    freqs = np.fft.fftshift(np.fft.fftfreq(m, dt))
+    freqs = np.fft.fftshift(np.fft.fftfreq(m, step))
     amp = np.empty((n_windows, m))
     spins = np.empty(n_windows)
     for k, a in enumerate(starts):

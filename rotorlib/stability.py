@@ -178,8 +178,8 @@ class ComplexModes(Modes):
     Notebook: 11_stability.ipynb
     """
 
-    converged: np.ndarray = None
-    residuals: np.ndarray = None
+    converged: np.ndarray | None = None
+    residuals: np.ndarray | None = None
     count: int = 0
     count_contour: int = 0
     n_found_contour: int = 0
@@ -187,12 +187,12 @@ class ComplexModes(Modes):
     strips: list = field(default_factory=list)
 
     @property
-    def log_decrement(self):
+    def log_decrement(self) -> np.ndarray:
         """Logarithmic decrement delta = 2 pi zeta / sqrt(1 - zeta^2) = -2 pi Re s / Im s [-]."""
         return self.log_dec
 
     @property
-    def complete(self):
+    def complete(self) -> bool:
         """True when the argument-principle count equals the number found and all converged."""
         return (self.count == len(self.eigenvalues) and self.count_contour == self.n_found_contour
                 and bool(np.all(self.converged)))
@@ -899,7 +899,8 @@ def count_points_estimate(f_min_hz, f_max_hz, zeta_max):
     return 2.0 * per_edge + 4.0 * N_COUNT
 
 
-def complex_modes(system, spin, f_max_hz, zeta_max=0.5, f_min_hz=1.0):
+def complex_modes(system: RotorSystem, spin: float, f_max_hz: float, zeta_max: float = 0.5,
+                  f_min_hz: float = 1.0) -> "ComplexModes":
     """Every eigenvalue of the free vibration with f_min <= Im s / 2 pi <= f_max and |zeta| <= zeta_max.
 
     Solves the nonlinear eigenproblem T_c(s) q = [s^2 M_c + s spin G_c + K_c(s)] q = 0 of the
@@ -1061,7 +1062,7 @@ def _circular_whirl(system, bd, lam, V, res):
 
 
 @single_threaded
-def energy_balance(system, modes):
+def energy_balance(system: RotorSystem, modes: "ComplexModes") -> dict[str, np.ndarray]:
     """Energy identity (4) of the module docstring for each mode of ``modes``.
 
     For the modal motion q e^{s t}: E = (|s|^2 q^H M_c q + q^H K_r q) / 2 (kinetic + rotor strain,

@@ -8,8 +8,10 @@ passes through); text, booleans, None and complex values are refused
 Notebook: 00_index.ipynb
 """
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import checks
+from .checks import FloatArray
 
 RPM = 2.0 * np.pi / 60.0          #: rad/s per rpm
 MM = 1e-3                         #: m per mm
@@ -21,27 +23,27 @@ ZERO_CELSIUS = 273.15             #: K at 0 degC
 GRAVITY = 9.80665                 #: m/s^2, standard gravity (along -z)
 
 
-def rpm_to_rad_s(rpm):
+def rpm_to_rad_s(rpm: ArrayLike) -> FloatArray:
     """Spin speed in rpm -> rad/s."""
     return checks.real_values("rpm", rpm, "rpm") * RPM
 
 
-def rad_s_to_rpm(omega):
+def rad_s_to_rpm(omega: ArrayLike) -> FloatArray:
     """Circular frequency in rad/s -> rpm."""
     return checks.real_values("omega", omega, "rad/s") / RPM
 
 
-def rad_s_to_hz(omega):
+def rad_s_to_hz(omega: ArrayLike) -> FloatArray:
     """Circular frequency in rad/s -> Hz."""
     return checks.real_values("omega", omega, "rad/s") / (2.0 * np.pi)
 
 
-def hz_to_rad_s(f):
+def hz_to_rad_s(f: ArrayLike) -> FloatArray:
     """Frequency in Hz -> rad/s."""
     return checks.real_values("f", f, "Hz") * 2.0 * np.pi
 
 
-def celsius_to_kelvin(t_c):
+def celsius_to_kelvin(t_c: ArrayLike) -> FloatArray:
     """Temperature in degC -> K; refuses a temperature at or below absolute zero (-273.15 degC).
 
     >>> float(celsius_to_kelvin(25.0))
@@ -52,7 +54,7 @@ def celsius_to_kelvin(t_c):
     return t + ZERO_CELSIUS
 
 
-def kelvin_to_celsius(t_k):
+def kelvin_to_celsius(t_k: ArrayLike) -> FloatArray:
     """Temperature in K -> degC; refuses a temperature at or below 0 K.
 
     >>> float(kelvin_to_celsius(273.15))
@@ -63,22 +65,22 @@ def kelvin_to_celsius(t_k):
     return t - ZERO_CELSIUS
 
 
-def _above_absolute_zero(name, t, unit, zero):
+def _above_absolute_zero(name: str, t: FloatArray, unit: str, zero: float) -> None:
     bad = np.asarray(t) <= zero            # NaN padding passes
     if np.any(bad):
         checks.fail(name, unit, f"be above absolute zero ({zero:g} {unit})", checks.describe(np.asarray(t)[bad].ravel()[0]))
 
 
-def m_to_mm(x):
+def m_to_mm(x: ArrayLike) -> FloatArray:
     """Length in m -> mm."""
     return checks.real_values("x", x, "m") / MM
 
 
-def mm_to_m(x):
+def mm_to_m(x: ArrayLike) -> FloatArray:
     """Length in mm -> m."""
     return checks.real_values("x", x, "mm") * MM
 
 
-def m_to_um(x):
+def m_to_um(x: ArrayLike) -> FloatArray:
     """Length in m -> micrometres."""
     return checks.real_values("x", x, "m") / UM

@@ -20,11 +20,14 @@ tests/test_material_fit.py repeats the study on 10 seeds per material.
 
 Notebook: 17_your_material.ipynb
 """
+from collections.abc import Sequence
+from typing import Any
+
 import numpy as np
 
 from .. import checks
 from ..dma import example_path, read_dma_csv
-from ..material import material_example
+from ..material import FractionalMaterial, material_example
 from ..material_fit import fit_fractional_material
 from .registry import Options, register
 from .timing import median_time
@@ -33,7 +36,8 @@ TARGET_FIT_S = 5.0          #: s, a fit of ~200 points
 PARAMETERS = ("G0", "G1", "b1", "beta", "phi1", "phi2")
 
 
-def dma_like(material, noise=0.02, seed=0, step=10.0, n_freq=10):
+def dma_like(material: FractionalMaterial, noise: float = 0.02, seed: int = 0, step: float = 10.0,
+             n_freq: int = 10) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Synthetic DMA data from ``material``: (frequency_hz, temperature_c, storage_pa, loss_pa).
 
     Parameters
@@ -66,7 +70,7 @@ def dma_like(material, noise=0.02, seed=0, step=10.0, n_freq=10):
     return (np.tile(f, temps.size), np.repeat(np.round(temps - 273.15, 9), f.size), G.real * np.exp(e1), G.imag * np.exp(e2))
 
 
-def round_trip(name="Butylic", noise=0.02, seed=0):
+def round_trip(name: str = "Butylic", noise: float = 0.02, seed: int = 0) -> dict[str, Any]:
     """Fit :func:`dma_like` data of a Table 4 material; return a dict: ``inside`` {parameter: bool},
     ``max_log10_error`` (largest |log10 G_fit / G_true| of G' and G'' over the data's points and a
     denser grid of the same range [decades]), ``noise_log10`` (the noise's standard deviation in
@@ -95,7 +99,8 @@ def round_trip(name="Butylic", noise=0.02, seed=0):
                 rms_log10=fit.rms_log10, fit=fit)
 
 
-def coverage(n_seeds=20, names=("Butylic", "Neoprene"), noises=(0.01, 0.02, 0.03)):
+def coverage(n_seeds: int = 20, names: Sequence[str] = ("Butylic", "Neoprene"),
+             noises: Sequence[float] = (0.01, 0.02, 0.03)) -> dict[str, Any]:
     """Share of round trips whose 95 % interval holds each true parameter, over ``n_seeds`` seeds per
     material (noise cycling through ``noises``): {name: {parameter: share}}, and the largest
     modulus error relative to the noise, under ``"max_error_over_noise"``.
@@ -108,7 +113,7 @@ def coverage(n_seeds=20, names=("Butylic", "Neoprene"), noises=(0.01, 0.02, 0.03
 
     Notebook: 17_your_material.ipynb
     """
-    out = {}
+    out: dict[str, Any] = {}
     worst = 0.0
     for name in names:
         hits = {k: 0 for k in PARAMETERS}
@@ -123,7 +128,7 @@ def coverage(n_seeds=20, names=("Butylic", "Neoprene"), noises=(0.01, 0.02, 0.03
     return out
 
 
-def run_fit(runs=3):
+def run_fit(runs: int = 3) -> dict[str, Any]:
     """Time the fit of the public DMA data set (210 points, tensile, 21 isotherms): four- and
     five-parameter models, median of ``runs`` in this process. Returns a dict (seconds).
 
@@ -137,7 +142,7 @@ def run_fit(runs=3):
     """
     runs = checks.integer("runs", runs, low=1)
     df = read_dma_csv(example_path())
-    out = {"n_points": int(len(df)), "target_s": TARGET_FIT_S, "runs": runs}
+    out: dict[str, Any] = {"n_points": int(len(df)), "target_s": TARGET_FIT_S, "runs": runs}
     for model in ("four", "five"):
         out[f"{model}_s"], times, fit = median_time(lambda: fit_fractional_material(df, model=model), runs)
         out[f"{model}_times_s"] = times
@@ -146,7 +151,7 @@ def run_fit(runs=3):
     return out
 
 
-def format_fit(res):
+def format_fit(res: dict[str, Any]) -> str:
     """Markdown lines for :func:`run_fit`'s result.
 
     Examples

@@ -28,6 +28,8 @@ import subprocess
 import sys
 import time
 import tracemalloc
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -48,7 +50,7 @@ SPEED_RANGE = (10.0, 3000.0)   #: rad/s, unbalance-response grid (about 95 .. 28
 SPIN_RANGE = (0.0, 1500.0)     #: rad/s, Campbell spins (0 .. 14300 rpm)
 
 
-def general_system(n_elements=40):
+def general_system(n_elements: int = 40) -> RotorSystem:
     """The bench's general rotor on two linear bearings, as a RotorSystem.
 
     Steel shaft (E = 210 GPa, nu = 0.3, rho = 7850 kg/m^3) of SHAFT_LENGTH and SHAFT_DIAMETER;
@@ -82,7 +84,7 @@ def general_system(n_elements=40):
     return RotorSystem(r, sup, [Unbalance(0.3, 1e-4), Unbalance(0.7, 1e-4, 1.0)])
 
 
-def _peak_memory(fun):
+def _peak_memory(fun: Callable[[], object]) -> int:
     """Peak traced memory [bytes] of one call (tracemalloc; NumPy reports its buffers)."""
     tracemalloc.start()
     try:
@@ -95,7 +97,7 @@ def _peak_memory(fun):
     return int(peak - base)
 
 
-def import_time(runs=5):
+def import_time(runs: int = 5) -> list[float]:
     """Wall time [s] of ``import rotorlib`` in fresh interpreters (list of ``runs`` times).
 
     Notebook: 07_gep_response.ipynb
@@ -110,7 +112,8 @@ def import_time(runs=5):
 
 
 @single_threaded
-def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, import_runs=None, memory=True):
+def run_general(runs: int = 5, n_elements: int = 40, n_speeds: int = 1000, n_spins: int = 61, n_modes: int = 6,
+                import_runs: int | None = None, memory: bool = True) -> dict[str, Any]:
     """Time today's dense paths against the banded / shift-invert ones on :func:`general_system`.
 
     Parameters
@@ -150,7 +153,7 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
     omega = np.linspace(*SPEED_RANGE, n_speeds)
     spins = np.linspace(*SPIN_RANGE, n_spins)
     spin1 = 0.5 * SPIN_RANGE[1]
-    res = {"settings": {"runs": runs, "n_speeds": n_speeds, "speed_range_rad_s": list(SPEED_RANGE),
+    res: dict[str, Any] = {"settings": {"runs": runs, "n_speeds": n_speeds, "speed_range_rad_s": list(SPEED_RANGE),
                         "n_spins": n_spins, "spin_range_rad_s": list(SPIN_RANGE), "n_modes": n_modes,
                         "modal_spin_rad_s": spin1, "timer": "time.perf_counter, in process, medians",
                         "memory": "tracemalloc peak of one call (NumPy buffers)"},
@@ -159,12 +162,12 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
            "tasks": {}}
 
     # ---------------------------------------------------------------- unbalance response
-    def resp(method):
+    def resp(method: str) -> Callable[[], Any]:
         return lambda: response_direct(s, omega, method=method)
     t_new, r_new = timed(resp("banded"), runs)
     t_old, r_old = timed(resp("dense"), runs)
     diff = float(np.max(np.abs(r_new.q - r_old.q)) / np.max(np.abs(r_old.q)))
-    task = {"label": f"unbalance response, {n_speeds} speeds (all DOFs)", "today": stats(t_old),
+    task: dict[str, Any] = {"label": f"unbalance response, {n_speeds} speeds (all DOFs)", "today": stats(t_old),
             "new": stats(t_new), "accuracy": {"max_rel_diff": diff}}
     if memory:
         task["today"]["peak_memory_bytes"] = _peak_memory(resp("dense"))
@@ -172,7 +175,7 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
     res["tasks"]["response"] = task
 
     # ---------------------------------------------------------------- modal analysis, one speed
-    def modes(method):
+    def modes(method: str) -> Callable[[], Any]:
         return lambda: modal_analysis(s, spin1, n_modes=n_modes, method=method)
     modes("shift-invert")()                          # warm-up (layout cache, LAPACK handles)
     t_new, m_new = timed(modes("shift-invert"), runs)
@@ -183,7 +186,7 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
                      "whirl_equal": m_new.whirl == m_old.whirl}}
 
     # ---------------------------------------------------------------- Campbell
-    def camp(method, track):
+    def camp(method: str, track: bool) -> Callable[[], Any]:
         return lambda: campbell(s, spins, n_modes=n_modes, method=method, track=track)
     t_new, (f_new, _) = timed(camp("shift-invert", True), runs)
     t_old, (f_old, _) = timed(camp("dense", False), runs)
@@ -200,7 +203,7 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
     # (a smaller rotor must never be slower than a larger one: the warm start has no size cliff)
     s_half = general_system(max(6, n_elements // 2))
 
-    def camp_half(method, track, warm=True):
+    def camp_half(method: str, track: bool, warm: bool = True) -> Callable[[], Any]:
         return lambda: campbell(s_half, spins, n_modes=n_modes, method=method, track=track, warm=warm)
     t_new, (f_new, _) = timed(camp_half("shift-invert", True), runs)
     t_old, (f_old, _) = timed(camp_half("dense", False), runs)
@@ -222,7 +225,7 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
     return res
 
 
-def format_general(result):
+def format_general(result: dict[str, Any]) -> str:
     """Markdown table of :func:`run_general`: today vs new, medians, ratios, memory.
 
     Notebook: 07_gep_response.ipynb

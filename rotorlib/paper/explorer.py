@@ -37,6 +37,7 @@ import statistics
 import time
 import traceback
 from functools import lru_cache
+from typing import Any
 
 import numpy as np
 
@@ -58,7 +59,7 @@ def _materials():
     return load_table4()
 
 
-_USER_MATERIALS = {}   #: materials added to the menu by :func:`register_material` (e.g. fitted from DMA data)
+_USER_MATERIALS: dict[str, Any] = {}   #: materials added to the menu by :func:`register_material` (e.g. fitted from DMA data)
 
 
 def register_material(mat):
