@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import checks
 from .units import GPA, MPA, ZERO_CELSIUS
@@ -276,7 +277,8 @@ def read_dma_csv(path: str | Path, *, modulus: str | None = None, units: dict[st
     return df
 
 
-def group_isotherms(temperature_k, tolerance=DEFAULT_TEMPERATURE_TOLERANCE, lines=None, source="the data"):
+def group_isotherms(temperature_k: ArrayLike, tolerance: float = DEFAULT_TEMPERATURE_TOLERANCE,
+                    lines: ArrayLike | None = None, source: str = "the data") -> np.ndarray:
     """Isotherm index of each point (0 = coldest): single-linkage on temperature.
 
     Parameters

@@ -78,7 +78,8 @@ class Modes:
         return 2 * np.pi * z / np.sqrt(np.clip(1 - z ** 2, 1e-300, None))
 
 
-def system_matrices(system, spin, trial_omega=None):
+def system_matrices(system: RotorSystem, spin: float,
+                    trial_omega: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(M, C, K) of Eq. (11) at a spin [rad/s]: C = spin G1 + bearing damping, K with the
     supports (viscous supports), or the composed DOF-addition matrices with K_c at
     ``trial_omega`` [rad/s] (frequency-dependent supports; their damping is in Im K_c).
@@ -129,7 +130,7 @@ DOUBT_ZETA = 0.9          #: a heavily damped mode (zeta >= this) near the shift
 CLUSTER_RTOL = 1e-8   #: eigenvalues this close (relative) form one multiple eigenvalue (a degenerate eigenspace)
 
 
-def clusters(lam, rtol=CLUSTER_RTOL):
+def clusters(lam: ArrayLike, rtol: float = CLUSTER_RTOL) -> list[range]:
     """Runs of consecutive eigenvalues equal to ``rtol`` (relative): the degenerate eigenspaces.
 
     Parameters
@@ -240,7 +241,7 @@ def _finish(system, spin, lam, vec, n_modes, n_rigid=0):
 RIGID_RTOL = 1e-6   #: |s| below this x sqrt(||K||_1 / ||M||_1) is a rigid-body (zero) eigenvalue [-]
 
 
-def rigid_tolerance(M, K):
+def rigid_tolerance(M: np.ndarray, K: np.ndarray) -> float:
     """|s| [1/s] at or below which an eigenvalue of (M, C, K) is a rigid-body zero eigenvalue.
 
     A zero eigenvalue of the state matrix (a Jordan block for a rigid-body motion) comes out of
@@ -579,7 +580,7 @@ def modal_analysis(system: RotorSystem, spin: float = 0.0, trial_omega: float | 
     return _finish(system, spin, lam, vec, n_modes, n_rigid)
 
 
-def mac(a, b):
+def mac(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Modal assurance criterion |a_i^H b_j|^2 / (|a_i|^2 |b_j|^2) of complex shapes, (n_a, n_b) in [0, 1].
 
     Parameters
@@ -956,7 +957,8 @@ class CampbellSurface:
 
 
 @single_threaded
-def campbell_surface(system, spins, trial_omegas, n_modes=8):
+def campbell_surface(system: RotorSystem, spins: ArrayLike, trial_omegas: ArrayLike,
+                     n_modes: int = 8) -> "CampbellSurface":
     """3D Campbell surface: modal analysis (Eq. 13-17) on a grid of spin x trial frequency.
 
     Parameters
@@ -990,7 +992,8 @@ def campbell_surface(system, spins, trial_omegas, n_modes=8):
     return CampbellSurface(spins, trial, freqs, whirl)
 
 
-def surface_crossings(surface, system=None, refine=False):
+def surface_crossings(surface: "CampbellSurface", system: RotorSystem | None = None,
+                      refine: bool = False) -> list[tuple[Any, ...]]:
     """Natural frequencies (crossings omega_i(Omega) = Omega) at every spin of a surface.
 
     Parameters
@@ -1007,7 +1010,7 @@ def surface_crossings(surface, system=None, refine=False):
 
     Notebook: 05_campbell.ipynb
     """
-    out = []
+    out: list[tuple[Any, ...]] = []
     for i, s in enumerate(surface.spins):
         pts = []
         for mode, x in crossings(surface.trial_omegas, surface.frequencies[i], system=system, spin=s,

@@ -228,7 +228,7 @@ class BandedLayout:
 _LAYOUTS: "weakref.WeakKeyDictionary[RotorSystem, BandedLayout]" = weakref.WeakKeyDictionary()
 
 
-def banded_layout(system):
+def banded_layout(system: RotorSystem) -> "BandedLayout":
     """The :class:`BandedLayout` of a system, built once per RotorSystem object and cached.
 
     Notebook: 06_modal_response.ipynb
@@ -418,7 +418,7 @@ class PrimarySystem:
         off = B - np.diag(np.diag(B))
         return float(np.max(np.abs(A - np.eye(len(lam))))), float(np.max(np.abs(off)) / np.max(np.abs(lam)))
 
-    def banded(self, omega):
+    def banded(self, omega: ArrayLike) -> tuple[np.ndarray, np.ndarray, int]:
         """Z_p(Omega) = K_p - Omega^2 Mhat in LAPACK banded storage, (nf, 2*b+1, n)."""
         n = self.K.shape[0]
         b = 11  # 3-node elements, 4 DOFs per node: couplings within 12 consecutive DOFs
@@ -435,7 +435,7 @@ class PrimarySystem:
                 ab_M[b - k, :n + k] = dM
         return ab_K, ab_M, b
 
-    def solve(self, omega, rhs):
+    def solve(self, omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         """Solve Z_p(Omega_i) X_i = rhs_i for every speed (banded LU). rhs: (nf, n, k)."""
         ab_K, ab_M, b = self.banded(omega)
         X = np.empty(rhs.shape, dtype=complex)
@@ -629,7 +629,7 @@ class LowRankGEP:
                                           self._HOf[:, :, 0].T.copy(), self._HOf[:, :, 1].T.copy())
 
     @property
-    def forward_coefficients(self):
+    def forward_coefficients(self) -> tuple[np.ndarray, ...] | None:
         """The design-independent forward-whirl coefficients of two isotropic supports on the grid
         (:class:`ForwardCoefficients`), or None when the reduction does not apply
         (``forward_ok`` is False or the system does not have exactly two supports).

@@ -867,7 +867,7 @@ def _levels(y_lo, y_hi, t, avoid):
 
 # ====================================================================== public API
 @single_threaded
-def count_points_estimate(f_min_hz, f_max_hz, zeta_max):
+def count_points_estimate(f_min_hz: float, f_max_hz: float, zeta_max: float) -> float:
     """Phase samples [-] the argument-principle count of :func:`complex_modes` needs, before bisection.
 
     Along each slanted edge |Re s| = t Im s the samples are spaced geometrically, about

@@ -58,6 +58,7 @@ def test_wheel_ships_the_data_and_every_package(wheel):
     tracked = [p.relative_to(ROOT).as_posix() for p in (ROOT / "rotorlib").rglob("*.py") if "__pycache__" not in p.parts]
     missing = [p for p in tracked if p not in names]
     assert not missing, f"modules missing from the wheel: {missing}"
+    assert "rotorlib/py.typed" in names          # PEP 561: a user's mypy reads the package's hints
 
 
 def test_installed_wheel_runs_the_main_job_from_elsewhere(wheel, tmp_path):

@@ -95,8 +95,9 @@ def provenance_text(data, now=None):
     Examples
     --------
     >>> d = {"schema": 1, "created": None, "latency_ms": {"voila": {"h1": {"median_ms": 50.0, "moves": 2}}}}
-    >>> print(provenance_text(d).replace("; ", ";\n"))
-    Measured by tests/test_browser.py at an unrecorded time on an unrecorded machine -- not known to be this machine;
+    >>> for part in provenance_text(d).split("; "):
+    ...     print(part)
+    Measured by tests/test_browser.py at an unrecorded time on an unrecorded machine -- not known to be this machine
     0 of 1 medians over the 100 ms target.
 
     Notebook: 10_explorer.ipynb
