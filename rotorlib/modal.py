@@ -572,7 +572,8 @@ def modal_analysis(system: RotorSystem, spin: float = 0.0, trial_omega: float | 
                                            and 2 * M.shape[0] > AUTO_SHIFT_INVERT)
     _LAST.clear()
     # one mode more than asked, so that a double eigenvalue cut by n_modes gets its whole eigenspace
-    found = _modes_shift_invert(system, M, C, K, (n_modes or 0) + 1, min_frequency) if use_si else None
+    found = (_modes_shift_invert(system, M, C, K, n_modes + 1, min_frequency)   # use_si implies n_modes is given
+             if use_si and n_modes is not None else None)
     _LAST["method"] = "shift-invert" if found is not None else "dense"
     if found is None:
         found = _modes_dense(M, C, K, min_frequency)
