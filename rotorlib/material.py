@@ -7,8 +7,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import checks
+from .checks import ComplexOrArray, FloatOrArray
 from .units import MPA
 
 def _data_dir():
@@ -83,8 +85,8 @@ class FractionalMaterial:
     phi1: float
     phi2: float
     T0: float
-    T_valid: tuple = None
-    f_valid: tuple = None
+    T_valid: tuple | None = None
+    f_valid: tuple | None = None
 
     def __post_init__(self):
         if not isinstance(self.name, str):
@@ -92,7 +94,7 @@ class FractionalMaterial:
         checks.positive_scalar("G0", self.G0, "Pa")
         checks.positive_scalar("G1", self.G1, "Pa")
         if not self.G1 > self.G0:
-            raise ValueError(f"G1 [Pa] must be > G0 (glassy above rubbery modulus); got G0={self.G0!r}, G1={self.G1!r}")
+            checks.fail("G1", "Pa", "be > G0 (glassy above rubbery modulus)", f"G0={self.G0!r}, G1={self.G1!r}")
         checks.positive_scalar("b1", self.b1, "s^beta")
         checks.in_range("beta", self.beta, "-", 0.0, 1.0, high_open=False)
         checks.positive_scalar("phi1", self.phi1, "-")
@@ -101,13 +103,13 @@ class FractionalMaterial:
         if self.T_valid is not None:
             tv = checks.finite("T_valid", self.T_valid, "K")
             if tv.shape != (2,) or not self.T_min < tv[0] < tv[1]:
-                raise ValueError(f"T_valid [K] must be (low, high) with T0 - phi2 = {self.T_min:.2f} K < low < high; "
-                                 f"got {self.T_valid!r}")
+                checks.fail("T_valid", "K", f"be (low, high) with T0 - phi2 = {self.T_min:.2f} K < low < high",
+                            repr(self.T_valid))
             object.__setattr__(self, "T_valid", (float(tv[0]), float(tv[1])))
         if self.f_valid is not None:
             fv = checks.finite("f_valid", self.f_valid, "Hz")
             if fv.shape != (2,) or not 0 < fv[0] < fv[1]:
-                raise ValueError(f"f_valid [Hz] must be (low, high) with 0 < low < high; got {self.f_valid!r}")
+                checks.fail("f_valid", "Hz", "be (low, high) with 0 < low < high", repr(self.f_valid))
             object.__setattr__(self, "f_valid", (float(fv[0]), float(fv[1])))
 
     @property
@@ -115,7 +117,7 @@ class FractionalMaterial:
         """WLF singularity T0 - phi2 [K]; valid temperatures are strictly above it."""
         return self.T0 - self.phi2
 
-    def check_temperature(self, T):
+    def check_temperature(self, T: float) -> float:
         """Return T [K] as float, raising ValueError at or below absolute zero, at or below the WLF
         singularity T0 - phi2, or outside the fit's validity range ``T_valid`` (when stated).
 
@@ -128,31 +130,30 @@ class FractionalMaterial:
         ...
         ValueError: T [K] must be in [253.15, 353.15] K, the validity range of the Butylic fit (-20 to 80 degC); got 5000.0
         """
-        T = checks.finite("T", T, "K")
-        if T.ndim != 0:
-            raise ValueError(f"T [K] must be a single temperature; got shape {T.shape}")
-        T = checks.real_scalar("T", T, "K", high=checks.LIMITS["K"][1])
+        Ta = checks.finite("T", T, "K")
+        if Ta.ndim != 0:
+            checks.fail("T", "K", "be a single temperature", f"shape {Ta.shape}")
+        T = checks.real_scalar("T", Ta, "K", high=checks.LIMITS["K"][1])
         if T <= self.T_min:
-            raise ValueError(
-                f"T [K] must be > T0 - phi2 = {self.T_min:.2f} K (WLF singularity of {self.name}); got {T!r}")
+            checks.fail("T", "K", f"be > T0 - phi2 = {self.T_min:.2f} K (WLF singularity of {self.name})", repr(T))
         if T <= 0.0:
-            raise ValueError(f"T [K] must be > 0 K (absolute zero; the WLF singularity T0 - phi2 = "
-                             f"{self.T_min:.2f} K of {self.name} lies below it); got {T!r}")
+            checks.fail("T", "K", f"be > 0 K (absolute zero; the WLF singularity T0 - phi2 = "
+                        f"{self.T_min:.2f} K of {self.name} lies below it)", repr(T))
         # 1e-9 K of slack: a range edge given in degC (e.g. celsius_to_kelvin(-20.0) = 253.14999999999998 K) is inside
         if self.T_valid is not None and not self.T_valid[0] - 1e-9 <= T <= self.T_valid[1] + 1e-9:
             lo, hi = self.T_valid
-            raise ValueError(f"T [K] must be in [{lo:g}, {hi:g}] K, the validity range of the {self.name} fit "
-                             f"({lo - 273.15:.0f} to {hi - 273.15:.0f} degC); got {T!r}")
+            checks.fail("T", "K", f"be in [{lo:g}, {hi:g}] K, the validity range of the {self.name} fit "
+                        f"({lo - 273.15:.0f} to {hi - 273.15:.0f} degC)", repr(T))
         return T
 
-    def validity_range(self):
+    def validity_range(self) -> tuple[float, float]:
         """(low, high) temperature [K] over which the fit is trusted: ``T_valid``, or (just above
         the WLF singularity, inf) when none is stated."""
         if self.T_valid is None:
             return (float(np.nextafter(max(self.T_min, 0.0), np.inf)), float("inf"))
         return self.T_valid
 
-    def check_service_temperature(self, T):
+    def check_service_temperature(self, T: float) -> float:
         """Return T [K] as float, raising ValueError outside :meth:`validity_range` (and at or below
         the WLF singularity).
 
@@ -160,7 +161,7 @@ class FractionalMaterial:
         """
         return self.check_temperature(T)
 
-    def shift_factor(self, T):
+    def shift_factor(self, T: float) -> float:
         """WLF shift factor alpha(T) [-], Eq. (2). alpha < 1 above T0 (warmer = softer)."""
         T = self.check_temperature(T)
         try:
@@ -168,12 +169,12 @@ class FractionalMaterial:
         except OverflowError:   # within a few K of the singularity: alpha > 1.8e308
             return np.inf
 
-    def log10_shift_factor(self, T):
+    def log10_shift_factor(self, T: float) -> float:
         """log10 alpha(T) [-], Eq. (2); finite wherever T is valid (alpha itself may overflow)."""
         T = self.check_temperature(T)
         return -self.phi1 * (T - self.T0) / (T - self.T0 + self.phi2)
 
-    def reduced_frequency(self, omega, T):
+    def reduced_frequency(self, omega: ArrayLike, T: float) -> FloatOrArray:
         """Reduced frequency Omega_r = Omega alpha(T) [rad/s], Eq. (3)."""
         omega = checks.nonnegative("omega", omega, "rad/s")
         alpha = self.shift_factor(T)
@@ -181,7 +182,7 @@ class FractionalMaterial:
             return np.where(np.asarray(omega) > 0, np.inf, 0.0)
         return np.asarray(omega) * alpha
 
-    def shear_modulus(self, omega, T):
+    def shear_modulus(self, omega: ArrayLike, T: float) -> ComplexOrArray:
         """Complex shear modulus G(Omega, T) [Pa], Eq. (5).
 
         Parameters
@@ -207,7 +208,7 @@ class FractionalMaterial:
         x = np.exp(np.minimum(ln_x, 700.0)) * np.exp(0.5j * np.pi * self.beta)
         return np.where(np.isfinite(g), g, self.G1 - (self.G1 - self.G0) / (1.0 + x))[()]
 
-    def shear_modulus_laplace(self, s, T):
+    def shear_modulus_laplace(self, s: ArrayLike, T: float) -> ComplexOrArray:
         """Shear modulus continued to the complex Laplace variable s, G(s, T) [Pa].
 
         G(s, T) = (G0 + G1 b1 (s alpha(T))^beta) / (1 + b1 (s alpha(T))^beta), the analytic
@@ -241,16 +242,16 @@ class FractionalMaterial:
         x = np.where(zero, 0.0, np.exp(np.minimum(ln_x.real, 300.0) + 1j * ln_x.imag))
         return ((self.G0 + self.G1 * x) / (1.0 + x))[()]
 
-    def storage_modulus(self, omega, T):
+    def storage_modulus(self, omega: ArrayLike, T: float) -> FloatOrArray:
         """Re G(Omega, T) [Pa]."""
-        return np.real(self.shear_modulus(omega, T))
+        return np.asarray(self.shear_modulus(omega, T)).real[()]
 
-    def loss_factor(self, omega, T):
+    def loss_factor(self, omega: ArrayLike, T: float) -> FloatOrArray:
         """Loss factor eta = Im G / Re G [-]."""
-        g = self.shear_modulus(omega, T)
-        return np.imag(g) / np.real(g)
+        g = np.asarray(self.shear_modulus(omega, T))
+        return (g.imag / g.real)[()]
 
-    def peak_loss_reduced_frequency(self):
+    def peak_loss_reduced_frequency(self) -> float:
         """Reduced frequency [rad/s] at which the loss factor peaks.
 
         For the fractional model, eta(x) with x = b1 (i w)^beta peaks where
@@ -259,7 +260,7 @@ class FractionalMaterial:
         """
         return (np.sqrt(self.G0 / self.G1) / self.b1) ** (1.0 / self.beta)
 
-    def peak_loss_factor(self):
+    def peak_loss_factor(self) -> float:
         """Maximum loss factor of the model [-] (closed form, notebook 01)."""
         r = np.sqrt(self.G1 / self.G0)
         s, c = np.sin(self.beta * np.pi / 2), np.cos(self.beta * np.pi / 2)
@@ -268,11 +269,12 @@ class FractionalMaterial:
         return (self.G1 - self.G0) * r0 * s / (self.G0 + (self.G0 + self.G1) * r0 * c + self.G1 * r0 ** 2)
 
 
+TABLE4_MATERIALS = ("Butylic", "Neoprene")  #: the paper's Table 4 materials, by name (data/table4_vem.csv)
 TABLE4_COLUMNS = ("material", "G0_MPa", "G1_MPa", "b1_s_beta", "beta", "phi1", "phi2_K", "T0_K",
                   "T_valid_min_K", "T_valid_max_K")
 
 
-def load_table4(path=None):
+def load_table4(path: str | Path | None = None) -> dict[str, "FractionalMaterial"]:
     """Read Table 4 (Neoprene, Butylic) into a dict of FractionalMaterial (SI units).
 
     Parameters
@@ -282,6 +284,11 @@ def load_table4(path=None):
         material, finite numbers. A missing file, a header-only file, a duplicated material, a
         duplicated or missing column (the validity range T_valid_min_K, T_valid_max_K included)
         raises ValueError. Material names are read as text.
+
+    Examples
+    --------
+    >>> sorted(load_table4()) == sorted(TABLE4_MATERIALS)
+    True
 
     Notebook: 01_viscoelastic_material.ipynb
     """
@@ -300,7 +307,7 @@ def load_table4(path=None):
     return out
 
 
-def material_example(name="Butylic"):
+def material_example(name: str = "Butylic") -> "FractionalMaterial":
     """A Table 4 material (default Butylic rubber), for doctests and tests.
 
     >>> m = material_example()
@@ -310,6 +317,5 @@ def material_example(name="Butylic"):
     Notebook: 01_viscoelastic_material.ipynb
     """
     table = load_table4()
-    if not isinstance(name, str) or name not in table:
-        raise ValueError(f"name must be one of the Table 4 materials {sorted(table)}; got {name!r}")
+    checks.member("name", name, table, what=f"the Table 4 materials {sorted(table)}")
     return table[name]

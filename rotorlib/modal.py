@@ -10,9 +10,11 @@ frequency equals the trial one.
 Notebook: 05_campbell.ipynb
 """
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.linalg as sla
+from numpy.typing import ArrayLike
 from scipy.optimize import brentq, linear_sum_assignment
 
 from . import checks
@@ -50,33 +52,34 @@ class Modes:
     n_rigid: int = 0
 
     @property
-    def damped_frequency(self):
+    def damped_frequency(self) -> np.ndarray:
         """wd [rad/s]."""
         return self.eigenvalues.imag
 
     @property
-    def frequency_hz(self):
+    def frequency_hz(self) -> np.ndarray:
         """Damped natural frequencies [Hz]."""
         return self.eigenvalues.imag / (2 * np.pi)
 
     @property
-    def natural_frequency(self):
+    def natural_frequency(self) -> np.ndarray:
         """Undamped wn = |s| [rad/s]."""
         return np.abs(self.eigenvalues)
 
     @property
-    def damping_ratio(self):
+    def damping_ratio(self) -> np.ndarray:
         """zeta = -Re s / |s| [-]."""
         return -self.eigenvalues.real / np.abs(self.eigenvalues)
 
     @property
-    def log_dec(self):
+    def log_dec(self) -> np.ndarray:
         """Logarithmic decrement delta = 2 pi zeta / sqrt(1 - zeta^2) [-]."""
         z = self.damping_ratio
         return 2 * np.pi * z / np.sqrt(np.clip(1 - z ** 2, 1e-300, None))
 
 
-def system_matrices(system, spin, trial_omega=None):
+def system_matrices(system: RotorSystem, spin: float,
+                    trial_omega: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(M, C, K) of Eq. (11) at a spin [rad/s]: C = spin G1 + bearing damping, K with the
     supports (viscous supports), or the composed DOF-addition matrices with K_c at
     ``trial_omega`` [rad/s] (frequency-dependent supports; their damping is in Im K_c).
@@ -86,8 +89,8 @@ def system_matrices(system, spin, trial_omega=None):
     r = system.rotor
     if trial_omega is None:
         if not all(getattr(s, "viscous", False) is True for _, s in system.supports):
-            raise ValueError("trial_omega [rad/s] is needed: some supports depend on frequency "
-                             "(use auxiliary_campbell or natural_frequencies_fd)")
+            checks.error("trial_omega [rad/s] is needed: some supports depend on frequency "
+                         "(use auxiliary_campbell or natural_frequencies_fd)")
         M, K, C = r.M.copy(), r.K.astype(complex), spin * r.G
         C = C.astype(complex)
         for node, s in system.supports:
@@ -109,10 +112,7 @@ def _whirl(system, shapes):
 
 
 def _scalar_speed(name, value):
-    v = checks.speeds(name, value)
-    if v.size != 1:
-        raise ValueError(f"{name} [rad/s] must be a single speed; got {v.size} values")
-    return float(v[0])
+    return checks.one_speed(name, value)
 
 
 METHODS = ("auto", "dense", "shift-invert")
@@ -130,7 +130,7 @@ DOUBT_ZETA = 0.9          #: a heavily damped mode (zeta >= this) near the shift
 CLUSTER_RTOL = 1e-8   #: eigenvalues this close (relative) form one multiple eigenvalue (a degenerate eigenspace)
 
 
-def clusters(lam, rtol=CLUSTER_RTOL):
+def clusters(lam: ArrayLike, rtol: float = CLUSTER_RTOL) -> list[range]:
     """Runs of consecutive eigenvalues equal to ``rtol`` (relative): the degenerate eigenspaces.
 
     Parameters
@@ -241,7 +241,7 @@ def _finish(system, spin, lam, vec, n_modes, n_rigid=0):
 RIGID_RTOL = 1e-6   #: |s| below this x sqrt(||K||_1 / ||M||_1) is a rigid-body (zero) eigenvalue [-]
 
 
-def rigid_tolerance(M, K):
+def rigid_tolerance(M: np.ndarray, K: np.ndarray) -> float:
     """|s| [1/s] at or below which an eigenvalue of (M, C, K) is a rigid-body zero eigenvalue.
 
     A zero eigenvalue of the state matrix (a Jordan block for a rigid-body motion) comes out of
@@ -336,7 +336,7 @@ class _ShiftInvert:
                 self.sigma, self._lu, self._piv = s, lu, piv
                 return
             self.delta *= 1.37          # an eigenvalue sits exactly on the shift: move it
-        raise ValueError("shift-invert: the dynamic stiffness is singular at every trial shift; use method='dense'")
+        checks.error("shift-invert: the dynamic stiffness is singular at every trial shift; use method='dense'")
 
     def frequency_scale(self, n_modes, rng, steps=3):
         """Rough |s| of the n_modes-th mode, from block inverse iteration on the undamped (K, M).
@@ -402,7 +402,7 @@ def _orthonormal_block(Q, m, W, rng):
     return V, h, R
 
 
-_LAST = {}   #: diagnostics of the last modal_analysis: method used, Krylov dimension, restarts
+_LAST: dict[str, Any] = {}   #: diagnostics of the last modal_analysis: method used, Krylov dimension, restarts
 
 
 def _krylov(op, n_modes, min_frequency, rng):
@@ -512,7 +512,8 @@ def _modes_shift_invert(system, M, C, K, n_modes, min_frequency, seed=0):
 
 
 @single_threaded
-def modal_analysis(system, spin=0.0, trial_omega=None, n_modes=None, min_frequency=1e-3, method="auto"):
+def modal_analysis(system: RotorSystem, spin: float = 0.0, trial_omega: float | None = None, n_modes: int | None = None,
+                   min_frequency: float = 1e-3, method: str = "auto") -> "Modes":
     """Damped modes of the rotor system at a spin speed (state space, Eq. (13)-(17)).
 
     Parameters
@@ -555,24 +556,24 @@ def modal_analysis(system, spin=0.0, trial_omega=None, n_modes=None, min_frequen
 
     Notebook: 05_campbell.ipynb
     """
-    if not isinstance(system, RotorSystem):
-        raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
+    checks.instance("system", system, RotorSystem)
     spin = _scalar_speed("spin", spin)
     if trial_omega is not None:
         trial_omega = _scalar_speed("trial_omega", trial_omega)
     if n_modes is not None:
         n_modes = checks.integer("n_modes", n_modes, low=1)
     min_frequency = checks.nonnegative_scalar("min_frequency", min_frequency, "rad/s")
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}; got {method!r}")
+    checks.member("method", method, METHODS)
     if method == "shift-invert" and n_modes is None:
-        raise ValueError("n_modes [-] is needed with method='shift-invert' (it computes the lowest n_modes modes)")
+        checks.fail("n_modes", "-", "be given with method='shift-invert'", "None",
+                    note=" (it computes the lowest n_modes modes)")
     M, C, K = system_matrices(system, spin, trial_omega)
     use_si = method == "shift-invert" or (method == "auto" and n_modes is not None
                                            and 2 * M.shape[0] > AUTO_SHIFT_INVERT)
     _LAST.clear()
     # one mode more than asked, so that a double eigenvalue cut by n_modes gets its whole eigenspace
-    found = _modes_shift_invert(system, M, C, K, n_modes + 1, min_frequency) if use_si else None
+    found = (_modes_shift_invert(system, M, C, K, n_modes + 1, min_frequency)   # use_si implies n_modes is given
+             if use_si and n_modes is not None else None)
     _LAST["method"] = "shift-invert" if found is not None else "dense"
     if found is None:
         found = _modes_dense(M, C, K, min_frequency)
@@ -580,7 +581,7 @@ def modal_analysis(system, spin=0.0, trial_omega=None, n_modes=None, min_frequen
     return _finish(system, spin, lam, vec, n_modes, n_rigid)
 
 
-def mac(a, b):
+def mac(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Modal assurance criterion |a_i^H b_j|^2 / (|a_i|^2 |b_j|^2) of complex shapes, (n_a, n_b) in [0, 1].
 
     Parameters
@@ -655,7 +656,9 @@ def subspace_scores(prev, prev_groups, cur, cur_groups):
 
 
 @single_threaded
-def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="auto", progress=False, warm=True):
+def campbell(system: RotorSystem, spins: ArrayLike, n_modes: int = 6, trial_omega: float | None = None,
+             track: bool = True, method: str = "auto", progress: bool = False,
+             warm: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Campbell diagram: damped natural frequencies [rad/s] against spin, (n_spins, n_modes).
 
     For viscous supports this is exact; for frequency-dependent supports use
@@ -725,7 +728,7 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
     wh = np.full((len(spins), n_modes), "", dtype=object)
     n_rot = system.rotor.n_dof if isinstance(system, RotorSystem) else None
     prev, prev_groups = None, None
-    hist = []                 # (spin, eigenvalues, composed shapes) of the branches at the last two spins
+    hist: list[Any] = []                 # (spin, eigenvalues, composed shapes) of the branches at the last two spins
     use_warm = bool(warm) and track and isinstance(system, RotorSystem)
     lay = None
     if use_warm:
@@ -767,7 +770,7 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
             shapes[:, r] = m.shapes[:n_rot, c]
         # the branches' groups at this spin: rows that landed in one degenerate eigenspace
         member = {c: k for k, h in enumerate(clusters(m.eigenvalues)) for c in h}
-        by = {}
+        by: dict[Any, Any] = {}
         for r in range(n_modes):
             by.setdefault(member[target[r]] if r in target else ("none", r), []).append(r)
         prev, prev_groups = shapes, list(by.values())
@@ -779,7 +782,7 @@ def campbell(system, spins, n_modes=6, trial_omega=None, track=True, method="aut
     return out, wh
 
 
-_PENCILS = {}   #: {id(system): (system, PencilFamily)} of the last systems (one entry kept)
+_PENCILS: dict[int, Any] = {}   #: {id(system): (system, PencilFamily)} of the last systems (one entry kept)
 _LAST_CAMPBELL = {"warm": 0, "exact": 0}   #: spins of the last campbell calls solved warm / exactly (diagnostics)
 
 
@@ -854,7 +857,8 @@ def _track_step(system, s, trial_omega, method, m, pool, prev, prev_groups, n_ro
 
 
 @single_threaded
-def auxiliary_campbell(system, spin, trial_omegas, n_modes=6, method="auto"):
+def auxiliary_campbell(system: RotorSystem, spin: float, trial_omegas: ArrayLike, n_modes: int = 6,
+                       method: str = "auto") -> np.ndarray:
     """Auxiliary Campbell (Fig. 5b): damped frequencies [rad/s] with K_c at each trial frequency.
 
     Returns an array (n_trial, n_modes); a true natural frequency is where a curve crosses
@@ -871,7 +875,8 @@ def auxiliary_campbell(system, spin, trial_omegas, n_modes=6, method="auto"):
     return out
 
 
-def crossings(trial_omegas, aux, system=None, spin=None, refine=True, xtol=1e-8):
+def crossings(trial_omegas: ArrayLike, aux: ArrayLike, system: RotorSystem | None = None, spin: float | None = None,
+              refine: bool = True, xtol: float = 1e-8) -> list[tuple[int, float]]:
     """True natural frequencies [rad/s] from an auxiliary Campbell: roots of w_i(W) - W.
 
     Sign changes of w_i(W) - W on the trial grid, refined with Brent's method on the
@@ -886,8 +891,7 @@ def crossings(trial_omegas, aux, system=None, spin=None, refine=True, xtol=1e-8)
         checks.fail("aux", "rad/s", "be an array of real frequencies", checks.describe(aux), kind=checks.InputTypeError)
     aux = aux.astype(float)
     if aux.ndim != 2 or aux.shape[0] != len(trial_omegas):
-        raise ValueError(f"aux [rad/s] must have shape (n_trial, n_modes) with n_trial = {len(trial_omegas)}; "
-                         f"got {aux.shape}")
+        checks.fail("aux", "rad/s", f"have shape (n_trial, n_modes) with n_trial = {len(trial_omegas)}", f"{aux.shape}")
     out = []
     for i in range(aux.shape[1]):
         d = aux[:, i] - trial_omegas
@@ -908,7 +912,8 @@ def crossings(trial_omegas, aux, system=None, spin=None, refine=True, xtol=1e-8)
 
 
 @single_threaded
-def natural_frequencies_fd(system, spin, max_frequency, n_modes=6, n_trial=60):
+def natural_frequencies_fd(system: RotorSystem, spin: float, max_frequency: float, n_modes: int = 6,
+                           n_trial: int = 60) -> np.ndarray:
     """Natural frequencies [rad/s] of a system with frequency-dependent supports at a spin.
 
     Scans the auxiliary Campbell on ``n_trial`` trial frequencies up to ``max_frequency``
@@ -953,7 +958,8 @@ class CampbellSurface:
 
 
 @single_threaded
-def campbell_surface(system, spins, trial_omegas, n_modes=8):
+def campbell_surface(system: RotorSystem, spins: ArrayLike, trial_omegas: ArrayLike,
+                     n_modes: int = 8) -> "CampbellSurface":
     """3D Campbell surface: modal analysis (Eq. 13-17) on a grid of spin x trial frequency.
 
     Parameters
@@ -987,7 +993,8 @@ def campbell_surface(system, spins, trial_omegas, n_modes=8):
     return CampbellSurface(spins, trial, freqs, whirl)
 
 
-def surface_crossings(surface, system=None, refine=False):
+def surface_crossings(surface: "CampbellSurface", system: RotorSystem | None = None,
+                      refine: bool = False) -> list[tuple[Any, ...]]:
     """Natural frequencies (crossings omega_i(Omega) = Omega) at every spin of a surface.
 
     Parameters
@@ -1004,7 +1011,7 @@ def surface_crossings(surface, system=None, refine=False):
 
     Notebook: 05_campbell.ipynb
     """
-    out = []
+    out: list[tuple[Any, ...]] = []
     for i, s in enumerate(surface.spins):
         pts = []
         for mode, x in crossings(surface.trial_omegas, surface.frequencies[i], system=system, spin=s,

@@ -18,6 +18,7 @@ from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg as sla
+from numpy.typing import ArrayLike
 
 from . import checks
 from .system import RotorSystem
@@ -49,11 +50,11 @@ class Response:
     dofs: np.ndarray
 
     @property
-    def amplitude(self):
+    def amplitude(self) -> np.ndarray:
         return np.abs(self.q)
 
     @property
-    def phase(self):
+    def phase(self) -> np.ndarray:
         return np.angle(self.q)
 
 
@@ -64,9 +65,7 @@ def _dynamic_matrix(M, G1, K, omega):
 
 
 def _check_system(system):
-    if not isinstance(system, RotorSystem):
-        raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
-    return system
+    return checks.instance("system", system, RotorSystem)
 
 
 def _compatible(a, b):
@@ -82,7 +81,7 @@ def _outputs(system, probe, dofs, n_max=None):
     if dofs is not None:
         d = np.atleast_1d(checks.finite("dofs", dofs, "-"))
         if d.ndim != 1 or d.size == 0 or np.any(d != np.round(d)) or np.any(d < 0) or np.any(d >= n_max):
-            raise ValueError(f"dofs [-] must be a 1-D list of integer DOF indices in [0, {n_max - 1}]; got {dofs!r}")
+            checks.fail("dofs", "-", f"be a 1-D list of integer DOF indices in [0, {n_max - 1}]", repr(dofs))
         return d.astype(int)
     if probe is None:
         return np.arange(system.n)
@@ -158,7 +157,8 @@ class BandedLayout:
         pi, pj = self.position[np.asarray(i)], self.position[np.asarray(j)]
         b = self.bandwidth
         if np.any(np.abs(pi - pj) > b):
-            raise ValueError("entry outside the band of the composed system")
+            checks.error("i, j must index entries inside the band of the composed system (|position i - position j| "
+                         f"<= bandwidth {b}); got a distance {int(np.max(np.abs(pi - pj)))}")
         return 2 * b + pi - pj, pj
 
     def to_band(self, A):
@@ -225,10 +225,10 @@ class BandedLayout:
         return Z
 
 
-_LAYOUTS = weakref.WeakKeyDictionary()
+_LAYOUTS: "weakref.WeakKeyDictionary[RotorSystem, BandedLayout]" = weakref.WeakKeyDictionary()
 
 
-def banded_layout(system):
+def banded_layout(system: RotorSystem) -> "BandedLayout":
     """The :class:`BandedLayout` of a system, built once per RotorSystem object and cached.
 
     Notebook: 06_modal_response.ipynb
@@ -247,13 +247,14 @@ def _solve_band(lay, zt, rhs):
     b = lay.bandwidth
     _, _, x, info = _zgbsv(b, b, zt.T, rhs, overwrite_ab=True, overwrite_b=True)
     if info > 0:
-        raise ValueError("the dynamic stiffness is singular at a speed omega [rad/s] of the grid (an undamped "
-                         "resonance falls exactly on it); add damping or move the grid")
+        checks.error("the dynamic stiffness is singular at a speed omega [rad/s] of the grid (an undamped "
+                     "resonance falls exactly on it); add damping or move the grid")
     return x
 
 
 @single_threaded
-def response_direct(system, omega, probe=None, dofs=None, method="banded"):
+def response_direct(system: RotorSystem, omega: ArrayLike, probe: float | None = None, dofs: ArrayLike | None = None,
+                    method: str = "banded") -> "Response":
     """Route (2): DOF addition (Eq. (6)-(9), (25)) solved directly at each speed.
 
     Parameters
@@ -297,8 +298,7 @@ def response_direct(system, omega, probe=None, dofs=None, method="banded"):
     _check_system(system)
     omega = checks.speeds("omega", omega)
     system.check_restrained(omega, "the response")
-    if method not in ("banded", "dense"):
-        raise ValueError(f"method must be 'banded' or 'dense'; got {method!r}")
+    checks.one_of("method", method, ("banded", "dense"))
     out = _outputs(system, probe, dofs, n_max=system.n_composed)
     q = np.empty((len(omega), len(out)), dtype=complex)
     if method == "dense":
@@ -320,8 +320,8 @@ def response_direct(system, omega, probe=None, dofs=None, method="banded"):
             for i in range(len(w)):
                 q[a + i] = _solve_band(lay, Z[i], F[i])[pos_out]
     if not np.all(np.isfinite(q)):
-        raise ValueError("response_direct: the response overflowed (non-finite); omega [rad/s] must stay in a "
-                         f"physical range, got up to {float(np.max(omega))!r}")
+        checks.fail("omega", "rad/s", "stay in a physical range", f"up to {float(np.max(omega))!r}",
+                    note=" (response_direct: the response overflowed, non-finite)")
     return Response(omega, q, out)
 
 
@@ -335,7 +335,8 @@ def _normalised_modes(K, Mhat):
 
 
 @single_threaded
-def response_modal_dof(system, omega, probe=None, dofs=None):
+def response_modal_dof(system: RotorSystem, omega: ArrayLike, probe: float | None = None,
+                       dofs: ArrayLike | None = None) -> "Response":
     """Route (1): the paper's DOF-addition modal route, Eq. (26)-(28).
 
     At every speed the composed system's modes are recomputed (K_c depends on Omega),
@@ -380,16 +381,16 @@ class PrimarySystem:
     Notebook: 07_gep_response.ipynb
     """
 
-    def __init__(self, system, reference_stiffness=DEFAULT_REFERENCE):
-        if not isinstance(system, RotorSystem):
-            raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
+    def __init__(self, system: RotorSystem, reference_stiffness: complex = DEFAULT_REFERENCE) -> None:
+        checks.instance("system", system, RotorSystem)
         kr = checks.complex_scalar("reference_stiffness", reference_stiffness, "N/m")
         if not system.supports:
-            raise ValueError("system must have at least one support: the GEP primary system puts its reference "
-                             "springs on the support DOFs (use response_direct for a free-free rotor)")
+            checks.fail("system", None, "have at least one support", "a system without supports",
+                        note=": the GEP primary system puts its reference springs on the support DOFs (use "
+                             "response_direct for a free-free rotor)")
         if not np.isfinite(kr) or abs(kr) == 0 or kr.real <= 0 or abs(kr) > checks.LIMITS["N/m"][1]:
-            raise ValueError(f"reference_stiffness [N/m] must be finite with a positive real part and a magnitude "
-                             f"<= {checks.LIMITS['N/m'][1]!r}; got {kr!r}")
+            checks.fail("reference_stiffness", "N/m", "be finite with a positive real part and a magnitude "
+                        f"<= {checks.LIMITS['N/m'][1]!r}", repr(kr))
         self.system = system
         self.k_ref = kr
         r = system.rotor
@@ -398,10 +399,10 @@ class PrimarySystem:
         sd = system.support_dofs
         self.K[sd, sd] += kr
         self.Mhat = self.M - 1j * self.G1
-        self._modes = None
+        self._modes: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     @single_threaded
-    def modes(self):
+    def modes(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(lam, Theta, Psi) of Eq. (31)-(32), sorted by |lam|, Psi^T Mhat Theta = I."""
         if self._modes is None:
             lam, Theta, Psi = _normalised_modes(self.K, self.Mhat)
@@ -409,7 +410,7 @@ class PrimarySystem:
             self._modes = lam[order], Theta[:, order], Psi[:, order]
         return self._modes
 
-    def biorthogonality_defect(self):
+    def biorthogonality_defect(self) -> tuple[float, float]:
         """max |Psi^T Mhat Theta - I| and max offdiag |Psi^T K Theta| / max |lam| (should be ~1e-12)."""
         lam, Theta, Psi = self.modes()
         A = Psi.T @ self.Mhat @ Theta
@@ -417,7 +418,7 @@ class PrimarySystem:
         off = B - np.diag(np.diag(B))
         return float(np.max(np.abs(A - np.eye(len(lam))))), float(np.max(np.abs(off)) / np.max(np.abs(lam)))
 
-    def banded(self, omega):
+    def banded(self, omega: ArrayLike) -> tuple[np.ndarray, np.ndarray, int]:
         """Z_p(Omega) = K_p - Omega^2 Mhat in LAPACK banded storage, (nf, 2*b+1, n)."""
         n = self.K.shape[0]
         b = 11  # 3-node elements, 4 DOFs per node: couplings within 12 consecutive DOFs
@@ -434,7 +435,7 @@ class PrimarySystem:
                 ab_M[b - k, :n + k] = dM
         return ab_K, ab_M, b
 
-    def solve(self, omega, rhs):
+    def solve(self, omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         """Solve Z_p(Omega_i) X_i = rhs_i for every speed (banded LU). rhs: (nf, n, k)."""
         ab_K, ab_M, b = self.banded(omega)
         X = np.empty(rhs.shape, dtype=complex)
@@ -444,8 +445,10 @@ class PrimarySystem:
 
 
 @single_threaded
-def response_gep_modal(system, omega, probe=None, dofs=None, n_modes=None, max_frequency=None,
-                       reference_stiffness=DEFAULT_REFERENCE, primary=None, residual=False):
+def response_gep_modal(system: RotorSystem, omega: ArrayLike, probe: float | None = None, dofs: ArrayLike | None = None,
+                       n_modes: int | None = None, max_frequency: float | None = None,
+                       reference_stiffness: complex = DEFAULT_REFERENCE, primary: "PrimarySystem | None" = None,
+                       residual: bool = False) -> "Response":
     """Route (3): GEP in the primary system's modal basis, Eq. (33)-(36).
 
     D(Omega) = -Omega^2 I + Lambda + Psi^T (K_eq(Omega) - K_ref) Theta, Q = Theta D^-1 Psi^T F.
@@ -476,7 +479,8 @@ def response_gep_modal(system, omega, probe=None, dofs=None, n_modes=None, max_f
     system.check_restrained(omega, "the response")
     out = _outputs(system, probe, dofs)
     if primary is not None and not (isinstance(primary, PrimarySystem) and _compatible(primary.system, system)):
-        raise ValueError("primary must be a PrimarySystem built on the same rotor and support nodes as system")
+        checks.fail("primary", None, "be a PrimarySystem built on the same rotor and support nodes as system",
+                    type(primary).__name__ if not isinstance(primary, PrimarySystem) else "one built on another system")
     prim = primary if primary is not None else PrimarySystem(system, reference_stiffness)
     if max_frequency is not None:
         max_frequency = checks.positive_scalar("max_frequency", max_frequency, "rad/s")
@@ -488,7 +492,8 @@ def response_gep_modal(system, omega, probe=None, dofs=None, n_modes=None, max_f
     elif max_frequency is not None:
         keep = np.nonzero(np.sqrt(np.abs(lam)) <= max_frequency)[0]
         if len(keep) == 0:
-            raise ValueError("max_frequency [rad/s] keeps no mode; raise it")
+            checks.error(f"max_frequency [rad/s] keeps no mode (the lowest primary mode is at "
+                         f"{float(np.sqrt(np.min(np.abs(lam)))):.6g} rad/s); raise it; got {max_frequency!r}")
     else:
         keep = np.arange(len(lam))
     lam, Theta, Psi = lam[keep], Theta[:, keep], Psi[:, keep]
@@ -571,7 +576,8 @@ class LowRankGEP:
     """
 
     @single_threaded
-    def __init__(self, system, omega, probe=None, dofs=None, reference_stiffness=DEFAULT_REFERENCE):
+    def __init__(self, system: RotorSystem, omega: ArrayLike, probe: float | None = None, dofs: ArrayLike | None = None,
+                 reference_stiffness: complex = DEFAULT_REFERENCE) -> None:
         self.system = system
         self.omega = checks.speeds("omega", omega)
         self.primary = PrimarySystem(system, reference_stiffness)
@@ -623,7 +629,7 @@ class LowRankGEP:
                                           self._HOf[:, :, 0].T.copy(), self._HOf[:, :, 1].T.copy())
 
     @property
-    def forward_coefficients(self):
+    def forward_coefficients(self) -> tuple[np.ndarray, ...] | None:
         """The design-independent forward-whirl coefficients of two isotropic supports on the grid
         (:class:`ForwardCoefficients`), or None when the reduction does not apply
         (``forward_ok`` is False or the system does not have exactly two supports).
@@ -633,7 +639,7 @@ class LowRankGEP:
         return self._h if self.forward_ok else None
 
     @single_threaded
-    def solve_blocks(self, S):
+    def solve_blocks(self, S: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Response for support stiffness blocks S (nf, s, 2, 2) [N/m].
 
         Returns (q_out (nf, o), q_support (nf, r)).
@@ -641,8 +647,7 @@ class LowRankGEP:
         S = checks.complex_bounded("S", S, "N/m")
         nf, s = len(self.omega), self.r // 2
         if S.shape != (nf, s, 2, 2):
-            raise ValueError(f"S [N/m] must have shape (n_speeds, n_supports, 2, 2) = {(nf, s, 2, 2)}; "
-                             f"got {S.shape}")
+            checks.fail("S", "N/m", f"have shape (n_speeds, n_supports, 2, 2) = {(nf, s, 2, 2)}", f"{S.shape}")
         Sp = np.zeros((nf, self.r, self.r), dtype=complex)
         for j in range(s):
             Sp[:, 2 * j:2 * j + 2, 2 * j:2 * j + 2] = S[:, j] - self.k_ref * np.eye(2)
@@ -653,17 +658,15 @@ class LowRankGEP:
         return q, xU
 
     @single_threaded
-    def solve_isotropic(self, k):
+    def solve_isotropic(self, k: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Fast path for isotropic supports: k (nf, s) complex scalar stiffnesses [N/m].
 
         Returns (q_out (nf, o), q_support (nf, r)).
         """
         k = checks.complex_bounded("k", k, "N/m")
         if k.shape != (len(self.omega), self.r // 2):
-            raise ValueError(f"k [N/m] must have shape (n_speeds, n_supports) = {(len(self.omega), self.r // 2)}; "
-                             f"got {k.shape}")
-        if not np.all(np.isfinite(k)):
-            raise ValueError("k [N/m] must be finite (no NaN or inf)")
+            checks.fail("k", "N/m", f"have shape (n_speeds, n_supports) = {(len(self.omega), self.r // 2)}",
+                        f"{k.shape}")
         if self.forward_ok:
             return self._solve_forward(k)
         sp = np.repeat(k - self.k_ref, 2, axis=1)                # (nf, r)
@@ -688,14 +691,15 @@ class LowRankGEP:
         xU = y[:, None] * self._E[:, 0][None, :]
         return q, xU
 
-    def forward_two_supports(self, s0, s1):
+    def forward_two_supports(self, s0: ArrayLike, s1: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Closed-form 2x2 forward-whirl solve for two isotropic supports.
 
         s0, s1 : (..., nf) support stiffness minus k_ref [N/m] (any leading batch shape).
         Returns the forward support coordinates y0, y1 (..., nf) and the outputs (..., o, nf).
         """
         if self._h is None:
-            raise ValueError("forward_two_supports needs a system with exactly two supports; use solve_blocks")
+            checks.error(f"forward_two_supports needs a system with exactly two supports; this one has {self.r // 2} "
+                         "(use solve_blocks)")
         s0, s1 = checks.complex_bounded("s0", s0, "N/m"), checks.complex_bounded("s1", s1, "N/m")
         for name, v in (("s0", s0), ("s1", s1)):
             if v.ndim == 0 or v.shape[-1] != len(self.omega):
@@ -709,24 +713,24 @@ class LowRankGEP:
         q = self.h0.T - (o0 * (s0 * y0)[..., None, :] + o1 * (s1 * y1)[..., None, :])
         return y0, y1, q
 
-    def peak_isotropic(self, k):
+    def peak_isotropic(self, k: ArrayLike) -> float:
         """max over the grid and the outputs of |q| [m] for isotropic support stiffnesses k (nf, s)."""
         q, _ = self.solve_isotropic(k)
         return float(np.sqrt(np.max(q.real ** 2 + q.imag ** 2)))
 
     @single_threaded
-    def response(self, system=None):
+    def response(self, system: RotorSystem | None = None) -> "Response":
         """Response of ``system`` (default: the one given) on the grid, as a :class:`Response`."""
         system = self.system if system is None else _check_system(system)
         if system is not self.system and not _compatible(system, self.system):
-            raise ValueError("system must share the rotor, support nodes and unbalances of the LowRankGEP's system "
-                             "(its receptances are precomputed); build a new LowRankGEP")
+            checks.fail("system", None, "share the rotor, support nodes and unbalances of the LowRankGEP's system",
+                        "another system", note=" (its receptances are precomputed); build a new LowRankGEP")
         S = system.support_stiffness_blocks(self.omega)
         q, _ = self.solve_blocks(S)
         return Response(self.omega, q, self.out)
 
 
-def transmissibility(system, omega, q_rotor, direction="z"):
+def transmissibility(system: RotorSystem, omega: ArrayLike, q_rotor: ArrayLike, direction: str = "z") -> np.ndarray:
     """Transmissibility of each support: |F_T,j| / |sum m_k e_k Omega^2 e^{i phi_k}|, (nf, s).
 
     Parameters
@@ -744,14 +748,13 @@ def transmissibility(system, omega, q_rotor, direction="z"):
     """
     _check_system(system)
     omega = checks.speeds("omega", omega, allow_zero=False)
-    if direction not in ("x", "z"):
-        raise ValueError(f"direction must be 'x' or 'z'; got {direction!r}")
+    checks.one_of("direction", direction, ("x", "z"))
     k = 0 if direction == "x" else 1
     q_rotor = checks.finite_complex("q_rotor", q_rotor, "m")
     r = len(system.support_dofs)
     if q_rotor.ndim != 2 or q_rotor.shape[0] != len(omega) or q_rotor.shape[1] not in (system.n, r):
-        raise ValueError(f"q_rotor [m] must have shape ({len(omega)}, {system.n}) (all rotor DOFs) or "
-                         f"({len(omega)}, {r}) (support DOFs); got {q_rotor.shape}")
+        checks.fail("q_rotor", "m", f"have shape ({len(omega)}, {system.n}) (all rotor DOFs) or "
+                    f"({len(omega)}, {r}) (support DOFs)", f"{q_rotor.shape}")
     if q_rotor.shape[1] == system.n:
         qs = q_rotor[:, system.support_dofs]
     else:

@@ -112,6 +112,7 @@ from scipy.linalg.lapack import dgehrd, dormqr, zgbtrf, zgbtrs
 
 from . import checks
 from .modal import Modes, _whirl
+from .optimize import SEED  # the Newton start vectors' seed (results are deterministic)
 from .system import RotorSystem
 from .threads import single_threaded
 
@@ -130,7 +131,6 @@ CLUSTER = 1e-8         #: relative distance under which two eigenvalues are one 
 INDEPENDENT = 1e-3     #: eigenvector part outside the cluster's span that makes it a new (multiple) eigenvector
 N_CAUCHY = 8           #: points of the Cauchy-integral derivative of the springs
 R_CAUCHY = 0.02        #: its radius relative to |s| (truncation ~ R_CAUCHY^N_CAUCHY, rounding ~ eps / R_CAUCHY)
-SEED = 20150508        #: seed of the Newton start vectors (results are deterministic)
 ENERGY_CHECK = 1e-8     #: largest backward error of a mode handed to energy_balance on its system [-]
 MAX_COUNT_POINTS = 500_000  #: most phase samples the count of one region may need (~0.5 kB each: ~0.25 GB, ~3 s)
 
@@ -178,8 +178,8 @@ class ComplexModes(Modes):
     Notebook: 11_stability.ipynb
     """
 
-    converged: np.ndarray = None
-    residuals: np.ndarray = None
+    converged: np.ndarray | None = None
+    residuals: np.ndarray | None = None
     count: int = 0
     count_contour: int = 0
     n_found_contour: int = 0
@@ -187,12 +187,12 @@ class ComplexModes(Modes):
     strips: list = field(default_factory=list)
 
     @property
-    def log_decrement(self):
+    def log_decrement(self) -> np.ndarray:
         """Logarithmic decrement delta = 2 pi zeta / sqrt(1 - zeta^2) = -2 pi Re s / Im s [-]."""
         return self.log_dec
 
     @property
-    def complete(self):
+    def complete(self) -> bool:
         """True when the argument-principle count equals the number found and all converged."""
         return (self.count == len(self.eigenvalues) and self.count_contour == self.n_found_contour
                 and bool(np.all(self.converged)))
@@ -226,8 +226,8 @@ class _Springs:
                 i += 1
         if not np.all(np.isfinite(out)):
             bad = z[~np.isfinite(out).reshape(z.shape + (-1,)).all(axis=-1)]
-            raise ValueError(f"a support spring's laplace(s, spin) [N/m] is not finite at s = {bad.flat[0]!r} 1/s "
-                             f"({bad.size} points): its continuation has a singularity there")
+            checks.error(f"a support spring's laplace(s, spin) [N/m] is not finite at s = {bad.flat[0]!r} 1/s "
+                         f"({bad.size} points): its continuation has a singularity there")
         return out
 
     def derivatives(self, z):
@@ -392,8 +392,10 @@ class _Reduced:
             LK = np.linalg.cholesky(Kp)
             LM = np.linalg.cholesky(rotor.M)
         except np.linalg.LinAlgError:
-            raise ValueError("complex_modes needs a rotor whose mass matrix is positive definite and whose stiffness "
-                             "is positive definite once held at two nodes (a connected shaft)") from None
+            LK = LM = None
+        if LK is None or LM is None:
+            checks.error("complex_modes needs a rotor whose mass matrix is positive definite and whose stiffness "
+                         "is positive definite once held at two nodes (a connected shaft)")
         X = sla.solve_triangular(LM, LK, lower=True)                       # L_M^-1 L_K
         Y = sla.solve_triangular(LM, rotor.G, lower=True)
         Gh = sla.solve_triangular(LM, Y.T, lower=True).T                   # L_M^-1 G L_M^-T
@@ -482,8 +484,8 @@ class _Reduced:
             done[id(sup)] = (S, ph_j)
         dK[:, np.arange(self.r), np.arange(self.r)] -= self.kref
         if not np.all(np.isfinite(dK)):
-            raise ValueError("a support's Laplace-domain stiffness [N/m] is not finite on the search contour; "
-                             "its continuation has a singularity in the region")
+            checks.error("a support's Laplace-domain stiffness [N/m] is not finite on the search contour; "
+                         "its continuation has a singularity in the region")
         F = self.eye + dK @ H
         phase += np.angle(np.linalg.det(F))
         if len(near):
@@ -865,7 +867,7 @@ def _levels(y_lo, y_hi, t, avoid):
 
 # ====================================================================== public API
 @single_threaded
-def count_points_estimate(f_min_hz, f_max_hz, zeta_max):
+def count_points_estimate(f_min_hz: float, f_max_hz: float, zeta_max: float) -> float:
     """Phase samples [-] the argument-principle count of :func:`complex_modes` needs, before bisection.
 
     Along each slanted edge |Re s| = t Im s the samples are spaced geometrically, about
@@ -897,7 +899,8 @@ def count_points_estimate(f_min_hz, f_max_hz, zeta_max):
     return 2.0 * per_edge + 4.0 * N_COUNT
 
 
-def complex_modes(system, spin, f_max_hz, zeta_max=0.5, f_min_hz=1.0):
+def complex_modes(system: RotorSystem, spin: float, f_max_hz: float, zeta_max: float = 0.5,
+                  f_min_hz: float = 1.0) -> "ComplexModes":
     """Every eigenvalue of the free vibration with f_min <= Im s / 2 pi <= f_max and |zeta| <= zeta_max.
 
     Solves the nonlinear eigenproblem T_c(s) q = [s^2 M_c + s spin G_c + K_c(s)] q = 0 of the
@@ -940,16 +943,12 @@ def complex_modes(system, spin, f_max_hz, zeta_max=0.5, f_min_hz=1.0):
 
     Notebook: 11_stability.ipynb
     """
-    if not isinstance(system, RotorSystem):
-        raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
-    spin_a = checks.speeds("spin", spin)
-    if spin_a.size != 1:
-        raise ValueError(f"spin [rad/s] must be a single speed; got {spin_a.size} values")
-    spin = float(spin_a[0])
+    checks.instance("system", system, RotorSystem)
+    spin = checks.one_speed("spin", spin)
     f_min_hz = checks.positive_scalar("f_min_hz", f_min_hz, "Hz", bounds=(1e-3, checks.MAX_SPEED / (2 * np.pi)))
     f_max_hz = checks.real_scalar("f_max_hz", f_max_hz, "Hz", high=checks.MAX_SPEED / (2 * np.pi))
     if not f_max_hz > f_min_hz:
-        raise ValueError(f"f_max_hz [Hz] must be > f_min_hz = {f_min_hz!r} Hz; got {f_max_hz!r}")
+        checks.fail("f_max_hz", "Hz", f"be > f_min_hz = {f_min_hz!r} Hz", repr(f_max_hz))
     zeta_max = checks.in_range("zeta_max", zeta_max, "-", 0.0, 1.0)
     # every support must be continuable: fail early, naming it
     for _, sup in system.supports:
@@ -1063,7 +1062,7 @@ def _circular_whirl(system, bd, lam, V, res):
 
 
 @single_threaded
-def energy_balance(system, modes):
+def energy_balance(system: RotorSystem, modes: "ComplexModes") -> dict[str, np.ndarray]:
     """Energy identity (4) of the module docstring for each mode of ``modes``.
 
     For the modal motion q e^{s t}: E = (|s|^2 q^H M_c q + q^H K_r q) / 2 (kinetic + rotor strain,
@@ -1086,14 +1085,12 @@ def energy_balance(system, modes):
 
     Notebook: 11_stability.ipynb
     """
-    if not isinstance(system, RotorSystem):
-        raise ValueError(f"system must be a RotorSystem; got {type(system).__name__}")
-    if not isinstance(modes, ComplexModes):
-        raise ValueError(f"modes must be a ComplexModes (from complex_modes); got {type(modes).__name__}")
+    checks.instance("system", system, RotorSystem)
+    checks.instance("modes", modes, ComplexModes, "a ComplexModes (from complex_modes)")
     s = modes.eigenvalues
     if modes.shapes.shape != (system.n_composed, len(s)):
-        raise ValueError(f"modes must be complex_modes of this system: their shapes have {modes.shapes.shape[0]} DOFs, "
-                         f"the system has {system.n_composed}")
+        checks.fail("modes", None, f"be complex_modes of this system: their shapes have {modes.shapes.shape[0]} DOFs, "
+                    f"the system has {system.n_composed}")
     Mc, Gc, Kc = system.composed_laplace(s, modes.spin)
     n = system.n
     # the modes must be eigenpairs of this system at modes.spin (not of another design or spin)
@@ -1103,9 +1100,9 @@ def energy_balance(system, modes):
                                           + np.abs(s[i]) * modes.spin * np.abs(Gc).sum(0).max()
                                           + np.abs(Kc[i]).sum(0).max()) * np.linalg.norm(q, 1))
         if not be <= ENERGY_CHECK:
-            raise ValueError(f"modes must be complex_modes of this system at spin {modes.spin!r} rad/s: mode {i} "
-                             f"({s[i].imag / (2 * np.pi):.4g} Hz) has a backward error {be:.1e} on it "
-                             f"(> {ENERGY_CHECK:g}); were they computed for another system, design or spin?")
+            checks.fail("modes", None, f"be complex_modes of this system at spin {modes.spin!r} rad/s",
+                        f"mode {i} ({s[i].imag / (2 * np.pi):.4g} Hz) with a backward error {be:.1e} on it "
+                        f"(> {ENERGY_CHECK:g}); were they computed for another system, design or spin?")
     Kr = np.zeros_like(Mc)
     Kr[:n, :n] = system.rotor.K
     E = np.empty(len(s))

@@ -452,7 +452,8 @@ SUPPORT_CASES = {
     "journal spin nan": (lambda: short_bearing(spin=[10.0, NAN], **JOURNAL),
                          r"spin \[rad/s\] must be finite \(no NaN or inf\); got nan at index 1"),
     "journal spin empty": (lambda: short_bearing(spin=[], **JOURNAL), r"spin \[rad/s\] must hold at least one value"),
-    "journal unrepresentable": (lambda: short_bearing(spin=1e-300, **JOURNAL), r"must be in \(1e-150, 1e150\); got .* \(spin 1e-300 rad/s"),
+    "journal unrepresentable": (lambda: short_bearing(spin=1e-300, **JOURNAL),
+                                r"must be in \(1e-150, 1e150\); got .* \(spin 1e-300 rad/s"),
 }
 
 
@@ -478,7 +479,8 @@ ANALYSIS_CASES = {
     "dofs internal on gep": (lambda: response_gep_modal(small_system(), [10.0], dofs=[37]),
                              r"dofs \[-\] .* in \[0, 35\]"),
     "dofs nan": (lambda: LowRankGEP(small_system(), [10.0], dofs=[NAN]), r"dofs \[-\] must be finite"),
-    "n_modes 0": (lambda: response_gep_modal(small_system(), [10.0], n_modes=0), r"n_modes \[-\] must be an integer in \[1, 36\]"),
+    "n_modes 0": (lambda: response_gep_modal(small_system(), [10.0], n_modes=0),
+                  r"n_modes \[-\] must be an integer in \[1, 36\]"),
     "n_modes too many": (lambda: response_gep_modal(small_system(), [10.0], n_modes=37), r"n_modes \[-\] .* \[1, 36\]"),
     "n_modes fractional": (lambda: response_gep_modal(small_system(), [10.0], n_modes=2.5), r"n_modes \[-\] must be an integer"),
     "max_frequency keeps none": (lambda: response_gep_modal(small_system(), [10.0], max_frequency=1e-3),
@@ -487,7 +489,8 @@ ANALYSIS_CASES = {
     "primary other system": (lambda: response_gep_modal(small_system(), [10.0],
                                                         primary=PrimarySystem(paper.system("didactic", "roller"))),
                              r"primary must be a PrimarySystem built on the same rotor"),
-    "reference zero": (lambda: PrimarySystem(small_system(), 0.0), r"reference_stiffness \[N/m\] must be finite with a positive real part"),
+    "reference zero": (lambda: PrimarySystem(small_system(), 0.0),
+                       r"reference_stiffness \[N/m\] must be finite with a positive real part"),
     "reference negative": (lambda: LowRankGEP(small_system(), [10.0], reference_stiffness=-1e7 + 1j),
                            r"reference_stiffness \[N/m\]"),
     "reference string": (lambda: PrimarySystem(small_system(), "stiff"), r"reference_stiffness \[N/m\] must be a complex"),
@@ -546,7 +549,8 @@ OPT_CASES = {
     "batch not callable": (lambda: hybrid_minimize(lambda x: 0.0, [(0.0, 1.0)], batch=1.0), r"batch must be callable"),
     "penalty not callable": (lambda: hybrid_minimize(lambda x: 0.0, [(0.0, 1.0)], penalty=1.0),
                              r"penalty must be callable"),
-    "popsize": (lambda: hybrid_minimize(lambda x: 0.0, [(0.0, 1.0)], popsize=0), r"popsize \[-\] must be an integer in \[1, 1000\]"),
+    "popsize": (lambda: hybrid_minimize(lambda x: 0.0, [(0.0, 1.0)], popsize=0),
+                r"popsize \[-\] must be an integer in \[1, 1000\]"),
     "maxiter": (lambda: hybrid_minimize(lambda x: 0.0, [(0.0, 1.0)], maxiter=2.5), r"maxiter \[-\] must be an integer"),
     "tol": (lambda: hybrid_minimize(lambda x: 0.0, [(0.0, 1.0)], tol=-1.0), r"tol \[-\] must be >= 0"),
     "local_xatol": (lambda: hybrid_minimize(lambda x: 0.0, [(0.0, 1.0)], local_xatol=NAN), r"local_xatol \[-\] must be finite"),
@@ -573,7 +577,8 @@ def test_paper_design_bounds_are_ordered():
 PAPER_CASES = {
     "rotor case": (lambda: paper.rotor("big"), r"case must be one of \('didactic', 'commercial'\)"),
     "system case": (lambda: paper.system("big", "roller"), r"case must be one of"),
-    "system kind": (lambda: paper.system("didactic", "magnetic"), r"kind must be one of \('roller', 'roller_sheet', 've', 'journal'"),
+    "system kind": (lambda: paper.system("didactic", "magnetic"),
+                    r"kind must be one of \('roller', 'roller_sheet', 've', 'journal'"),
     "system no design": (lambda: paper.system("didactic", "ve"), r"design \(h1 \[m\], h2 \[m\], m \[kg\]\) is needed"),
     "system design length": (lambda: paper.system("didactic", "ve", design=(5e-3, 5e-3)),
                              r"design must be \(h1 \[m\], h2 \[m\], m \[kg\]\), shape \(3,\)"),
@@ -656,7 +661,7 @@ def test_objective_batch_reports_the_bad_member():
     assert msg.endswith("got nan")
 
 
-# ---------------------------------------------------------------------- the cases of issue 10, one by one
+# ---------------------------------------------------------------------- the reported silent-answer cases, one by one
 ISSUE_CASES = {
     # complex where real is meant: a numpy complex stiffness used to lose its imaginary part (ComplexWarning)
     "complex stiffness": (lambda: LinearSpring(np.complex128(1e7 + 1e5j)), r"^kxx \[N/m\] must be real"),

@@ -1,4 +1,4 @@
-"""Speed on a general rotor (not the paper's): today's dense reference paths against the new ones.
+"""The ``general`` section of ``python -m rotorlib.bench``: a general rotor, the dense paths against the fast ones.
 
 The rotor (:func:`general_system`): a 1 m, 50 mm steel shaft in 40 Timoshenko elements
 (81 nodes, 324 DOFs), two rigid discs, two linear bearings (one of them anisotropic) with
@@ -28,6 +28,8 @@ import subprocess
 import sys
 import time
 import tracemalloc
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -38,7 +40,8 @@ from ..rotor import Disc, Rotor, ShaftSection
 from ..supports import LinearBearing
 from ..system import RotorSystem, Unbalance
 from ..threads import single_threaded
-from .bench import _stats, _timed
+from .registry import Options, register
+from .timing import format_seconds, stats, timed
 
 SHAFT_LENGTH = 1.0       #: m
 SHAFT_DIAMETER = 0.05    #: m
@@ -47,7 +50,7 @@ SPEED_RANGE = (10.0, 3000.0)   #: rad/s, unbalance-response grid (about 95 .. 28
 SPIN_RANGE = (0.0, 1500.0)     #: rad/s, Campbell spins (0 .. 14300 rpm)
 
 
-def general_system(n_elements=40):
+def general_system(n_elements: int = 40) -> RotorSystem:
     """The bench's general rotor on two linear bearings, as a RotorSystem.
 
     Steel shaft (E = 210 GPa, nu = 0.3, rho = 7850 kg/m^3) of SHAFT_LENGTH and SHAFT_DIAMETER;
@@ -81,7 +84,7 @@ def general_system(n_elements=40):
     return RotorSystem(r, sup, [Unbalance(0.3, 1e-4), Unbalance(0.7, 1e-4, 1.0)])
 
 
-def _peak_memory(fun):
+def _peak_memory(fun: Callable[[], object]) -> int:
     """Peak traced memory [bytes] of one call (tracemalloc; NumPy reports its buffers)."""
     tracemalloc.start()
     try:
@@ -94,7 +97,7 @@ def _peak_memory(fun):
     return int(peak - base)
 
 
-def import_time(runs=5):
+def import_time(runs: int = 5) -> list[float]:
     """Wall time [s] of ``import rotorlib`` in fresh interpreters (list of ``runs`` times).
 
     Notebook: 07_gep_response.ipynb
@@ -109,7 +112,8 @@ def import_time(runs=5):
 
 
 @single_threaded
-def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, import_runs=None, memory=True):
+def run_general(runs: int = 5, n_elements: int = 40, n_speeds: int = 1000, n_spins: int = 61, n_modes: int = 6,
+                import_runs: int | None = None, memory: bool = True) -> dict[str, Any]:
     """Time today's dense paths against the banded / shift-invert ones on :func:`general_system`.
 
     Parameters
@@ -149,7 +153,7 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
     omega = np.linspace(*SPEED_RANGE, n_speeds)
     spins = np.linspace(*SPIN_RANGE, n_spins)
     spin1 = 0.5 * SPIN_RANGE[1]
-    res = {"settings": {"runs": runs, "n_speeds": n_speeds, "speed_range_rad_s": list(SPEED_RANGE),
+    res: dict[str, Any] = {"settings": {"runs": runs, "n_speeds": n_speeds, "speed_range_rad_s": list(SPEED_RANGE),
                         "n_spins": n_spins, "spin_range_rad_s": list(SPIN_RANGE), "n_modes": n_modes,
                         "modal_spin_rad_s": spin1, "timer": "time.perf_counter, in process, medians",
                         "memory": "tracemalloc peak of one call (NumPy buffers)"},
@@ -158,38 +162,38 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
            "tasks": {}}
 
     # ---------------------------------------------------------------- unbalance response
-    def resp(method):
+    def resp(method: str) -> Callable[[], Any]:
         return lambda: response_direct(s, omega, method=method)
-    t_new, r_new = _timed(resp("banded"), runs)
-    t_old, r_old = _timed(resp("dense"), runs)
+    t_new, r_new = timed(resp("banded"), runs)
+    t_old, r_old = timed(resp("dense"), runs)
     diff = float(np.max(np.abs(r_new.q - r_old.q)) / np.max(np.abs(r_old.q)))
-    task = {"label": f"unbalance response, {n_speeds} speeds (all DOFs)", "today": _stats(t_old),
-            "new": _stats(t_new), "accuracy": {"max_rel_diff": diff}}
+    task: dict[str, Any] = {"label": f"unbalance response, {n_speeds} speeds (all DOFs)", "today": stats(t_old),
+            "new": stats(t_new), "accuracy": {"max_rel_diff": diff}}
     if memory:
         task["today"]["peak_memory_bytes"] = _peak_memory(resp("dense"))
         task["new"]["peak_memory_bytes"] = _peak_memory(resp("banded"))
     res["tasks"]["response"] = task
 
     # ---------------------------------------------------------------- modal analysis, one speed
-    def modes(method):
+    def modes(method: str) -> Callable[[], Any]:
         return lambda: modal_analysis(s, spin1, n_modes=n_modes, method=method)
     modes("shift-invert")()                          # warm-up (layout cache, LAPACK handles)
-    t_new, m_new = _timed(modes("shift-invert"), runs)
-    t_old, m_old = _timed(modes("dense"), runs)
+    t_new, m_new = timed(modes("shift-invert"), runs)
+    t_old, m_old = timed(modes("dense"), runs)
     res["tasks"]["modal"] = {
-        "label": f"modal analysis, one speed, {n_modes} modes", "today": _stats(t_old), "new": _stats(t_new),
+        "label": f"modal analysis, one speed, {n_modes} modes", "today": stats(t_old), "new": stats(t_new),
         "accuracy": {"max_rel_diff_eigenvalues": float(np.max(np.abs(m_new.eigenvalues / m_old.eigenvalues - 1))),
                      "whirl_equal": m_new.whirl == m_old.whirl}}
 
     # ---------------------------------------------------------------- Campbell
-    def camp(method, track):
+    def camp(method: str, track: bool) -> Callable[[], Any]:
         return lambda: campbell(s, spins, n_modes=n_modes, method=method, track=track)
-    t_new, (f_new, _) = _timed(camp("shift-invert", True), runs)
-    t_old, (f_old, _) = _timed(camp("dense", False), runs)
+    t_new, (f_new, _) = timed(camp("shift-invert", True), runs)
+    t_old, (f_old, _) = timed(camp("dense", False), runs)
     same_set = float(np.max(np.abs(np.sort(f_new, axis=1) / f_old - 1)))
     f_exact, _ = campbell(s, spins, n_modes=n_modes, method="shift-invert", track=True, warm=False)
     res["tasks"]["campbell"] = {
-        "label": f"Campbell, {n_spins} speeds, {n_modes} modes", "today": _stats(t_old), "new": _stats(t_new),
+        "label": f"Campbell, {n_spins} speeds, {n_modes} modes", "today": stats(t_old), "new": stats(t_new),
         "accuracy": {"max_rel_diff_sorted_frequencies": same_set,
                      "max_rel_diff_warm_vs_exact_tracked": float(np.max(np.abs(f_new / f_exact - 1)))},
         "note": "today: dense eig, columns sorted by frequency; new: warm-started continuation from the previous "
@@ -199,14 +203,14 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
     # (a smaller rotor must never be slower than a larger one: the warm start has no size cliff)
     s_half = general_system(max(6, n_elements // 2))
 
-    def camp_half(method, track, warm=True):
+    def camp_half(method: str, track: bool, warm: bool = True) -> Callable[[], Any]:
         return lambda: campbell(s_half, spins, n_modes=n_modes, method=method, track=track, warm=warm)
-    t_new, (f_new, _) = _timed(camp_half("shift-invert", True), runs)
-    t_old, (f_old, _) = _timed(camp_half("dense", False), runs)
-    _, (f_exact, _) = _timed(camp_half("shift-invert", True, warm=False), 1)
+    t_new, (f_new, _) = timed(camp_half("shift-invert", True), runs)
+    t_old, (f_old, _) = timed(camp_half("dense", False), runs)
+    _, (f_exact, _) = timed(camp_half("shift-invert", True, warm=False), 1)
     res["tasks"]["campbell_coarse"] = {
         "label": f"Campbell, {n_spins} speeds, {n_modes} modes, {s_half.rotor.n_elements} elements "
-                 f"({s_half.n_composed} DOFs)", "today": _stats(t_old), "new": _stats(t_new),
+                 f"({s_half.n_composed} DOFs)", "today": stats(t_old), "new": stats(t_new),
         "accuracy": {"max_rel_diff_sorted_frequencies": float(np.max(np.abs(np.sort(f_new, axis=1) / f_old - 1))),
                      "max_rel_diff_warm_vs_exact_tracked": float(np.max(np.abs(f_new / f_exact - 1)))},
         "note": "today: dense eig, columns sorted; new: warm-started continuation (rotorlib.continuation), tracked"}
@@ -216,12 +220,12 @@ def run_general(runs=5, n_elements=40, n_speeds=1000, n_spins=61, n_modes=6, imp
         if "peak_memory_bytes" in v["new"]:
             v["memory_ratio"] = v["today"]["peak_memory_bytes"] / max(v["new"]["peak_memory_bytes"], 1)
     if import_runs:
-        res["import"] = _stats(import_time(import_runs))
+        res["import"] = stats(import_time(import_runs))
     res["wall_time_s"] = time.perf_counter() - t0
     return res
 
 
-def format_general(result):
+def format_general(result: dict[str, Any]) -> str:
     """Markdown table of :func:`run_general`: today vs new, medians, ratios, memory.
 
     Notebook: 07_gep_response.ipynb
@@ -231,13 +235,10 @@ def format_general(result):
              f"medians of {result['settings']['runs']} runs, one process.", "",
              "| task | today (dense) | new | today / new | accuracy |", "|---|---|---|---|---|"]
 
-    def t(x):
-        return f"{x * 1e3:.1f} ms" if x < 1 else f"{x:.2f} s"
-
     for v in result["tasks"].values():
         acc = ", ".join(f"{k} {val:.1e}" if isinstance(val, float) else f"{k} {val}"
                         for k, val in v["accuracy"].items())
-        old, new = t(v["today"]["median_s"]), t(v["new"]["median_s"])
+        old, new = format_seconds(v["today"]["median_s"]), format_seconds(v["new"]["median_s"])
         if "peak_memory_bytes" in v["new"]:
             old += f", {v['today']['peak_memory_bytes'] / 2 ** 20:.0f} MiB"
             new += f", {v['new']['peak_memory_bytes'] / 2 ** 20:.1f} MiB"
@@ -246,9 +247,11 @@ def format_general(result):
             ratio += f" (memory {v['memory_ratio']:.0f}x)"
         lines.append(f"| {v['label']} | {old} | {new} | {ratio} | {acc} |")
     if "import" in result:
-        lines.append(f"| import rotorlib | {t(result['import']['median_s'])} | (same) | - | - |")
+        lines.append(f"| import rotorlib | {format_seconds(result['import']['median_s'])} | (same) | - | - |")
     return "\n".join(lines)
 
 
-if __name__ == "__main__":  # pragma: no cover - manual use; the lead wires it into python -m rotorlib.bench
-    print(format_general(run_general(runs=int(sys.argv[1]) if len(sys.argv) > 1 else 5)))
+@register("general", order=20, help="a 324-DOF general rotor: dense paths against banded response and shift-invert modes")
+def _section(options: Options) -> tuple[dict, str]:
+    res = run_general(runs=min(options.runs, 3))
+    return res, format_general(res)

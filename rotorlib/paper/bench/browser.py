@@ -23,6 +23,8 @@ import os
 import pathlib
 import platform
 
+from ... import checks
+
 FILE_NAME = "browser-latency.json"  #: written by tests/test_browser.py
 TARGET_MS = 100.0  #: ms, goal for the median latency of every control (notebook 10, section 5)
 
@@ -93,8 +95,10 @@ def provenance_text(data, now=None):
     Examples
     --------
     >>> d = {"schema": 1, "created": None, "latency_ms": {"voila": {"h1": {"median_ms": 50.0, "moves": 2}}}}
-    >>> provenance_text(d)
-    'Measured by tests/test_browser.py at an unrecorded time on an unrecorded machine -- not known to be this machine; 0 of 1 medians over the 100 ms target.'
+    >>> for part in provenance_text(d).split("; "):
+    ...     print(part)
+    Measured by tests/test_browser.py at an unrecorded time on an unrecorded machine -- not known to be this machine
+    0 of 1 medians over the 100 ms target.
 
     Notebook: 10_explorer.ipynb
     """
@@ -154,13 +158,15 @@ def read_browser_latency(path=None):
     if p.is_dir():
         p = p / FILE_NAME
     if not p.exists():
-        raise ValueError(f"path must name an existing {FILE_NAME} (written by `pytest -m browser`); got {str(p)!r}")
+        checks.fail("path", None, f"name an existing {FILE_NAME} (written by `pytest -m browser`)", repr(str(p)))
     try:
-        data = json.loads(p.read_text())
+        data, bad = json.loads(p.read_text()), None
     except json.JSONDecodeError as e:
-        raise ValueError(f"path {str(p)!r} is not valid JSON: {e}") from None
+        data, bad = None, str(e)
+    if bad is not None:
+        checks.fail("path", None, "be a valid JSON file", f"{str(p)!r}, which is not valid JSON ({bad})")
     if not isinstance(data, dict) or data.get("schema") != 1 or not isinstance(data.get("latency_ms"), dict):
-        raise ValueError(f"path {str(p)!r} must hold a schema-1 browser latency file (keys 'schema', 'latency_ms')")
+        checks.fail("path", None, "hold a schema-1 browser latency file (keys 'schema', 'latency_ms')", repr(str(p)))
     return data
 
 
@@ -202,15 +208,3 @@ def format_browser_latency(path=None, markdown=False):
     widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(head)]
     fmt = "  ".join(f"{{:{'<' if i < 2 else '>'}{w}}}" for i, w in enumerate(widths))
     return "\n".join([note, fmt.format(*head)] + [fmt.format(*r) for r in rows])
-
-
-def main():
-    """Print the table (or a one-line note when no file has been written yet)."""
-    try:
-        print(format_browser_latency())
-    except ValueError as e:
-        print(f"browser latency: not measured ({e})")
-
-
-if __name__ == "__main__":
-    main()
