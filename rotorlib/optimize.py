@@ -95,7 +95,7 @@ def check_bounds(bounds):
 
 @single_threaded
 def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, maxiter=300, tol=1e-6,
-                    local_xatol=1e-5, local_fatol=1e-5, local_maxfev=400):
+                    local_xatol=1e-5, local_fatol=1e-5, local_maxfev=400, screen=None):
     """Minimise ``fun`` inside ``bounds``: differential evolution, then Nelder-Mead.
 
     Parameters
@@ -117,6 +117,15 @@ def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, m
     popsize, maxiter, tol : DE settings.
     local_xatol, local_fatol, local_maxfev : Nelder-Mead settings (x in unit-cube coordinates,
         f relative).
+    screen : callable, optional
+        S(X, ceiling) -> (values (P,), exact (P,) bool), with ``batch``: a cheaper population objective
+        for the global stage's trials. ``ceiling`` (P,) is the objective value each trial must not
+        exceed to replace its parent (the parent's value over the trial's penalty factor). Where
+        ``exact`` is False the value must be a lower bound of the objective above the ceiling (e.g.
+        the peak over a subset of the speeds): that trial is rejected without its exact value. Each
+        such rejection is re-checked with the penalty applied as the acceptance test applies it, and
+        a trial it does not confirm is evaluated by ``batch``; the differential evolution only ever
+        keeps exact values, so the result is the same as without ``screen``, bit for bit.
 
     Returns
     -------
@@ -126,7 +135,7 @@ def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, m
     """
     b = check_bounds(bounds)
     checks.callable_("fun", fun)
-    for name, f in (("batch", batch), ("penalty", penalty)):
+    for name, f in (("batch", batch), ("penalty", penalty), ("screen", screen)):
         if f is not None:
             checks.callable_(name, f)
     seed = checks.integer("seed", seed, low=0, count=False)
@@ -173,12 +182,43 @@ def hybrid_minimize(fun, bounds, seed=0, batch=None, penalty=None, popsize=15, m
 
     de_kw = dict(bounds=[(0.0, 1.0)] * len(lo), rng=np.random.default_rng(seed), popsize=popsize,
                  maxiter=maxiter, tol=tol, polish=False, init="sobol", updating="deferred")
+    parents = [None]    # the population's energies after the last generation (screen): trial k replaces parent k
+
     if batch is not None:
         @keep
         def fzb(Z):
             count[0] += Z.shape[1]
             X = lo[:, None] + span[:, None] * np.clip(Z, 0.0, 1.0)
-            return pen(_values("batch", batch(X), (X.shape[1],)), X) / scale[0]
+            E = parents[0]
+            if screen is None or E is None or len(E) != X.shape[1] or scale[0] != 1.0:
+                return pen(_values("batch", batch(X), (X.shape[1],)), X) / scale[0]
+            return _screened(X, E)
+
+        def _screened(X, E):
+            """Energies of a trial population against its parents' energies E: exact, or > E (rejected)."""
+            factor = 1.0
+            if penalty is not None:
+                g = _values("penalty", penalty(X), (X.shape[1],))
+                _no_nan("penalty", g, X, lo, span)
+                factor = 1.0 + 100.0 * np.maximum(g, 0.0)
+            out = screen(X, E / factor)
+            if not (isinstance(out, tuple) and len(out) == 2):
+                checks.fail("screen(X, ceiling)", "objective units", "return a pair (values (P,), exact (P,) bool)",
+                            checks.describe(out))
+            v = _values("screen", out[0], (X.shape[1],))
+            exact = np.asarray(out[1], dtype=bool).reshape(X.shape[1])
+            e = pen(v, X)
+            redo = ~exact & ~(e > E)         # a lower bound that does not prove the rejection: evaluate exactly
+            if redo.any():
+                Xr = X[:, redo]
+                e[redo] = pen(_values("batch", batch(Xr), (Xr.shape[1],)), Xr)
+            return e
+
+        def _keep_parents(intermediate_result):
+            parents[0] = np.array(intermediate_result.population_energies, dtype=float)
+
+        if screen is not None:
+            de_kw["callback"] = _keep_parents
     try:
         g = differential_evolution(fzb, vectorized=True, **de_kw) if batch is not None else \
             differential_evolution(fz, **de_kw)

@@ -159,13 +159,14 @@ class BandObjective:
         x = self._x0[None, :] * a[:, None]
         return (mat.G0 + mat.G1 * x) / (1.0 + x) * self.base.area
 
-    def _peaks(self, X, GA):
-        """Peak [m] of designs X (3, P) at the sheet moduli GA: (nT, nf) -> (P, nT), (P, nf) -> (P,)."""
+    def _peaks(self, X, GA, stride=None):
+        """Peak [m] of designs X (3, P) at the sheet moduli GA: (nT, nf) -> (P, nT), (P, nf) -> (P,)
+        (``stride``: over every stride-th grid speed only, a lower bound)."""
         if GA.ndim == 3:                                  # (1, nT, nf): every design at every temperature
             h = (X[0][:, None, None], X[1][:, None, None], X[2][:, None, None])
         else:
             h = (X[0][:, None], X[1][:, None], X[2][:, None])
-        v = self.base._peak_fast(*h, GA)
+        v = self.base._peak_fast(*h, GA, stride=stride)
         if np.isfinite(v).all():
             return v
         raise ValueError("BandObjective: the peak [m] is not finite for a design (an undamped internal resonance "
@@ -295,6 +296,34 @@ class BandObjective:
         """Peak [m] at the objective's own (nominal) temperature."""
         return self.base(x)
 
+    def screen(self, X, ceiling):
+        """(values, exact) for a population X (3, P) against ceilings [m] (P,), for
+        :func:`rotorlib.optimize.hybrid_minimize`: the worst peak over the band is at least the peak at
+        either band edge (both are coarse-grid temperatures) over every
+        ``rotorlib.paper.objective.SCREEN_STRIDE``-th grid speed; a design whose bound exceeds its
+        ceiling keeps that bound (``exact`` False), the others get :meth:`batch`'s exact worst peak.
+
+        Examples
+        --------
+        >>> from rotorlib.paper import results
+        >>> F = BandObjective(results.objective("didactic"))
+        >>> X = np.array([[5e-3, 0.02], [5e-3, 0.02], [5.0, 15.0]])
+        >>> v, exact = F.screen(X, np.array([0.0, np.inf]))
+        >>> exact.tolist(), bool(v[0] > 0.0), bool(v[1] == F.batch(X)[1])
+        ([False, True], True, True)
+
+        Notebook: 12_design_for_service.ipynb
+        """
+        from .objective import SCREEN_STRIDE
+        X = self._design(X)
+        c = np.asarray(ceiling, dtype=float).reshape(X.shape[1])
+        lb = self._peaks(X, self.GA[[0, -1]][None], stride=SCREEN_STRIDE).max(axis=1)   # (P,)
+        exact = ~(lb > c)
+        v = lb.copy()
+        if exact.any():
+            v[exact] = self.batch(X[:, exact])
+        return v, exact
+
 
 def _band_key(band_K):
     """band_K as a hashable (T_lo, T_hi) tuple of floats (None stays None); checked later."""
@@ -404,12 +433,24 @@ def robust_optimum(case, material_name=None, band_K=None, seed=results.SEED):
 @lru_cache(maxsize=None)
 def _robust_optimum(case, material_name, band_K, seed):
     F = band_objective(case, material_name, band_K)
-    return hybrid_minimize(F, F.bounds, seed=seed, batch=F.batch)
+    return hybrid_minimize(F, F.bounds, seed=seed, batch=F.batch, screen=F.screen)
 
 
-def robust_summary(case, material_name=None, band_K=None):
+def robust_summary(case, material_name=None, band_K=None, robust=None, nominal=None):
     """The robust optimum of one material with its worst and nominal (25 degC) peaks, and the
     nominal (25 degC) optimum's peaks for comparison.
+
+    Parameters
+    ----------
+    case : {'didactic', 'commercial'}
+    material_name : str, optional
+        Table 4 material (default the case's, Butylic).
+    band_K : (float, float), optional
+        Band [K] (default 0-50 degC).
+    robust, nominal : OptimizationResult, optional
+        The robust optimum (:func:`robust_optimum`) and the nominal one
+        (:func:`rotorlib.paper.results.optimum`) if already at hand (e.g. the stored ones of
+        :mod:`rotorlib.paper.stored`); default computed (cached per process). Only their ``x`` is used.
 
     Returns
     -------
@@ -420,8 +461,8 @@ def robust_summary(case, material_name=None, band_K=None):
     Notebook: 12_design_for_service.ipynb
     """
     F = band_objective(case, material_name, band_K)
-    r = robust_optimum(case, material_name, band_K)
-    n = results.optimum(case, material_name)
+    r = robust_optimum(case, material_name, band_K) if robust is None else robust
+    n = results.optimum(case, material_name) if nominal is None else nominal
     w, Tw = F.worst(r.x)
     wn, Twn = F.worst(n.x)
     return {"design": _design_dict(r.x), "worst_peak_m": w, "worst_T_K": Tw, "nominal_peak_m": float(F.base(r.x)),
@@ -430,18 +471,23 @@ def robust_summary(case, material_name=None, band_K=None):
             "nominal_design_peak_m": float(F.base(n.x)), "nominal_on_bound": on_bound(n.x, F.bounds)}
 
 
-def best_robust(case, band_K=None):
+def best_robust(case, band_K=None, rows=None):
     """(material name, its :func:`robust_summary`) of the Table 4 material with the lower worst peak.
+
+    ``rows`` ({material: robust_summary}, optional): summaries already at hand (default computed).
 
     Notebook: 12_design_for_service.ipynb
     """
-    rows = {m: robust_summary(case, m, band_K) for m in MATERIALS}
+    rows = {m: robust_summary(case, m, band_K) for m in MATERIALS} if rows is None else rows
     name = min(rows, key=lambda m: rows[m]["worst_peak_m"])
     return name, rows[name]
 
 
-def band_sweep(case, material_name=None, band_K=None, n_temperatures=51):
+def band_sweep(case, material_name=None, band_K=None, n_temperatures=51, robust=None, nominal=None):
     """Peak vs temperature over the band for the nominal (25 degC) and the robust optimum of one material.
+
+    ``robust``, ``nominal`` (OptimizationResult, optional): the two optima if already at hand, as in
+    :func:`robust_summary`; default computed.
 
     Returns
     -------
@@ -453,8 +499,8 @@ def band_sweep(case, material_name=None, band_K=None, n_temperatures=51):
     F = band_objective(case, material_name, band_K)
     n = checks.integer("n_temperatures", n_temperatures, 2, 10 ** 4)
     T = np.linspace(*F.band, n)
-    xn = results.optimum(case, material_name).x
-    xr = robust_optimum(case, material_name, band_K).x
+    xn = (results.optimum(case, material_name) if nominal is None else nominal).x
+    xr = (robust_optimum(case, material_name, band_K) if robust is None else robust).x
     return {"T_K": T, "nominal_peak_m": F.sweep(xn, T), "robust_peak_m": F.sweep(xr, T), "nominal_x": xn,
             "robust_x": xr, "nominal_worst": F.worst(xn), "robust_worst": F.worst(xr), "material": F.material.name,
             "case": case, "band_K": F.band, "nominal_T_K": F.base.temperature}
@@ -600,7 +646,8 @@ def pareto_front(case, material_name=None, n_points=40, area_bounds=None, sag_ra
         elif lim <= least:
             x = xl.copy()
         else:
-            r = hybrid_minimize(f, b, seed=seed + i, batch=f.batch, penalty=f.sag_penalty(lim), **opts)
+            r = hybrid_minimize(f, b, seed=seed + i, batch=f.batch, penalty=f.sag_penalty(lim), screen=f.screen,
+                                **opts)
             nfev += r.nfev_global + r.nfev_local
             x = results.make_feasible(f, r.x, lim, xl)
             xp = results.make_feasible(f, prev, lim, xl)
@@ -626,6 +673,48 @@ def front(case, material_name=None, area=False, n_points=40):
     Notebook: 13_pareto_and_area.ipynb
     """
     return pareto_front(case, material_name, n_points, default_area_bounds(case) if area else None)
+
+
+FRONT_CHECK_POINTS = (10, 30)   #: interior points of each front re-run with the full hybrid optimiser (notebook 13)
+
+
+def front_check(pf, points=FRONT_CHECK_POINTS):
+    """Quality of a Pareto front: interior points against the full hybrid optimum
+    (:func:`rotorlib.paper.results.optimum`, the optimiser's default global stage instead of the
+    reduced ``PARETO_DE``) with the same sag limit (and the case's default area bounds if the front
+    has the sheet area as a fourth variable).
+
+    Parameters
+    ----------
+    pf : ParetoFront
+        E.g. :func:`front` (``pf.material`` must be the case's default).
+    points : sequence of int
+        Indices of the front's sag limits to re-run (0 .. n - 1).
+
+    Returns
+    -------
+    list of dict, one per point: ``point``, ``sag_limit_m`` [m], ``front_peak_m`` [m], ``full_peak_m`` [m]
+    and ``rel_diff`` (front / full - 1) [-]
+
+    Examples
+    --------
+    >>> pf = pareto_front("didactic", n_points=2)         # the least-sag corner and the free optimum
+    >>> rows = front_check(pf, points=(1,))
+    >>> rows[0]["point"], abs(rows[0]["rel_diff"]) < 1e-3
+    (1, True)
+
+    Notebook: 13_pareto_and_area.ipynb
+    """
+    if not isinstance(pf, ParetoFront):
+        raise ValueError(f"pf must be a ParetoFront; got {type(pf).__name__}")
+    bounds = default_area_bounds(pf.case) if pf.area else None
+    rows = []
+    for i in points:
+        i = checks.integer("points", i, 0, len(pf.sag_limit_m) - 1)
+        full = results.optimum(pf.case, sag_limit=float(pf.sag_limit_m[i]), area_bounds=bounds)
+        rows.append({"point": i, "sag_limit_m": float(pf.sag_limit_m[i]), "front_peak_m": float(pf.peak_m[i]),
+                     "full_peak_m": float(full.fun), "rel_diff": float(pf.peak_m[i] / full.fun - 1.0)})
+    return rows
 
 
 def area_for_sag_summary(case="commercial", sag_limit=None, material_name=None):
@@ -719,7 +808,8 @@ def bounds_sensitivity(objective, result, seed=results.SEED, label="", penalty=N
             wide[i, 1] = 2.0 * b[i, 1]
         else:
             wide[i, 0] = 0.5 * b[i, 0]
-        r = hybrid_minimize(objective, wide, seed=seed, batch=objective.batch, penalty=penalty, tol=tol)
+        r = hybrid_minimize(objective, wide, seed=seed, batch=objective.batch, penalty=penalty, tol=tol,
+                            screen=getattr(objective, "screen", None))
         move = np.abs(r.x - result.x) / np.abs(result.x)
         rows.append({"optimum": label, "bound": item, "old_bound": float(b[i, 1 if side == "max" else 0]),
                      "new_bound": float(wide[i, 1 if side == "max" else 0]), "x_old": [float(v) for v in result.x],

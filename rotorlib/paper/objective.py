@@ -13,6 +13,7 @@ from ..units import GRAVITY
 from . import cases
 
 BATCH_CHUNK = 256  #: designs per block in SupportObjective.batch (memory ~ BATCH_CHUNK x grid x 64 B)
+SCREEN_STRIDE = 8  #: every SCREEN_STRIDE-th grid speed: the lower bound of :meth:`SupportObjective.screen`
 _DESIGN_LOW = np.array([checks.LIMITS["m"][0], checks.LIMITS["m"][0], checks.LIMITS["kg"][0]])   #: h1, h2, m
 _DESIGN_HIGH = np.array([checks.LIMITS["m"][1], checks.LIMITS["m"][1], checks.LIMITS["kg"][1]])
 REFERENCE_STIFFNESS = {"didactic": 1e7 * (1 + 0.2j), "commercial": 5e7 * (1 + 0.2j)}  #: N/m
@@ -95,36 +96,53 @@ class SupportObjective:
                 return a
         return self.check_design(x, population)
 
-    def _peak_fast(self, h1, h2, m, GA=None):
+    def _grid_arrays(self, stride=None):
+        """The design-independent arrays of :meth:`_peak_fast` on the grid, or on every ``stride``-th
+        speed (cached; shared with the objectives of :meth:`at`, which differ only in G A)."""
+        F = self._fast
+        if stride is None:
+            return (self.w2, self._a0, self._kb2, self.kb - self.solver.k_ref, F["d"], F["t"], F["B"], F["A"],
+                    F["h0"], slice(None))
+        cache = self.__dict__.setdefault("_sub_grids", {})
+        if stride not in cache:
+            i = np.arange(0, len(self.omega), int(stride))
+            full = self._grid_arrays()[:-1]
+            cache[stride] = tuple(np.ascontiguousarray(a[..., i]) for a in full) + (i,)
+        return cache[stride]
+
+    def _peak_fast(self, h1, h2, m, GA=None, stride=None):
         """Peak |q| [m] over grid and outputs; h1, h2, m floats or (P, 1) arrays -> float or (P,).
 
         ``GA`` (default this objective's G(Omega, T) A on the grid, (nf,)) may be any array
         (..., nf) of sheet moduli times area [N] broadcasting against h1, h2, m: e.g. (nT, nf)
         for several temperatures at once (:class:`rotorlib.paper.design.BandObjective`).
+        ``stride``: only every ``stride``-th grid speed (a lower bound of the peak, :meth:`screen`).
         """
         # the formulas of _setup_fast, written in place (fewer temporaries: ~1.4x faster than the
         # plain expression, which the tests keep as the reference) and with one shared division
-        F = self._fast
+        w2, a0, kb2, kbr, Fd, Ft, FB, FA, h0, idx = self._grid_arrays(stride)
         GA = self.GA if GA is None else GA
+        if stride is not None:
+            GA = np.ascontiguousarray(GA[..., idx])      # (fancy indexing may return another memory order)
         inv1, inv2 = 1.0 / h1, 1.0 / h2
         k1 = GA * inv1
         den = GA * (inv1 + inv2)
-        den -= self.w2 * m                                               # k1 + k2 - Omega^2 m
+        den -= w2 * m                                                    # k1 + k2 - Omega^2 m
         t = k1 * k1
         t /= den
         np.subtract(k1, t, out=t)
-        t += self._a0                                                    # a0 + k1 - k1^2 / (k1 + k2 - Omega^2 m)
-        sp = self._kb2 / t
-        np.subtract(self.kb - self.solver.k_ref, sp, out=sp)             # s = k_eq - k_ref
-        D = F["d"] * sp
-        D += F["t"]
+        t += a0                                                          # a0 + k1 - k1^2 / (k1 + k2 - Omega^2 m)
+        sp = kb2 / t
+        np.subtract(kbr, sp, out=sp)                                     # s = k_eq - k_ref
+        D = Fd * sp
+        D += Ft
         D *= sp
         D += 1.0                                                         # 1 + s (t + s d)
         r = (sp / D)[..., None, :]                                       # (..., 1, nf)
-        q = F["B"] * sp[..., None, :]
-        q += F["A"]
+        q = FB * sp[..., None, :]
+        q += FA
         q *= r
-        np.subtract(F["h0"], q, out=q)                                   # q = h0 - s (A + s B) / (1 + s (t + s d))
+        np.subtract(h0, q, out=q)                                        # q = h0 - s (A + s B) / (1 + s (t + s d))
         q2 = q.view(float)
         q2 *= q2
         return np.sqrt(np.max(q2[..., 0::2] + q2[..., 1::2], axis=(-2, -1)))
@@ -237,6 +255,35 @@ class SupportObjective:
         _, _, q = s.forward_two_supports(sp, sp)               # (P, o, nf)
         self.ncalls += X.shape[1]
         return np.sqrt(np.max(q.real ** 2 + q.imag ** 2, axis=(1, 2)))
+
+    def screen(self, X, ceiling):
+        """(values, exact) for a population X (3, P) against ceilings [m] (P,), for
+        :func:`rotorlib.optimize.hybrid_minimize`: the peak over every ``SCREEN_STRIDE``-th grid speed
+        is a lower bound of the peak; a design whose bound exceeds its ceiling keeps that bound
+        (``exact`` False), the others get :meth:`batch`'s exact peak.
+
+        Examples
+        --------
+        >>> f = didactic_objective()
+        >>> X = np.array([[5e-3, 0.02], [5e-3, 0.02], [5.0, 15.0]])
+        >>> v, exact = f.screen(X, np.array([0.0, np.inf]))     # the first must beat 0 m: it cannot
+        >>> exact.tolist(), bool(v[0] > 0.0), bool(v[1] == f.batch(X)[1])
+        ([False, True], True, True)
+
+        Notebook: 08_optimization.ipynb
+        """
+        X = self._design(X, population=True)
+        c = np.asarray(ceiling, dtype=float).reshape(X.shape[1])
+        if self._fast is None:
+            return self.batch(X), np.ones(X.shape[1], bool)
+        lb = np.concatenate([self._peak_fast(X[0][a:a + BATCH_CHUNK, None], X[1][a:a + BATCH_CHUNK, None],
+                                             X[2][a:a + BATCH_CHUNK, None], stride=SCREEN_STRIDE)
+                             for a in range(0, X.shape[1], BATCH_CHUNK)])
+        exact = ~(np.isfinite(lb) & (lb > c))
+        v = lb.copy()
+        if exact.any():
+            v[exact] = self.batch(X[:, exact])
+        return v, exact
 
     def sag_terms(self):
         """Design-independent parts of :meth:`static_sag`: (W / k_b [m], W + m_bs g [N], g [m/s^2]),
@@ -355,6 +402,10 @@ class AreaObjective:
     def batch(self, X):
         """Peak amplitude [m] for a population (4, P): (P,)."""
         return self.base.batch(self.equivalent(X))
+
+    def screen(self, X, ceiling):
+        """:meth:`SupportObjective.screen` of the equivalent 3-variable designs."""
+        return self.base.screen(self.equivalent(X), ceiling)
 
     def static_sag(self, x):
         """Static sag [m] with the support's own weight (:meth:`SupportObjective.static_sag` at area A)."""

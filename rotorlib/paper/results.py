@@ -120,14 +120,14 @@ def _optimum(case, material_name, temperature_K, sag_limit, seed, area_bounds):
         f = AreaObjective(f, area_bounds)
     least, xl = f.least_sag()
     if sag_limit is None:
-        r = hybrid_minimize(f, f.bounds, seed=seed, batch=f.batch)
+        r = hybrid_minimize(f, f.bounds, seed=seed, batch=f.batch, screen=f.screen)
         return DesignResult(**r.__dict__, sag_m=float(f.static_sag(r.x)), least_sag_m=least)
     limit = checks.positive("sag_limit", sag_limit, "m")
     if least > limit:
         peak = float(f(xl))
         return DesignResult(x=xl, fun=peak, x_global=xl, fun_global=peak, nfev_global=0, nfev_local=0, time_s=0.0,
                             sag_limit_m=limit, sag_m=least, least_sag_m=least, feasible=False)
-    r = hybrid_minimize(f, f.bounds, seed=seed, batch=f.batch, penalty=f.sag_penalty(limit))
+    r = hybrid_minimize(f, f.bounds, seed=seed, batch=f.batch, penalty=f.sag_penalty(limit), screen=f.screen)
     x = make_feasible(f, r.x, limit, xl)
     return DesignResult(**dict(r.__dict__, x=x, fun=float(f(x))), sag_limit_m=limit, sag_m=float(f.static_sag(x)),
                         least_sag_m=least)

@@ -1,8 +1,10 @@
 """Heavy paper results kept in a file, so that the notebooks stay within their 20 s budget.
 
 The stability maps of notebook 11, its stability-optimised journal-in-VE support (an optimisation of
-complex-mode evaluations) and the bounds-sensitivity table of notebook 14 (fourteen re-runs of the
-hybrid optimiser) take minutes. They are computed by the model, written to
+complex-mode evaluations), the bounds-sensitivity table of notebook 14 (fourteen re-runs of the
+hybrid optimiser), the robust optima and the nominal and sag-limited optima of notebook 12, the
+Pareto fronts of notebook 13 (40 optimisations each) and the Fig. 5 Campbell surface of notebook 05
+(468 modal analyses) take minutes together. They are computed by the model, written to
 ``data/stored_results.json`` by :func:`refresh` (``python -m rotorlib.paper.stored``), and read back
 by :func:`get`. Each entry carries a fingerprint of the inputs it depends on (the data tables and
 the settings named in :data:`ENTRIES`); when the fingerprint does not match -- a data table was
@@ -10,7 +12,8 @@ edited -- :func:`get` recomputes the entry instead of returning a stale value.
 ``tests/test_stored_results.py`` recomputes every entry and compares it with the file, so the file
 cannot drift from the model.
 
-Notebooks: 11_stability.ipynb, 14_bounds_sensitivity.ipynb
+Notebooks: 05_campbell.ipynb, 11_stability.ipynb, 12_design_for_service.ipynb, 13_pareto_and_area.ipynb,
+14_bounds_sensitivity.ipynb
 """
 import dataclasses
 import hashlib
@@ -57,10 +60,50 @@ def _journal_ve():
     return sm.journal_ve_stability_optimum()
 
 
+def _optimum(case, mat, sag_limited):
+    from . import results
+    return results.optimum(case, mat, sag_limit=results.SAG_LIMIT if sag_limited else None)
+
+
+def _front(case, area):
+    from . import design
+    return design.front(case, None, area)
+
+
+def _front_check(case, area):
+    from . import design
+    return design.front_check(design.front(case, None, area))
+
+
+def _area_for_sag(case):
+    from . import design
+    return design.area_for_sag_summary(case)
+
+
+def _campbell_surface():
+    from .figures import campbell
+    return campbell._default_surface()
+
+
 def _entries():
     from . import cases, design, results, stability_maps as sm
+    from .figures import campbell
     out = {}
     settings = {"seed": results.SEED, "bounds_tol": design.BOUNDS_TOL, "band_step": design.BAND_STEP}
+    optimum = {"seed": results.SEED, "sag_limit": results.SAG_LIMIT}
+    fronts = {"seed": results.SEED, "pareto_de": repr(sorted(design.PARETO_DE.items())), "n_points": 40,
+              "check_points": repr(design.FRONT_CHECK_POINTS), "sag_limit": results.SAG_LIMIT}
+    for case in cases.CASES:
+        for mat in design.MATERIALS:
+            out[f"optimum.{case}.{mat}"] = (lambda c=case, m=mat: _optimum(c, m, False), optimum)
+        out[f"optimum.{case}.sag_limited"] = (lambda c=case: _optimum(c, None, True), optimum)
+    for case, area in (("didactic", False), ("commercial", False), ("commercial", True)):
+        tail = f"{case}.area" if area else case
+        out[f"pareto_front.{tail}"] = (lambda c=case, a=area: _front(c, a), fronts)
+        out[f"front_check.{tail}"] = (lambda c=case, a=area: _front_check(c, a), fronts)
+    out["area_for_sag.commercial"] = (lambda: _area_for_sag("commercial"), fronts)
+    out["campbell_surface.fig05"] = (_campbell_surface, {"seed": results.SEED, "spins_rpm": repr(
+        campbell.FIG5_SPINS_RPM.tolist()), "trial_hz": repr(campbell.FIG5_TRIAL_HZ.tolist())})
     for case in cases.CASES:
         out[f"bounds_table.{case}"] = (lambda c=case: _bounds_table(c), settings)
         for mat in design.MATERIALS:
