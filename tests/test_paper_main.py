@@ -19,6 +19,14 @@ def test_every_figure_is_drawn_by_exactly_one_task():
     assert all(callable(getattr(figures, n)) for n in groups)
 
 
+@pytest.mark.parametrize("n", [1, 2, 3, 50])
+def test_figure_chunks_partition_the_other_figures(n):
+    chunks = jobs.figure_chunks(n)
+    assert sum(chunks, []) == jobs.other_figures() and all(chunks) and len(chunks) <= n
+    twelve = [i for i, c in enumerate(chunks) for name in c if name.startswith("fig12")]
+    assert len(set(twelve)) == 1                 # fig12a and fig12b share the commercial responses: one task
+
+
 def test_a_new_figure_lands_in_the_figures_task(monkeypatch):
     import rotorlib.paper.report as report
     monkeypatch.setattr(report, "FIGURES", list(report.FIGURES) + ["fig99_new"])

@@ -59,7 +59,8 @@ def run(out, figures=True, n_jobs=1, step=print):
             pending[ex.submit(jobs.figures_task, str(out), list(jobs.CAMPBELL_FIGURES))] = "campbell"
             for case, area in sorted(jobs.FRONTS, key=lambda k: not k[1]):   # the 4-variable front (longest) first
                 pending[ex.submit(jobs.front_task, case, area)] = "front"
-            pending[ex.submit(jobs.figures_task, str(out), jobs.other_figures())] = "figures"
+            for chunk in jobs.figure_chunks():
+                pending[ex.submit(jobs.figures_task, str(out), chunk)] = "figures"
         fronts, s = {}, None
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)

@@ -10,7 +10,8 @@ cached per process (``functools.lru_cache`` in :mod:`rotorlib.paper.results`, ``
 * ``campbell`` -- Fig. 5a-c, which share one Campbell surface;
 * ``front`` -- one Pareto front each (the three are independent), then ``service_pareto`` is
   drawn from the fronts the tasks returned;
-* ``figures`` -- every other figure (a new figure in ``report.FIGURES`` lands here without edits).
+* ``figures`` -- every other figure (a new figure in ``report.FIGURES`` lands here without edits), in
+  ``FIGURE_CHUNKS`` tasks (:func:`figure_chunks`), so that a worker done with its long task draws a share.
 
 Running the tasks serially in one process (``--jobs 1``) gives the same files: each task computes
 the same numbers whichever process runs it (summary.json and every PNG were byte-identical between a
@@ -133,6 +134,37 @@ def other_figures():
     """
     named = set(SUMMARY_FIGURES) | set(CAMPBELL_FIGURES) | {"service_pareto"}
     return [n for n in all_figures() if n not in named]
+
+
+FIGURE_CHUNKS = 2  #: tasks the other figures are split into (workers that finish early draw a share)
+
+
+def figure_chunks(n=FIGURE_CHUNKS):
+    """:func:`other_figures` in ``n`` consecutive chunks of about equal length, the panels of one
+    figure (e.g. ``fig12a_*``, ``fig12b_*``, which share the commercial responses) kept in one chunk.
+
+    Examples
+    --------
+    >>> chunks = figure_chunks(2)
+    >>> sum(chunks, []) == other_figures(), len(chunks)
+    (True, 2)
+    """
+    names = other_figures()
+    n = max(1, min(int(n), len(names)))
+    groups = []
+    for name in names:                                   # one group per figure number: 'fig12a_x' -> 'fig12'
+        key = name.split("_")[0].rstrip("abcdefgh")
+        if groups and groups[-1][0] == key:
+            groups[-1][1].append(name)
+        else:
+            groups.append((key, [name]))
+    chunks, size = [[] for _ in range(n)], len(names) / n
+    k = 0
+    for _, members in groups:
+        if len(chunks[k]) >= size and k < n - 1:
+            k += 1
+        chunks[k].extend(members)
+    return [c for c in chunks if c]
 
 
 @single_threaded
