@@ -404,7 +404,17 @@ class AreaObjective:
         return self.base.batch(self.equivalent(X))
 
     def screen(self, X, ceiling):
-        """:meth:`SupportObjective.screen` of the equivalent 3-variable designs."""
+        """:meth:`SupportObjective.screen` of the equivalent 3-variable designs.
+
+        Examples
+        --------
+        >>> f4 = AreaObjective(didactic_objective())
+        >>> v, exact = f4.screen(np.array([[0.01], [0.01], [5.0], [0.01]]), np.array([np.inf]))
+        >>> bool(exact[0] and v[0] == f4([0.01, 0.01, 5.0, 0.01]))
+        True
+
+        Notebook: 13_pareto_and_area.ipynb
+        """
         return self.base.screen(self.equivalent(X), ceiling)
 
     def static_sag(self, x):
