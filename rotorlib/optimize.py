@@ -192,7 +192,7 @@ def hybrid_minimize(fun: Callable[[np.ndarray], float], bounds: ArrayLike, seed:
 
     de_kw: dict[str, Any] = dict(bounds=[(0.0, 1.0)] * len(lo), rng=np.random.default_rng(seed), popsize=popsize,
                  maxiter=maxiter, tol=tol, polish=False, init="sobol", updating="deferred")
-    parents = [None]    # the population's energies after the last generation (screen): trial k replaces parent k
+    parents: list[np.ndarray | None] = [None]    # the population's energies after the last generation (screen): trial k replaces parent k
 
     if batch is not None:
         @keep
@@ -204,13 +204,14 @@ def hybrid_minimize(fun: Callable[[np.ndarray], float], bounds: ArrayLike, seed:
                 return pen(_values("batch", batch(X), (X.shape[1],)), X) / scale[0]
             return _screened(X, E)
 
-        def _screened(X, E):
+        def _screened(X: np.ndarray, E: np.ndarray) -> np.ndarray:
             """Energies of a trial population against its parents' energies E: exact, or > E (rejected)."""
             factor = 1.0
             if penalty is not None:
                 g = _values("penalty", penalty(X), (X.shape[1],))
                 _no_nan("penalty", g, X, lo, span)
                 factor = 1.0 + 100.0 * np.maximum(g, 0.0)
+            assert screen is not None and batch is not None
             out = screen(X, E / factor)
             if not (isinstance(out, tuple) and len(out) == 2):
                 checks.fail("screen(X, ceiling)", "objective units", "return a pair (values (P,), exact (P,) bool)",
@@ -224,7 +225,7 @@ def hybrid_minimize(fun: Callable[[np.ndarray], float], bounds: ArrayLike, seed:
                 e[redo] = pen(_values("batch", batch(Xr), (Xr.shape[1],)), Xr)
             return e
 
-        def _keep_parents(intermediate_result):
+        def _keep_parents(intermediate_result: Any) -> None:
             parents[0] = np.array(intermediate_result.population_energies, dtype=float)
 
         if screen is not None:

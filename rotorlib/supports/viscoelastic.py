@@ -46,7 +46,8 @@ class ShearSheet(Spring):
     def scalar(self, omega: ArrayLike) -> ComplexArray:
         """G(Omega, T) A / h, shape (nf,) [N/m]."""
         omega = _omega(omega)
-        return self.material.shear_modulus(omega, self.temperature) * self.area / self.thickness
+        return np.asarray(self.material.shear_modulus(omega, self.temperature) * self.area / self.thickness,
+                          dtype=complex)
 
     def dynamic(self, omega: ArrayLike, spin: Optional[ArrayLike] = None) -> ComplexArray:
         omega = _omega(omega)
