@@ -192,7 +192,8 @@ def hybrid_minimize(fun: Callable[[np.ndarray], float], bounds: ArrayLike, seed:
 
     de_kw: dict[str, Any] = dict(bounds=[(0.0, 1.0)] * len(lo), rng=np.random.default_rng(seed), popsize=popsize,
                  maxiter=maxiter, tol=tol, polish=False, init="sobol", updating="deferred")
-    parents: list[np.ndarray | None] = [None]    # the population's energies after the last generation (screen): trial k replaces parent k
+    # the population's energies after the last generation (screen): trial k replaces parent k
+    parents: list[np.ndarray | None] = [None]
 
     if batch is not None:
         @keep
