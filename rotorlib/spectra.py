@@ -7,7 +7,7 @@ import numpy as np
 from . import checks
 
 
-def waterfall(t, spin, x, window_s, n_windows=40):
+def waterfall(t, spin, x, window_s, n_windows=40, return_times=False):
     """Amplitude spectra of a signal in windows along a run: the waterfall of a run-up.
 
     Each window (Hann, ``window_s`` long, ``n_windows`` centres spread over the run) gives the
@@ -26,6 +26,8 @@ def waterfall(t, spin, x, window_s, n_windows=40):
         Window length [s], > 0, at most the run's length.
     n_windows : int
         Number of windows, 1..1000.
+    return_times : bool
+        Also return the windows' centre times [s] (for a run that dwells at one speed).
 
     Returns
     -------
@@ -35,6 +37,8 @@ def waterfall(t, spin, x, window_s, n_windows=40):
         Frequencies [Hz] (negative: backward whirl for a complex signal).
     amp : ndarray (n_windows, nf)
         Amplitude [m] (a sinusoid of amplitude A filling the window gives A).
+    times : ndarray (n_windows,)
+        Centre time of each window [s] (only with ``return_times``).
 
     Examples
     --------
@@ -72,4 +76,65 @@ def waterfall(t, spin, x, window_s, n_windows=40):
     if not np.iscomplexobj(x):
         keep = freqs >= 0
         freqs, amp = freqs[keep], 2 * amp[:, keep]
+    if return_times:
+        return spins, freqs, amp, t[starts] + 0.5 * (m - 1) * dt
     return spins, freqs, amp
+
+
+def order_amplitude(t, theta, x, window_s, order=1):
+    """Amplitude of the ``order`` x spin component of a signal along a run (order tracking), with
+    its slow drift removed: in consecutive windows of ``window_s``, a least-squares fit
+    x = a + b (t - t_c) + c cos(order theta) + d sin(order theta); the amplitude is hypot(c, d).
+
+    Parameters
+    ----------
+    t : array_like (nt,)
+        Times [s], increasing.
+    theta : array_like (nt,)
+        Spin angle int Omega dt [rad] at t.
+    x : array_like (nt,)
+        Real signal [m].
+    window_s : float
+        Window length [s], > 0; each window needs at least 8 samples and a full turn of order x theta.
+    order : float
+        Multiple of the spin, > 0 (1: the synchronous, unbalance line).
+
+    Returns
+    -------
+    t_c : ndarray (nw,)
+        Window centres [s].
+    amp : ndarray (nw,)
+        Amplitude of the order component [m].
+
+    Examples
+    --------
+    >>> t = np.arange(0, 1.0, 1e-3)
+    >>> th = 2 * np.pi * (50 * t + 10 * t ** 2)                      # a run-up from 50 Hz
+    >>> x = 1e-6 * np.cos(th + 0.3) + 5e-5 * t                        # the 1x line on a drift
+    >>> tc, a = order_amplitude(t, th, x, 0.1)
+    >>> bool(np.allclose(a, 1e-6, rtol=1e-3))
+    True
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    t = checks.finite("t", t, "s")
+    theta = checks.finite("theta", theta, "rad")
+    x = checks.finite("x", x, "m")
+    if t.ndim != 1 or theta.shape != t.shape or x.shape != t.shape:
+        raise ValueError(f"t [s], theta [rad] and x [m] must be 1-D of the same length; got {t.shape}, "
+                         f"{theta.shape}, {x.shape}")
+    window_s = checks.positive_scalar("window_s", window_s, "s")
+    order = checks.positive_scalar("order", order, "-")
+    edges = np.arange(t[0], t[-1] + 1e-12, window_s)
+    tc, amp = [], []
+    for a, b in zip(edges[:-1], edges[1:]):
+        k = (t >= a) & (t < b)
+        if k.sum() < 8 or order * np.ptp(theta[k]) < 2 * np.pi:
+            raise ValueError(f"window_s [s] must hold at least 8 samples and one turn of {order:g} x theta; "
+                             f"got {window_s!r} s (window at {a:g} s)")
+        tm = 0.5 * (a + b)
+        A = np.c_[np.ones(k.sum()), t[k] - tm, np.cos(order * theta[k]), np.sin(order * theta[k])]
+        c = np.linalg.lstsq(A, x[k], rcond=None)[0]
+        tc.append(tm)
+        amp.append(np.hypot(c[2], c[3]))
+    return np.array(tc), np.array(amp)

@@ -10,7 +10,7 @@ import numpy as np
 from .. import checks
 from ..response import response_modal_dof
 from ..threads import single_threaded
-from ..units import rpm_to_rad_s
+from ..units import m_to_um, rpm_to_rad_s
 from . import cases, results, stability_maps
 
 SIG = 10  #: significant digits kept in summary.json (byte-identical across runs)
@@ -325,6 +325,13 @@ def _time_rows(d, c):
              w["nonlinear_onset_rpm"] / 10000.0),
             ("... the linear onset itself, complex modes", "10000 rpm", f"{w['linear_onset_rpm']:.0f} rpm",
              w["linear_onset_rpm"] / 10000.0)]
+    if "limit_cycle_amplitude_m" in w:
+        rows.append((f"... above the threshold ({w['limit_cycle_rpm']:.0f} rpm, nonlinear film) the whirl saturates on a "
+                     "limit cycle: amplitude at the probe from below / from above, journal whirl / clearance, frequency "
+                     "vs the unstable mode (not in the paper)", "-",
+                     f"{m_to_um(w['limit_cycle_amplitude_m']):.1f} / {m_to_um(w['limit_cycle_amplitude_from_above_m']):.1f} µm, "
+                     f"{w['limit_cycle_journal_whirl_over_clearance']:.3f} c, {w['limit_cycle_frequency_hz']:.2f} Hz vs "
+                     f"{w['unstable_mode_frequency_hz']:.2f} Hz", float("nan")))
     for kind, lab in (("roller", "roller bearing"), ("ve", "VE optimum")):
         ru = d["runup"][kind]
         txt = "; ".join(f"{a} rad/s^2: {v['peak_m'] / v['steady_peak_m']:.3f} at {v['peak_rpm']:.0f} rpm"

@@ -21,6 +21,7 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
+import scipy.linalg as sla
 
 from .. import checks
 from ..material import DATA_DIR
@@ -59,9 +60,10 @@ def case_system(case, kind):
     return cases.system(case, kind, design=design(case, kind))
 
 
-def runup(case, kind, alpha, rpm_range, down=False, journal="linear"):
+def runup(case, kind, alpha, rpm_range, down=False, journal="linear", rtol=1e-6, f_max_hz=None):
     """Run-up (or run-down) at constant angular acceleration alpha [rad/s^2] over rpm_range [rpm],
-    from the steady state at the first speed; outputs every DT_OUT. Returns a TimeResponse.
+    from the steady state at the first speed; outputs every DT_OUT; ``rtol`` [-] and ``f_max_hz``
+    [Hz] as in time_response. Returns a TimeResponse.
 
     Notebook: 15_run_up.ipynb
     """
@@ -73,7 +75,8 @@ def runup(case, kind, alpha, rpm_range, down=False, journal="linear"):
     n = int(round(T / DT_OUT))
     t = np.linspace(0.0, T, n + 1)
     spin = w0 + np.sign(w1 - w0) * alpha * t
-    return time_response(case_system(case, kind), t, spin, cases.probe(case), journal=journal)
+    return time_response(case_system(case, kind), t, spin, cases.probe(case), journal=journal, rtol=rtol,
+                         f_max_hz=f_max_hz)
 
 
 def steady_peak(case, kind, rpm_range, n=1200):
@@ -108,14 +111,15 @@ def whip_start(spin, amplitude=WHIP_AMPLITUDE):
     return np.concatenate([v.real, (lam * v).real])
 
 
-def whip_run(spin, T, amplitude=WHIP_AMPLITUDE, journal="nonlinear", rtol=1e-5):
-    """Constant-speed run of the whip system from its least damped mode. Returns a TimeResponse.
+def whip_run(spin, T, amplitude=WHIP_AMPLITUDE, journal="nonlinear", rtol=1e-5, f_max_hz=None):
+    """Constant-speed run of the whip system from its least damped mode (``rtol`` [-], ``f_max_hz``
+    [Hz] as in time_response). Returns a TimeResponse.
 
     Notebook: 16_oil_whip.ipynb
     """
     t = np.linspace(0.0, T, int(round(T / DT_OUT)) + 1)
     return time_response(whip_system(), t, spin, cases.probe("commercial"), q0=whip_start(spin, amplitude),
-                         journal=journal, rtol=rtol)
+                         journal=journal, rtol=rtol, f_max_hz=f_max_hz)
 
 
 def growth_rate(t, q):
@@ -211,11 +215,256 @@ def seeded_journal_runup():
     return time_response(s, t, spin, cases.probe("commercial"), q0=y)
 
 
-# ------------------------------------------------------------------ the cache
-def build_cache(path=None, verbose=True):
-    """Compute every cached run and write them to ``path`` (default data/time_runs.npz)."""
+# ------------------------------------------------------------------ the limit cycle
+CYCLE_FACTOR = 1.05                       #: x linear onset, the limit-cycle runs
+CYCLE_STARTS = (50e-6, 100e-6)            #: m at the probe, along the least damped mode: below and above the cycle
+CYCLE_S = 4.0                             #: s, each limit-cycle run
+CYCLE_LAST_S = 1.0                        #: s, the end of a run over which the cycle is measured
+CHECK_S = 0.05                            #: s, the piece tests/test_time_cases.py recomputes from a cached state
+CHECK_AT_S = 3.5                          #: s, where that piece starts in the limit-cycle runs
+CYCLE_F_MAX_HZ = 50.0                     #: Hz, resolved by the limit-cycle runs (the whirl: 36 Hz; no unbalance)
+
+
+@lru_cache(maxsize=1)
+def linear_onset_rpm():
+    """Linear onset of the oil whip [rpm]: complex modes of the commercial rotor on the calibrated
+    journal bearings (rotorlib.paper.stability_maps.onset_rpm)."""
+    from .stability_maps import onset_rpm
+    return float(onset_rpm("commercial", "journal"))
+
+
+def cycle_run(amplitude, T=CYCLE_S):
+    """Constant-speed run at CYCLE_FACTOR x the linear onset on the nonlinear film, no unbalance,
+    started along the least damped mode with ``amplitude`` [m] at the probe. Returns a TimeResponse.
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    return whip_run(rpm_to_rad_s(CYCLE_FACTOR * linear_onset_rpm()), T, amplitude=amplitude,
+                    f_max_hz=CYCLE_F_MAX_HZ)
+
+
+def whirl_maxima(t, x):
+    """Times [s] and values [m] of the successive positive maxima of x (nt,), each located to a
+    fraction of the output step by a parabola through three samples.
+
+    Examples
+    --------
+    >>> t = np.linspace(0, 1, 1001)
+    >>> tp, a = whirl_maxima(t, 2.0 * np.cos(2 * np.pi * 10.3 * t))
+    >>> round(float(np.diff(tp).mean()), 5), round(float(a.min()), 4)       # s, m
+    (0.09709, 2.0)
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    x = np.asarray(x, dtype=float)
+    i = np.flatnonzero((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:])) + 1
+    i = i[x[i] > 0]
+    y0, y1, y2 = x[i - 1], x[i], x[i + 1]
+    off = 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2)
+    return t[i] + off * (t[1] - t[0]), y1 - 0.25 * (y0 - y2) * off
+
+
+def spectral_peak_hz(t, x, pad=16):
+    """Frequency [Hz] of the largest line of the spectrum of x (nt,) (Hann window, zero-padded
+    ``pad`` times, refined by a parabola through the three largest bins of log amplitude).
+
+    Examples
+    --------
+    >>> t = np.arange(0, 1.0, 1e-3)
+    >>> round(spectral_peak_hz(t, np.sin(2 * np.pi * 36.2 * t)), 2)
+    36.2
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    x = np.asarray(x, dtype=float)
+    x = (x - x.mean()) * np.hanning(len(x))
+    n = pad * len(x)
+    a = np.abs(np.fft.rfft(x, n))
+    f = np.fft.rfftfreq(n, t[1] - t[0])
+    k = int(np.argmax(a[1:-1])) + 1
+    y0, y1, y2 = np.log(a[k - 1:k + 2])
+    return float(f[k] + 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2) * (f[1] - f[0]))
+
+
+def cycle_measures(t, q, last_s=CYCLE_LAST_S):
+    """The whirl over the last ``last_s`` of a run: dict of ``amplitude_m`` (mean of the maxima of
+    the vertical displacement w at the probe), ``flatness`` ((max - min) / mean of those maxima),
+    ``drift`` (relative change of the mean maximum from the first to the second half of the window),
+    ``frequency_hz`` (spectral peak of w) and ``growth_rate`` [1/s] (:func:`growth_rate` over the window).
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    t = np.asarray(t, dtype=float)
+    q = np.asarray(q, dtype=float)
+    k = t >= t[-1] - last_s
+    tp, a = whirl_maxima(t[k], q[k, 1])
+    h = tp < tp.mean()
+    return dict(amplitude_m=float(a.mean()), flatness=float(np.ptp(a) / a.mean()),
+                drift=float(a[~h].mean() / a[h].mean() - 1), frequency_hz=spectral_peak_hz(t[k], q[k, 1]),
+                growth_rate=growth_rate(t[k], q[k])[0])
+
+
+def journal_positions(r):
+    """Journal centres in their bearings (nt, J, 2) [m] along a journal="nonlinear" TimeResponse r:
+    the static position at the run's first spin plus the relative motion of the film's DOFs.
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    m = r.model
+    if not getattr(m, "journals", None) or m.journal != "nonlinear":
+        raise ValueError("r must be a journal='nonlinear' run of a system with journal bearings")
+    d = (r.y[:, :m.N] @ m.Pj.T).reshape(len(r.t), -1, 2)
+    return m.e0 + d
+
+
+# ------------------------------------------------------------------ restarting a run
+def _rigid_shift(system, delta):
+    """Composed displacements (N,) [m]: a rigid translation and tilt of the rotor alone (support
+    masses fixed) that moves the journals (in their bearings) by ``delta`` (J, 2) [m]; K q is unchanged."""
+    from ..time_response import _Model
+    m = _Model(system, "linear", (0.5, 5000.0), (1.0, 1.0))
+    n = system.n
+    null = sla.null_space(system.rotor.K, rcond=1e-9)           # the rotor's rigid-body motions
+    if null.shape[1] != 4:
+        raise ValueError(f"the rotor's stiffness has {null.shape[1]} rigid-body motions; expected 4")
+    Z = np.zeros((m.N, 4))
+    Z[:n] = null
+    c, *_ = np.linalg.lstsq(m.Pj @ Z, np.ravel(delta), rcond=None)
+    d = Z @ c
+    if not np.allclose(m.Pj @ d, np.ravel(delta), rtol=1e-9, atol=1e-12 * max(np.abs(delta).max(), 1e-9)):
+        raise ValueError("the journals' shift cannot be made by a rigid motion of the rotor")
+    return d
+
+
+def restart(system, y, theta, spin_from, spin_to, journal="nonlinear"):
+    """Restart a run of ``system`` from its state ``y`` (n_state,) at unbalance angle ``theta`` [rad]
+    at a constant spin ``spin_to`` [rad/s]: the system with every unbalance phase advanced by theta
+    and the state expressed about the static journal positions at spin_to instead of those at the
+    run's first spin ``spin_from`` (time_response measures the nonlinear film's DOFs from the static
+    position at the first spin). Returns (system, y0, shift): shift (N,) [m] is added to the
+    composed displacements (subtract it from the restarted run's to return to the first run's frame).
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    from ..journal import static_journal_position
+    from ..supports import JournalSpring
+    ubs = [type(u)(u.position, u.magnitude, float((u.phase + theta) % (2 * np.pi))) for u in system.unbalances]
+    s = RotorSystem(system.rotor, [(yy, sup) for (_, sup), yy in zip(system.supports, _positions(system))], ubs,
+                    probes=list(system.probes))
+    N = system.n_composed
+    shift = np.zeros(N)
+    if journal == "nonlinear":
+        sps = [sp for _, sup in system.supports for sp in sup.springs if isinstance(sp, JournalSpring)]
+        if sps:
+            delta = np.array([static_journal_position(spin=spin_from, **sp.params)
+                              - static_journal_position(spin=spin_to, **sp.params) for sp in sps])
+            shift = _rigid_shift(system, delta)
+    y0 = np.array(y, dtype=float)
+    y0[:N] += shift
+    return s, y0, shift
+
+
+def _positions(system):
+    return [float(system.rotor.nodes[node]) for node, _ in system.supports]
+
+
+# ------------------------------------------------------------------ the whip in a run-up
+DWELL_S = {"journal": 6.0, "ve": 2.0, "journal_ve": 2.0}     #: s, the dwell at the top speed after the run-up
+WHIPUP_RTOL = 1e-4                        #: -, the run-ups with a dwell: error per period at WHIPUP_F_MAX_HZ
+WHIPUP_F_MAX_HZ = 200.0                   #: Hz, the 1x line at the top speed
+DWELL_PIECE_S = 2.0                       #: s, the dwell is run (and cached) in pieces of this length
+STATE_EVERY_S = 1.0                       #: s, full states cached this often along the long runs
+
+
+def growth_integral(rpm_range=COMMERCIAL_RPM, duration=COMMERCIAL_RUNUP_S, n=13):
+    """How much the unstable whirl can grow in a run-up at constant angular acceleration:
+    exp(int sigma dt) from the linear onset to the top speed, sigma(Omega) = Re(lambda) of the least
+    damped mode (complex modes at n speeds from the onset to the top, trapezoid in time).
+
+    Returns (factor [-], seconds above the onset [s], (rpm (n,), sigma [1/s] (n,))).
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    lo, hi = rpm_range
+    on = linear_onset_rpm()
+    rate = (hi - lo) / duration                                   # rpm/s
+    rpm = np.linspace(on, hi, n)
+    sig = np.array([least_damped_mode(rpm_to_rad_s(r))[0].real for r in rpm])
+    tt = (rpm - on) / rate
+    return float(np.exp(np.trapezoid(sig, tt))), float(tt[-1]), (rpm, sig)
+
+
+def whip_runup(kind, journal="nonlinear", dwell_s=None, verbose=False, checkpoint=None):
+    """The commercial run-up of COMMERCIAL_RPM in COMMERCIAL_RUNUP_S (with its unbalance, from the
+    steady state at the first speed), then a dwell of ``dwell_s`` [s] (default DWELL_S[kind]) at the
+    top speed, run in pieces of DWELL_PIECE_S (each restarted exactly, :func:`restart`).
+
+    Returns dict: ``t`` [s], ``spin`` [rad/s], ``q`` (nt, 2) [m] at the probe in the first piece's
+    frame (the nonlinear film's DOFs about the static journal position at the first speed),
+    ``states`` (k, n_state) every STATE_EVERY_S with ``state_t`` [s] and ``state_theta`` [rad]
+    (the unbalance angle there), ``wall_s`` (k,) each piece's run time [s], ``stopped`` (why the
+    dwell ended early -- the journal reaching its clearance -- or '').
+
+    Notebook: 16_oil_whip.ipynb
+    """
     import time
-    out = {}
+    dwell_s = DWELL_S[kind] if dwell_s is None else checks.nonnegative_scalar("dwell_s", dwell_s, "s")
+    T = COMMERCIAL_RUNUP_S
+    w0, w1 = rpm_to_rad_s(np.asarray(COMMERCIAL_RPM, dtype=float))
+    p = cases.probe("commercial")
+    s = case_system("commercial", kind)
+    t0 = time.time()
+    r = runup("commercial", kind, (w1 - w0) / T, COMMERCIAL_RPM, journal=journal, rtol=WHIPUP_RTOL,
+              f_max_hz=WHIPUP_F_MAX_HZ)
+    walls = [time.time() - t0]
+    if verbose:
+        print(kind, "run-up", f"{walls[-1]:.0f} s", flush=True)
+    ts, spins, qs = [r.t], [r.spin], [r.q]
+    every = int(round(STATE_EVERY_S / DT_OUT))
+    states, st_t, st_th = [r.y[::every]], [r.t[::every]], [r.theta[::every]]
+    y, th, tend = r.y[-1], float(r.theta[-1]), float(r.t[-1])
+    n_pieces = int(np.ceil(dwell_s / DWELL_PIECE_S - 1e-9))
+    stopped = ""
+
+    def result():
+        return dict(t=np.concatenate(ts), spin=np.concatenate(spins), q=np.concatenate(qs),
+                    states=np.concatenate(states), state_t=np.concatenate(st_t), state_theta=np.concatenate(st_th),
+                    wall_s=np.array(walls), stopped=np.array(stopped))
+
+    if checkpoint:
+        np.savez(checkpoint, **result())
+    for k in range(n_pieces):
+        Tk = min(DWELL_PIECE_S, dwell_s - k * DWELL_PIECE_S)
+        sk, y0, shift = restart(s, y, th, w0, w1, journal)
+        tk = np.linspace(0.0, Tk, int(round(Tk / DT_OUT)) + 1)
+        t0 = time.time()
+        try:
+            rk = time_response(sk, tk, w1, p, q0=y0, journal=journal, rtol=WHIPUP_RTOL, f_max_hz=WHIPUP_F_MAX_HZ)
+        except ValueError as e:                    # the journal reached its clearance: the run ends there
+            stopped = f"dwell piece {k} (from t = {tend:g} s): {e}"
+            break
+        walls.append(time.time() - t0)
+        if verbose:
+            print(kind, "dwell piece", k, f"{walls[-1]:.0f} s", flush=True)
+        Y = rk.y.copy()
+        Y[:, :s.n_composed] -= shift
+        pd = s.probe_dofs(p)
+        ts.append(tend + tk[1:])
+        spins.append(rk.spin[1:])
+        qs.append(Y[1:, pd])
+        states.append(Y[every::every])
+        st_t.append(tend + tk[every::every])
+        st_th.append(th + rk.theta[every::every])
+        y, th, tend = Y[-1], th + float(rk.theta[-1]), tend + Tk
+        if checkpoint:
+            np.savez(checkpoint, **result())
+    return result()
+
+
+# ------------------------------------------------------------------ the cache
+def _build_didactic(out, verbose):
+    """The didactic run-ups and run-down."""
+    import time
     for kind in DIDACTIC_KINDS:
         pk, pr = steady_peak("didactic", kind, DIDACTIC_RPM)
         out[f"didactic/{kind}/steady_peak"] = np.array([pk, pr])
@@ -230,6 +479,11 @@ def build_cache(path=None, verbose=True):
             out[key + "/peak"] = np.array([r.amplitude[i], rad_s_to_rpm(r.spin[i])])
             if verbose:
                 print(key, f"{time.time() - t0:.1f} s", out[key + "/peak"], flush=True)
+
+
+def _build_commercial(out, verbose):
+    """The commercial run-ups (linear journal coefficients) and the seeded one."""
+    import time
     T = COMMERCIAL_RUNUP_S
     alpha = (rpm_to_rad_s(COMMERCIAL_RPM[1]) - rpm_to_rad_s(COMMERCIAL_RPM[0])) / T
     for kind in COMMERCIAL_KINDS:
@@ -243,8 +497,12 @@ def build_cache(path=None, verbose=True):
     r = seeded_journal_runup()
     out["commercial/journal/seeded/q"] = r.q.astype(np.float32)
     out["commercial/journal/seeded/spin"] = r.spin.astype(np.float32)
-    from .stability_maps import onset_rpm
-    lin = onset_rpm("commercial", "journal")
+
+
+def _build_whip(out, verbose):
+    """The constant-speed whip runs and the nonlinear threshold."""
+    import time
+    lin = linear_onset_rpm()
     for f in WHIP_FACTORS:
         t0 = time.time()
         r = whip_run(rpm_to_rad_s(f * lin), WHIP_LONG_S)
@@ -259,8 +517,77 @@ def build_cache(path=None, verbose=True):
     out["commercial/whip/evaluations"] = np.array(ev)
     if verbose:
         print("onset", onset, lin, ev, f"{time.time() - t0:.1f} s", flush=True)
-    np.savez_compressed(CACHE if path is None else path, **out)
+
+
+def _build_cycle(out, verbose):
+    """The limit-cycle runs at CYCLE_FACTOR x the onset, from below and from above the cycle."""
+    import time
+    every = int(round(STATE_EVERY_S / DT_OUT))
+    lam, _ = least_damped_mode(rpm_to_rad_s(CYCLE_FACTOR * linear_onset_rpm()))
+    out["commercial/cycle/mode"] = np.array([lam.real, lam.imag])
+    for a in CYCLE_STARTS:
+        t0 = time.time()
+        r = cycle_run(a)
+        key = f"commercial/cycle/{a * 1e6:g}um"
+        out[key + "/t"] = r.t
+        out[key + "/q"] = r.q.astype(np.float32)
+        out[key + "/states"] = r.y[::every]
+        out[key + "/state_t"] = r.t[::every]
+        i = int(round(CHECK_AT_S / DT_OUT))
+        out[key + "/check_state"] = r.y[i]
+        out[key + "/check_q"] = r.q[i:i + int(round(CHECK_S / DT_OUT)) + 1]
+        out[key + "/journal"] = journal_positions(r)[r.t >= r.t[-1] - CYCLE_LAST_S].astype(np.float32)
+        out[key + "/wall_s"] = np.array(time.time() - t0)
+        if verbose:
+            print(key, f"{time.time() - t0:.1f} s", cycle_measures(r.t, r.q), flush=True)
+
+
+def _store_whipup(out, kind, res):
+    key = f"commercial/whipup/{kind}"
+    for k, v in res.items():
+        out[f"{key}/{k}"] = v.astype(np.float32) if k == "q" else v
+
+
+def _build_whipup(out, verbose):
+    """The unseeded run-ups with a dwell at the top speed on the nonlinear film (journal, journal_ve)
+    and on the VE support; the growth integral of the linear run-up."""
+    for kind in COMMERCIAL_KINDS:
+        _store_whipup(out, kind, whip_runup(kind, verbose=verbose))
+    f, secs, (rpm, sig) = growth_integral()
+    out["commercial/whipup/growth_integral"] = np.array([f, secs])
+    out["commercial/whipup/growth_rpm"], out["commercial/whipup/growth_sigma"] = rpm, sig
+    lam, _ = least_damped_mode(rpm_to_rad_s(COMMERCIAL_RPM[1]))
+    out["commercial/whipup/mode_top"] = np.array([lam.real, lam.imag])
+
+
+PARTS = ("didactic", "commercial", "whip", "cycle", "whipup")   #: the groups of cached runs
+
+
+def build_cache(path=None, parts=PARTS, verbose=True):
+    """Compute the cached runs of ``parts`` (a subset of PARTS) and write them to ``path`` (default
+    data/time_runs.npz), keeping the runs of the other parts already in the file.
+
+    ``python -m rotorlib.paper.time_cases [part ...]``. On the project's machine at a load of 10-20
+    (2 CPUs shared): whip about 20 min, cycle 2 x 8-15 min, whipup 40-60 min.
+    """
+    path = CACHE if path is None else Path(path)
+    bad = [p for p in parts if p not in PARTS]
+    if bad:
+        raise ValueError(f"parts must be among {PARTS}; got {bad}")
+    out = dict(_load(str(path))) if path.is_file() else {}
+    builders = dict(didactic=_build_didactic, commercial=_build_commercial, whip=_build_whip, cycle=_build_cycle,
+                    whipup=_build_whipup)
+    for p in parts:
+        builders[p](out, verbose)
+    store(out, path)
     return out
+
+
+def store(out, path=None):
+    """Write the dict of cached runs ``out`` to ``path`` (default data/time_runs.npz)."""
+    path = CACHE if path is None else Path(path)
+    np.savez_compressed(path, **out)
+    _load.cache_clear()
 
 
 @lru_cache(maxsize=None)
@@ -281,7 +608,8 @@ def cached(key=None, path=None):
 
 def summary():
     """summary.json entries: didactic.runup.<kind>.<alpha>.{peak_m, peak_rpm, steady_peak_m} and
-    commercial.whip.{nonlinear_onset_rpm, linear_onset_rpm} (from the cache)."""
+    commercial.whip.{nonlinear_onset_rpm, linear_onset_rpm} and the limit cycle's (:func:`limit_cycle`)
+    (from the cache)."""
     d = cached()
     out = {"didactic": {"runup": {}}, "commercial": {"whip": {}}}
     for kind in DIDACTIC_KINDS:
@@ -292,8 +620,37 @@ def summary():
             for a in ALPHAS}
     on = d["commercial/whip/onset"]
     out["commercial"]["whip"] = dict(nonlinear_onset_rpm=float(on[0]), linear_onset_rpm=float(on[1]))
+    if "commercial/cycle/mode" in d:
+        out["commercial"]["whip"].update(limit_cycle())
     return out
 
 
+def limit_cycle():
+    """The limit cycle at CYCLE_FACTOR x the onset, from the cached runs: dict of ``limit_cycle_rpm``,
+    ``limit_cycle_amplitude_m`` (the mean maximum of w at the probe over the last CYCLE_LAST_S, start
+    below the cycle), ``limit_cycle_amplitude_from_above_m`` (the same, start above), ``limit_cycle_flatness``
+    ((max - min) / mean of those maxima, start below), ``limit_cycle_journal_whirl_over_clearance``
+    (largest distance of a journal centre from its mean position over the last CYCLE_LAST_S / c, start
+    below), ``limit_cycle_max_eccentricity`` (largest |journal centre| / c), ``limit_cycle_frequency_hz``
+    (spectral peak of w) and ``unstable_mode_frequency_hz`` (complex modes at the same speed).
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    d = cached()
+    lo, hi = (f"commercial/cycle/{a * 1e6:g}um" for a in CYCLE_STARTS)
+    m_lo = cycle_measures(d[lo + "/t"], d[lo + "/q"])
+    m_hi = cycle_measures(d[hi + "/t"], d[hi + "/q"])
+    c = cases.journal_data()["clearance"]
+    jp = d[lo + "/journal"].astype(float)
+    whirl = np.hypot(*(jp - jp.mean(axis=0)).transpose(2, 0, 1)).max()
+    return dict(limit_cycle_rpm=CYCLE_FACTOR * float(d["commercial/whip/onset"][1]),
+                limit_cycle_amplitude_m=m_lo["amplitude_m"], limit_cycle_amplitude_from_above_m=m_hi["amplitude_m"],
+                limit_cycle_flatness=m_lo["flatness"], limit_cycle_journal_whirl_over_clearance=float(whirl / c),
+                limit_cycle_max_eccentricity=float(np.hypot(jp[..., 0], jp[..., 1]).max() / c),
+                limit_cycle_frequency_hz=m_lo["frequency_hz"],
+                unstable_mode_frequency_hz=float(d["commercial/cycle/mode"][1] / (2 * np.pi)))
+
+
 if __name__ == "__main__":   # pragma: no cover
-    build_cache()
+    import sys
+    build_cache(parts=tuple(sys.argv[1:]) or PARTS)

@@ -86,6 +86,50 @@ def plot_waterfall(spins, freqs, amp, ax=None, title=None, whip_hz=None, floor=1
     return fig, ax
 
 
+def plot_waterfall_time(times, spins, freqs, amp, ax=None, title=None, whip_hz=None, floor=1e-3):
+    """Waterfall against time: frequency [Hz] against the windows' centre time [s], colour = log10
+    amplitude [um], with the 1x line (the spin frequency at each window) and an optional whip
+    frequency line; for runs that dwell at one speed, where a waterfall against spin folds up.
+
+    Parameters
+    ----------
+    times : (nw,) window centres [s]; spins : (nw,) their mean spin [rad/s]
+    freqs : (nf,) [Hz]; amp : (nw, nf) [m] (rotorlib.spectra.waterfall)
+    ax : matplotlib Axes, optional
+    whip_hz : float, optional
+        Drawn as a dotted line [Hz].
+
+    Returns
+    -------
+    (fig, ax)
+
+    Examples
+    --------
+    >>> t = np.linspace(0.5, 9.5, 10); f = np.linspace(0, 250, 26)
+    >>> fig, ax = plot_waterfall_time(t, np.full(10, 1000.0), f, np.full((10, 26), 1e-6), whip_hz=36.0)
+    >>> ax.get_xlabel()
+    't [s]'
+
+    Notebook: 16_oil_whip.ipynb
+    """
+    if ax is None:
+        fig, ax = plt.subplots(figsize=FIGSIZE)
+    else:
+        fig = ax.figure
+    a = np.log10(np.maximum(m_to_um(np.asarray(amp)), floor))
+    im = ax.pcolormesh(np.asarray(times), freqs, a.T, shading="nearest", cmap="viridis")
+    fig.colorbar(im, ax=ax, label="log10 amplitude [µm]")
+    ax.plot(times, rad_s_to_rpm(np.asarray(spins)) / 60.0, "w--", lw=0.8, label="1x")
+    if whip_hz is not None:
+        ax.axhline(whip_hz, color="r", ls=":", lw=1.0, label=f"unstable mode {whip_hz:.1f} Hz")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("Whirl frequency [Hz] (< 0: backward)")
+    ax.legend(fontsize=8, loc="lower right")
+    if title:
+        ax.set_title(title)
+    return fig, ax
+
+
 #: the glyphs of matplotlib's JavaScript player buttons, drawn from the page's own fonts (no icon font)
 _PLAYER_CSS = """<style>
 .anim-buttons .fa {font-style: normal; font-family: sans-serif; display: inline-block; min-width: 1em}
