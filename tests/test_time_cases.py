@@ -58,3 +58,113 @@ def test_growth_rate_needs_periods():
     t = np.linspace(0, 0.01, 11)
     with pytest.raises(ValueError, match="periods"):
         time_cases.growth_rate(t, np.zeros((11, 2)))
+
+
+# ------------------------------------------------------------------ the limit cycle and the whip in a run-up
+def _cycle_keys():
+    return [f"commercial/cycle/{a * 1e6:g}um" for a in time_cases.CYCLE_STARTS]
+
+
+@pytest.mark.parametrize("start", range(len(time_cases.CYCLE_STARTS)))
+def test_cached_limit_cycle_piece_is_the_model(start):
+    """CHECK_S of each limit-cycle run recomputed from its cached state at CHECK_AT_S (on the cycle):
+    a constant-speed run restarts exactly from its state."""
+    d = time_cases.cached()
+    key = _cycle_keys()[start]
+    w = rpm_to_rad_s(float(d["commercial/cycle/rpm"]))
+    assert float(d["commercial/cycle/rpm"]) == pytest.approx(time_cases.CYCLE_FACTOR * d["commercial/whip/onset"][1], rel=1e-9)
+    t = np.linspace(0.0, time_cases.CHECK_S, int(round(time_cases.CHECK_S / time_cases.DT_OUT)) + 1)
+    q = d[key + "/check_q"]
+    r = time_response(time_cases.whip_system(), t, w, 0.86, q0=d[key + "/check_state"], journal="nonlinear", rtol=1e-5,
+                      f_max_hz=time_cases.CYCLE_F_MAX_HZ)
+    assert np.abs(r.q - q).max() < 1e-6 * np.abs(q).max()
+    # the runs' step (resolving CYCLE_F_MAX_HZ) against time_response's default step (1.25 x the spin frequency)
+    r = time_response(time_cases.whip_system(), t, w, 0.86, q0=d[key + "/check_state"], journal="nonlinear", rtol=1e-5)
+    assert r.step < 0.3 * (t[1] - t[0]) and np.abs(r.q - q).max() < 1e-3 * np.abs(q).max()
+    # and the cached long run passes through the same points
+    i = int(round(time_cases.CHECK_AT_S / time_cases.DT_OUT))
+    np.testing.assert_allclose(d[key + "/q"][i:i + len(t)], q, rtol=0, atol=1e-6 * np.abs(q).max())
+
+
+def test_limit_cycle_is_one_cycle_at_the_unstable_mode():
+    """Started below and above it, the whirl ends on the same cycle: equal amplitudes, a flat envelope,
+    the frequency of the unstable mode (complex modes, recomputed here)."""
+    lc = time_cases.limit_cycle()
+    assert lc["limit_cycle_amplitude_m"] == pytest.approx(lc["limit_cycle_amplitude_from_above_m"], rel=0.03)
+    assert lc["limit_cycle_flatness"] < 0.05
+    lam, _ = time_cases.least_damped_mode(rpm_to_rad_s(lc["limit_cycle_rpm"]))
+    assert lam.real > 0                                          # the linearised mode is unstable there
+    assert lc["unstable_mode_frequency_hz"] == pytest.approx(lam.imag / (2 * np.pi), rel=1e-9)
+    assert lc["limit_cycle_frequency_hz"] == pytest.approx(lc["unstable_mode_frequency_hz"], rel=0.05)
+    assert 0 < lc["limit_cycle_journal_whirl_over_clearance"] < 1 and lc["limit_cycle_max_eccentricity"] < 1
+    for key in _cycle_keys():                                    # the envelope no longer grows nor decays
+        d = time_cases.cached()
+        m = time_cases.cycle_measures(d[key + "/t"], d[key + "/q"])
+        assert abs(m["drift"]) < 0.02 and abs(m["growth_rate"]) < 0.1 * lam.real
+
+
+def test_restart_is_the_same_equations():
+    """The right-hand side of the restarted system at the shifted state equals the first run's:
+    the rigid shift moves the journals by the change of the static positions, the shaft's elastic
+    forces do not change, and the advanced unbalance phase gives the same forces."""
+    from rotorlib.time_response import _Model
+    s = time_cases.case_system("commercial", "journal_ve")
+    w0, w1 = rpm_to_rad_s(np.array(time_cases.COMMERCIAL_RPM))
+    a = _Model(s, "nonlinear", (0.5, 5000.0), (w0, w1))
+    rng = np.random.default_rng(1)
+    y = np.zeros(a.n_state)
+    y[:a.N] = 2e-6 * rng.standard_normal(a.N)
+    y[a.N:2 * a.N] = 2e-6 * w1 * rng.standard_normal(a.N)
+    y[2 * a.N:] = a.Pz @ y[:a.N]
+    theta = 7.3
+    sk, y0, shift = time_cases.restart(s, y, theta, w0, w1)
+    b = _Model(sk, "nonlinear", (0.5, 5000.0), (w1, w1))
+    assert np.abs(b.e0 - a.e0).max() > 1e-5                      # the static positions do move (m)
+    one = np.array([w1])
+    fa = a.rhs(y[None], one, 0 * one, a.unbalance(one, 0 * one, np.array([theta])))
+    fb = b.rhs(y0[None], one, 0 * one, b.unbalance(one, 0 * one, np.array([0.0])))
+    np.testing.assert_allclose(fb, fa, rtol=0, atol=1e-7 * np.abs(fa).max())
+
+
+def test_cached_whip_runup_start_is_the_model():
+    """The first 0.1 s of the nonlinear-film run-up on the journal bearings, recomputed."""
+    d = time_cases.cached()
+    key = "commercial/whipup/journal"
+    w0, w1 = rpm_to_rad_s(np.array(time_cases.COMMERCIAL_RPM))
+    t = np.linspace(0.0, 0.1, 101)
+    spin = w0 + (w1 - w0) / time_cases.COMMERCIAL_RUNUP_S * t
+    r = time_response(time_cases.case_system("commercial", "journal"), t, spin, 0.86, journal="nonlinear",
+                      f_max_hz=1.25 * w1 / (2 * np.pi))
+    q = d[key + "/q"][:101].astype(float)
+    assert np.abs(r.q - q).max() < 1e-5 * np.abs(q).max()
+
+
+@pytest.mark.parametrize("kind", ["journal"])
+def test_cached_whip_dwell_piece_is_the_model(kind):
+    """CHECK_S of the dwell at the top speed recomputed from the cached state one second into it."""
+    d = time_cases.cached()
+    key = f"commercial/whipup/{kind}"
+    st_t = d[key + "/state_t"]
+    i = int(np.flatnonzero(st_t > time_cases.COMMERCIAL_RUNUP_S + 0.5)[0])
+    w0, w1 = rpm_to_rad_s(np.array(time_cases.COMMERCIAL_RPM))
+    s = time_cases.case_system("commercial", kind)
+    sk, y0, shift = time_cases.restart(s, d[key + "/states"][i], float(d[key + "/state_theta"][i]), w0, w1)
+    t = np.linspace(0.0, time_cases.CHECK_S, int(round(time_cases.CHECK_S / time_cases.DT_OUT)) + 1)
+    r = time_response(sk, t, w1, 0.86, q0=y0, journal="nonlinear", f_max_hz=1.25 * w1 / (2 * np.pi))
+    j = int(round(st_t[i] / time_cases.DT_OUT))
+    q = d[key + "/q"][j:j + len(t)].astype(float)
+    assert np.abs(r.q - shift[s.probe_dofs(0.86)] - q).max() < 1e-5 * np.abs(q).max()
+
+
+def test_growth_integral_is_the_model():
+    """The cached growth rates along the run-up are complex modes' (one speed recomputed), the rate
+    changes sign at the onset, and the factor is the exponential of their time integral."""
+    d = time_cases.cached()
+    rpm, sig = d["commercial/whipup/growth_rpm"], d["commercial/whipup/growth_sigma"]
+    k = len(rpm) // 2
+    assert time_cases.least_damped_mode(rpm_to_rad_s(rpm[k]))[0].real == pytest.approx(sig[k], rel=1e-9)
+    assert abs(sig[0]) < 1e-2 and np.all(sig[1:] > 0)
+    rate = np.diff(time_cases.COMMERCIAL_RPM)[0] / time_cases.COMMERCIAL_RUNUP_S
+    f, secs = d["commercial/whipup/growth_integral"]
+    assert secs == pytest.approx((rpm[-1] - rpm[0]) / rate, rel=1e-12)
+    assert f == pytest.approx(np.exp(np.trapezoid(sig, (rpm - rpm[0]) / rate)), rel=1e-12)

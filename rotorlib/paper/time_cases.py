@@ -287,21 +287,33 @@ def spectral_peak_hz(t, x, pad=16):
 
 
 def cycle_measures(t, q, last_s=CYCLE_LAST_S):
-    """The whirl over the last ``last_s`` of a run: dict of ``amplitude_m`` (mean of the maxima of
-    the vertical displacement w at the probe), ``flatness`` ((max - min) / mean of those maxima),
+    """The whirl over the last ``last_s`` [s] of a run q (nt, 2) [m] at times t [s], about its mean
+    there (over whole periods): dict of ``amplitude_m`` (mean of the maxima of the vertical displacement w at the probe), ``flatness`` ((max - min) / mean of those maxima),
     ``drift`` (relative change of the mean maximum from the first to the second half of the window),
     ``frequency_hz`` (spectral peak of w) and ``growth_rate`` [1/s] (:func:`growth_rate` over the window).
+
+    Examples
+    --------
+    >>> t = np.arange(0, 2.0, 1e-3)
+    >>> q = np.c_[0 * t, 3e-6 + 8e-5 * np.cos(2 * np.pi * 35.8 * t)]      # a cycle of 80 um about a 3 um offset
+    >>> m = cycle_measures(t, q)
+    >>> round(m["amplitude_m"] * 1e6, 1), round(m["flatness"], 3), round(m["frequency_hz"], 2)
+    (80.0, 0.0, 35.8)
 
     Notebook: 16_oil_whip.ipynb
     """
     t = np.asarray(t, dtype=float)
     q = np.asarray(q, dtype=float)
     k = t >= t[-1] - last_s
-    tp, a = whirl_maxima(t[k], q[k, 1])
+    t, q = t[k], q[k]
+    tp, _ = whirl_maxima(t, q[:, 1] - q[:, 1].mean())
+    whole = (t >= tp[0]) & (t < tp[-1])                           # a whole number of whirl periods
+    q = q - q[whole].mean(axis=0)
+    tp, a = whirl_maxima(t, q[:, 1])
     h = tp < tp.mean()
     return dict(amplitude_m=float(a.mean()), flatness=float(np.ptp(a) / a.mean()),
-                drift=float(a[~h].mean() / a[h].mean() - 1), frequency_hz=spectral_peak_hz(t[k], q[k, 1]),
-                growth_rate=growth_rate(t[k], q[k])[0])
+                drift=float(a[~h].mean() / a[h].mean() - 1), frequency_hz=spectral_peak_hz(t, q[:, 1]),
+                growth_rate=growth_rate(t, q)[0])
 
 
 def journal_positions(r):
@@ -525,6 +537,7 @@ def _build_cycle(out, verbose):
     every = int(round(STATE_EVERY_S / DT_OUT))
     lam, _ = least_damped_mode(rpm_to_rad_s(CYCLE_FACTOR * linear_onset_rpm()))
     out["commercial/cycle/mode"] = np.array([lam.real, lam.imag])
+    out["commercial/cycle/rpm"] = np.array(CYCLE_FACTOR * linear_onset_rpm())
     for a in CYCLE_STARTS:
         t0 = time.time()
         r = cycle_run(a)
@@ -643,7 +656,7 @@ def limit_cycle():
     c = cases.journal_data()["clearance"]
     jp = d[lo + "/journal"].astype(float)
     whirl = np.hypot(*(jp - jp.mean(axis=0)).transpose(2, 0, 1)).max()
-    return dict(limit_cycle_rpm=CYCLE_FACTOR * float(d["commercial/whip/onset"][1]),
+    return dict(limit_cycle_rpm=float(d["commercial/cycle/rpm"]),
                 limit_cycle_amplitude_m=m_lo["amplitude_m"], limit_cycle_amplitude_from_above_m=m_hi["amplitude_m"],
                 limit_cycle_flatness=m_lo["flatness"], limit_cycle_journal_whirl_over_clearance=float(whirl / c),
                 limit_cycle_max_eccentricity=float(np.hypot(jp[..., 0], jp[..., 1]).max() / c),
