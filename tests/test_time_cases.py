@@ -139,7 +139,7 @@ def test_cached_whip_runup_start_is_the_model():
     assert np.abs(r.q - q).max() < 1e-5 * np.abs(q).max()
 
 
-@pytest.mark.parametrize("kind", ["journal"])
+@pytest.mark.parametrize("kind", ["journal", "journal_ve"])
 def test_cached_whip_dwell_piece_is_the_model(kind):
     """CHECK_S of the dwell at the top speed recomputed from the cached state one second into it."""
     d = time_cases.cached()

@@ -13,6 +13,14 @@ summary.json read the file.
 * Oil whip: the commercial rotor without unbalance on the nonlinear (Ocvirk) journal bearings at
   constant speed, started on its least damped mode; the growth rate of the whirl against speed and
   the threshold where it changes sign (bracketing root search, :func:`nonlinear_onset_rpm`).
+* The limit cycle: the same at CYCLE_FACTOR x the linear onset from CYCLE_STARTS below and above
+  the cycle (:func:`cycle_run`, :func:`cycle_measures`, :func:`limit_cycle`).
+* The whip in a run-up: the commercial run-up on the nonlinear film, then a dwell at the top speed
+  (:func:`whip_runup`, in pieces restarted exactly by :func:`restart`), on the journal bearing, the
+  VE optimum and the journal bearing in the VE support; the growth exp(int sigma dt) a run-up gives
+  the whirl (:func:`growth_integral`).
+
+``build_cache(parts=...)`` rebuilds groups of runs (PARTS) and keeps the others in the file.
 
 Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
 """
@@ -228,7 +236,13 @@ CYCLE_F_MAX_HZ = 50.0                     #: Hz, resolved by the limit-cycle run
 @lru_cache(maxsize=1)
 def linear_onset_rpm():
     """Linear onset of the oil whip [rpm]: complex modes of the commercial rotor on the calibrated
-    journal bearings (rotorlib.paper.stability_maps.onset_rpm)."""
+    journal bearings (rotorlib.paper.stability_maps.onset_rpm).
+
+    Examples
+    --------
+    >>> round(float(cached("commercial/whip/onset")[1]))          # rpm, the cached value (tests check it)
+    9996
+    """
     from .stability_maps import onset_rpm
     return float(onset_rpm("commercial", "journal"))
 
@@ -236,6 +250,11 @@ def linear_onset_rpm():
 def cycle_run(amplitude, T=CYCLE_S):
     """Constant-speed run at CYCLE_FACTOR x the linear onset on the nonlinear film, no unbalance,
     started along the least damped mode with ``amplitude`` [m] at the probe. Returns a TimeResponse.
+
+    Examples
+    --------
+    >>> CYCLE_FACTOR, [round(a * 1e6) for a in CYCLE_STARTS], CYCLE_S      # -, um, s: the cached runs
+    (1.05, [50, 100], 4.0)
 
     Notebook: 16_oil_whip.ipynb
     """
@@ -320,6 +339,13 @@ def journal_positions(r):
     """Journal centres in their bearings (nt, J, 2) [m] along a journal="nonlinear" TimeResponse r:
     the static position at the run's first spin plus the relative motion of the film's DOFs.
 
+    Examples
+    --------
+    >>> r = whip_run(1100.0, 0.004, f_max_hz=50.0)                  # 4 ms at 1100 rad/s
+    >>> p = journal_positions(r)
+    >>> p.shape, bool(np.all(np.hypot(p[..., 0], p[..., 1]) < cases.journal_data()["clearance"]))
+    ((5, 2, 2), True)
+
     Notebook: 16_oil_whip.ipynb
     """
     m = r.model
@@ -355,6 +381,14 @@ def restart(system, y, theta, spin_from, spin_to, journal="nonlinear"):
     run's first spin ``spin_from`` (time_response measures the nonlinear film's DOFs from the static
     position at the first spin). Returns (system, y0, shift): shift (N,) [m] is added to the
     composed displacements (subtract it from the restarted run's to return to the first run's frame).
+
+    Examples
+    --------
+    >>> s = case_system("commercial", "journal")
+    >>> s2, y0, shift = restart(s, np.zeros(2 * s.n_composed), 0.5, 314.0, 1257.0)
+    >>> K = s.rotor.K
+    >>> round(s2.unbalances[0].phase, 2), bool(np.abs(K @ shift[:s.n]).max() < 1e-9 * np.abs(K).max() * np.abs(shift).max())
+    (0.5, True)
 
     Notebook: 16_oil_whip.ipynb
     """
@@ -395,6 +429,12 @@ def growth_integral(rpm_range=COMMERCIAL_RPM, duration=COMMERCIAL_RUNUP_S, n=13)
 
     Returns (factor [-], seconds above the onset [s], (rpm (n,), sigma [1/s] (n,))).
 
+    Examples
+    --------
+    >>> f, secs = cached("commercial/whipup/growth_integral")     # the cached result (tests recompute it)
+    >>> bool(1 < f < 10 and secs < 1)
+    True
+
     Notebook: 16_oil_whip.ipynb
     """
     lo, hi = rpm_range
@@ -415,7 +455,14 @@ def whip_runup(kind, journal="nonlinear", dwell_s=None, verbose=False, checkpoin
     frame (the nonlinear film's DOFs about the static journal position at the first speed),
     ``states`` (k, n_state) every STATE_EVERY_S with ``state_t`` [s] and ``state_theta`` [rad]
     (the unbalance angle there), ``wall_s`` (k,) each piece's run time [s], ``stopped`` (why the
-    dwell ended early -- the journal reaching its clearance -- or '').
+    dwell ended early -- time_response's error when a journal nears its clearance: the implicit step
+    no longer converges or the journal touches -- or ''); the piece that failed is left out.
+    ``checkpoint``: a path the result so far is written to (np.savez) after each piece.
+
+    Examples
+    --------
+    >>> DWELL_S["journal"], DWELL_PIECE_S, WHIPUP_F_MAX_HZ               # s, s, Hz
+    (6.0, 2.0, 200.0)
 
     Notebook: 16_oil_whip.ipynb
     """
@@ -581,7 +628,12 @@ def build_cache(path=None, parts=PARTS, verbose=True):
     data/time_runs.npz), keeping the runs of the other parts already in the file.
 
     ``python -m rotorlib.paper.time_cases [part ...]``. On the project's machine at a load of 10-20
-    (2 CPUs shared): whip about 20 min, cycle 2 x 8-15 min, whipup 40-60 min.
+    (2 CPUs shared): cycle 2 x 23 min, whipup 40-60 min per kind.
+
+    Examples
+    --------
+    >>> PARTS
+    ('didactic', 'commercial', 'whip', 'cycle', 'whipup')
     """
     path = CACHE if path is None else Path(path)
     bad = [p for p in parts if p not in PARTS]
@@ -597,7 +649,15 @@ def build_cache(path=None, parts=PARTS, verbose=True):
 
 
 def store(out, path=None):
-    """Write the dict of cached runs ``out`` to ``path`` (default data/time_runs.npz)."""
+    """Write the dict of cached runs ``out`` to ``path`` (default data/time_runs.npz).
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> f = os.path.join(tempfile.mkdtemp(), "runs.npz")
+    >>> store({"a": np.arange(3.0)}, f); cached("a", path=f).tolist()
+    [0.0, 1.0, 2.0]
+    """
     path = CACHE if path is None else Path(path)
     np.savez_compressed(path, **out)
     _load.cache_clear()
@@ -646,6 +706,12 @@ def limit_cycle():
     (largest distance of a journal centre from its mean position over the last CYCLE_LAST_S / c, start
     below), ``limit_cycle_max_eccentricity`` (largest |journal centre| / c), ``limit_cycle_frequency_hz``
     (spectral peak of w) and ``unstable_mode_frequency_hz`` (complex modes at the same speed).
+
+    Examples
+    --------
+    >>> lc = limit_cycle()
+    >>> bool(abs(lc["limit_cycle_frequency_hz"] / lc["unstable_mode_frequency_hz"] - 1) < 0.05)
+    True
 
     Notebook: 16_oil_whip.ipynb
     """
