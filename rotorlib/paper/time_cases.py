@@ -307,7 +307,8 @@ def spectral_peak_hz(t, x, pad=16):
 
 def cycle_measures(t, q, last_s=CYCLE_LAST_S):
     """The whirl over the last ``last_s`` [s] of a run q (nt, 2) [m] at times t [s], about its mean
-    there (over whole periods): dict of ``amplitude_m`` (mean of the maxima of the vertical displacement w at the probe), ``flatness`` ((max - min) / mean of those maxima),
+    there (over whole periods): dict of ``amplitude_m`` (mean of the maxima of the vertical
+    displacement w at the probe), ``flatness`` ((max - min) / mean of those maxima),
     ``drift`` (relative change of the mean maximum from the first to the second half of the window),
     ``frequency_hz`` (spectral peak of w) and ``growth_rate`` [1/s] (:func:`growth_rate` over the window).
 
