@@ -12,6 +12,7 @@ import shutil
 from pathlib import Path
 
 import rotorlib
+from rotorlib.book import EXECUTION_TIMEOUT_S
 
 project = "rotorlib"
 author = "the rotorlib workbook"
@@ -22,10 +23,11 @@ extensions = ["myst_nb", "sphinx.ext.autodoc", "sphinx.ext.autosummary", "numpyd
 root_doc = "index"
 exclude_patterns = ["_build", "**.ipynb_checkpoints", "jupyter_execute"]
 
-# ---- notebooks: executed once, re-used while unchanged (jupyter-cache in the git-ignored build folder)
+# ---- notebooks: executed once, re-used while unchanged (jupyter-cache in the git-ignored build folder);
+# rotorlib.book.build executes the ones missing from the cache beforehand, two at a time, so Sphinx only reads them
 nb_execution_mode = "cache"
 nb_execution_cache_path = os.environ.get("ROTORLIB_BOOK_CACHE", str(Path("..", "jupyter_cache").resolve()))
-nb_execution_timeout = 600
+nb_execution_timeout = EXECUTION_TIMEOUT_S      # s per cell, the same as rotorlib.book.execute_notebooks
 nb_execution_raise_on_error = True            # a notebook that fails is a failed build, never a silent page
 nb_execution_show_tb = True
 nb_merge_streams = True
@@ -37,7 +39,8 @@ myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence"]
 myst_heading_anchors = 3
 suppress_warnings = ["mystnb.unknown_mime_type", "misc.highlighting_failure"]
 
-# ---- API reference: numpydoc docstrings, one page per module (pages written by rotorlib.book)
+# ---- API reference: numpydoc docstrings, one page per module (pages written by rotorlib.book, each fingerprinting
+# the source files it documents, so Sphinx re-reads a page when one of them changes)
 autodoc_default_options = {"members": True, "member-order": "bysource"}
 autosummary_generate = False
 numpydoc_show_class_members = False
@@ -102,11 +105,6 @@ def _escape_bars(app, what, name, obj, options, lines):
             lines[i] = "``".join(_BAR.sub(r"\\|", p) if k % 2 == 0 else p for k, p in enumerate(parts))
 
 
-def _api_always_outdated(app, env, added, changed, removed):
-    """The API pages show the modules' docstrings, which Sphinx does not track: re-read them every build."""
-    return [d for d in env.found_docs if d.startswith("api/")]
-
-
 def _tagged_multiline_math(app, doctree, docname):
     """Sphinx wraps a display equation that has line breaks (a matrix) in ``split``, where MathJax
     refuses ``\\tag``; give such equations to MathJax as they are written, inside \\[ \\]."""
@@ -121,5 +119,4 @@ def _tagged_multiline_math(app, doctree, docname):
 def setup(app):
     app.connect("doctree-resolved", _tagged_multiline_math)
     app.connect("build-finished", _copy_mathjax)
-    app.connect("env-get-outdated", _api_always_outdated)
     app.connect("autodoc-process-docstring", _escape_bars, priority=100)   # before numpydoc (500)

@@ -8,8 +8,10 @@ One hook, ``pytest_collection_modifyitems``, sorts the tests into tiers without 
 files: every test of ``tests/test_browser.py`` (already marked ``browser``) and every test listed
 in ``SLOW_TESTS`` is also marked ``slow``; notebooks/conftest.py marks the notebooks. So
 ``pytest -m "not slow"`` runs the unit tests and docstring examples only (CONTRIBUTING.md, *Test
-tiers*).
+tiers*). The book's tests (marked ``book``: they build the whole book) are left out of every run whose
+``-m`` does not name ``book`` -- ``pytest -m book`` runs them.
 """
+import re
 import sys
 import warnings
 from pathlib import Path
@@ -107,7 +109,9 @@ SLOW_TESTS = frozenset({
 
 def pytest_collection_modifyitems(config, items):
     """Mark the browser tests, the book's tests and the tests in ``SLOW_TESTS`` as ``slow`` (the browser tests
-    share one xdist group, the book's another); warn about a ``SLOW_TESTS`` entry that names no collected test (renamed or removed)."""
+    share one xdist group, the book's another); leave the book's tests out unless asked
+    (:func:`_leave_out_the_book`); warn about a ``SLOW_TESTS`` entry that names no collected test
+    (renamed or removed)."""
     seen, files = set(), set()
     for item in items:
         path = Path(str(item.fspath))
@@ -126,10 +130,26 @@ def pytest_collection_modifyitems(config, items):
                 or f"{path.name}::{base}" in SLOW_TESTS):
             item.add_marker(pytest.mark.slow)
     chosen = any("::" in str(a) for a in config.args) or config.option.keyword or config.option.markexpr
+    _leave_out_the_book(config, items)
     stale = sorted(t for t in SLOW_TESTS - seen if t.split("::")[0] in files)
     if stale and not chosen:   # a whole file collected, yet the entry matched nothing
         warnings.warn(pytest.PytestWarning(f"tests/conftest.py SLOW_TESTS names tests that were not collected "
                                            f"(renamed?): {stale}"), stacklevel=1)
+
+
+def _leave_out_the_book(config, items):
+    """The book's build (minutes) is not part of the default run: a ``book`` test runs only when ``-m``
+    names ``book`` (``pytest -m book``; the expression then decides, so ``-m "not book"`` still excludes
+    it) or when the test itself is named on the command line (``tests/test_book.py::test_...``)."""
+    if re.search(r"\bbook\b", config.option.markexpr or ""):
+        return
+    named = {str(a).split("::", 1)[1] for a in config.args if "::" in str(a)}
+    out = [i for i in items if i.get_closest_marker("book")
+           and not {i.nodeid.split("::", 1)[-1], i.nodeid.split("::", 1)[-1].split("[")[0]} & named]
+    if out:
+        config.hook.pytest_deselected(items=out)
+        gone = {id(i) for i in out}
+        items[:] = [i for i in items if id(i) not in gone]
 
 
 def rel_err(a, b):

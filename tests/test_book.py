@@ -1,7 +1,8 @@
 """The static HTML book (``python -m rotorlib.book``), read as a person would, offline.
 
 Fast checks (no build): the chapter order follows notebooks/00_index.ipynb and picks up notebooks
-it does not list; the results page is the README's section; the staged sources.
+it does not list; the results page is the README's section; the staged sources; notebooks executed
+two at a time into the cache that myst-nb reads.
 
 The ``book`` tests build the whole book once per session (``rotorlib.book.build``) into a temporary
 folder, with the executed notebooks kept in the git-ignored ``build/book-cache/`` (a cold build runs
@@ -14,7 +15,9 @@ and anchor. A static check greps every page for external ``http(s)`` asset URLs.
 few pages go to ``$ROTORLIB_BOOK_SHOTS`` (default ``build/book-shots/``).
 
 Without chromium (or playwright) the browser tests skip with one line, except in CI (``CI=true``),
-where that fails. ``pytest -m "not book"`` leaves them out.
+where that fails. The default ``pytest`` leaves the ``book`` tests out (tests/conftest.py): ``pytest -m book``
+builds and reads the book, ``ROTORLIB_BOOK_DIR=build/book pytest -m book`` reads one already built
+(what ``.ci/run`` does after ``python -m rotorlib.book --out build/book``).
 """
 import functools
 import http.server
@@ -93,6 +96,44 @@ def test_stage_lays_out_every_page(tmp_path):
     assert not (tmp_path / "notebooks" / "77_stale.ipynb").exists()
     with pytest.raises(ValueError, match="root"):
         book.stage(tmp_path / "nowhere", tmp_path / "x")
+
+
+def _tiny_notebook(path, source):
+    nb = {"cells": [{"cell_type": "code", "id": "c0", "metadata": {}, "outputs": [], "execution_count": None,
+                     "source": source}],
+          "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"}},
+          "nbformat": 4, "nbformat_minor": 5}
+    path.write_text(json.dumps(nb))
+    return path
+
+
+@pytest.mark.slow
+def test_notebooks_execute_in_parallel_into_the_cache_myst_nb_reads(tmp_path):
+    """Two notebooks run at the same time (each kernel waits for the other's file: a serial run would time
+    out), in their own folder; their outputs are then found by the lookup myst-nb's cache mode makes;
+    a second call runs nothing; a notebook that raises fails with its name and is not cached."""
+    from jupyter_cache import get_cache
+    a = _tiny_notebook(tmp_path / "a.ipynb", "import os, time, pathlib\npathlib.Path('a.flag').touch()\n"
+                       "t = time.time()\nwhile not os.path.exists('b.flag') and time.time() - t < 60: time.sleep(0.05)\n"
+                       "print('saw b', os.path.exists('b.flag'))")
+    b = _tiny_notebook(tmp_path / "b.ipynb", "import os, time, pathlib\npathlib.Path('b.flag').touch()\n"
+                       "t = time.time()\nwhile not os.path.exists('a.flag') and time.time() - t < 60: time.sleep(0.05)\n"
+                       "print('saw a', os.path.exists('a.flag'))")
+    cache = tmp_path / "cache"
+    ran = book.execute_notebooks([a, b], cache, workers=2, timeout=120)
+    assert set(ran) == {str(a), str(b)} and all(v is not None and v > 0 for v in ran.values()), ran
+    db = get_cache(str(cache))
+    for path, other in ((a, "b"), (b, "a")):
+        _, merged = db.merge_match_into_notebook(book._read_notebook(path))     # what myst-nb calls
+        assert merged.cells[0].outputs[0]["text"].strip() == f"saw {other} True"
+    assert book.execute_notebooks([a, b], cache, workers=2) == {str(a): None, str(b): None}
+    bad = _tiny_notebook(tmp_path / "bad.ipynb", "raise ZeroDivisionError('on purpose')")
+    with pytest.raises(RuntimeError, match=r"bad\.ipynb(.|\n)*on purpose"):
+        book.execute_notebooks([bad], cache, workers=2)
+    with pytest.raises(KeyError):
+        db.match_cache_notebook(book._read_notebook(bad))
+    with pytest.raises(ValueError, match="paths"):
+        book.execute_notebooks([tmp_path / "missing.ipynb"], cache)
 
 
 # ------------------------------------------------------------------------------ the built book
@@ -232,7 +273,8 @@ PAGE_JS = """async () => {
       if (n.nodeType !== 1) continue;
       const tag = n.tagName.toLowerCase();
       if (['pre', 'code', 'script', 'style', 'mjx-container', 'mjx-assistive-mml', 'textarea'].includes(tag)) continue;
-      if (n.classList.contains('highlight') || n.classList.contains('output')) { if (tag === 'div' && n.classList.contains('highlight')) continue; }
+      if (n.classList.contains('highlight') || n.classList.contains('output')) {
+        if (tag === 'div' && n.classList.contains('highlight')) continue; }
       walk(n);
     }
   };

@@ -56,3 +56,27 @@ def test_not_slow_leaves_the_notebooks_out(nbdir):
     assert "2 deselected" in out, out
     r = _pytest(nbdir, "-n", "0", "-m", "notebook", "--collect-only")
     assert "2 tests collected" in r.stdout + r.stderr, r.stdout + r.stderr
+
+
+def _collected(*args):
+    """The node ids `pytest --collect-only` picks from tests/test_book.py with the repository's configuration."""
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    cmd = [sys.executable, "-m", "pytest", "--collect-only", "-q", "-n", "0", *args]
+    r = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=240)
+    assert r.returncode in (0, 5), r.stdout + r.stderr            # 5: nothing collected
+    return {line.split("::", 1)[1] for line in r.stdout.splitlines() if line.startswith("tests/test_book.py::")}
+
+
+@pytest.mark.slow
+def test_the_book_runs_only_when_asked():
+    """The book's build is out of the default `pytest` and of `-m "not slow"`; `-m book` and a named test run it."""
+    from tests import test_book as tb
+    book_tests = {name for name in dir(tb) if name.startswith("test_")
+                  and any(m.name == "book" for m in getattr(getattr(tb, name), "pytestmark", []))}
+    assert len(book_tests) >= 4, book_tests          # the four build-reading tests of tests/test_book.py
+    default = _collected("tests/test_book.py")
+    assert default and not default & book_tests, default                 # the fast checks stay
+    assert not _collected("-m", "not slow", "tests/test_book.py") & book_tests
+    assert _collected("-m", "book", "tests/test_book.py") == book_tests
+    one = sorted(book_tests)[0]
+    assert _collected(f"tests/test_book.py::{one}") == {one}
