@@ -355,8 +355,11 @@ def _execute_one(path, timeout):
     import nbformat
     from jupyter_cache.executors.utils import single_nb_execution
     nb = _read_notebook(path)
-    res = single_nb_execution(nb, cwd=str(Path(path).parent), timeout=timeout, allow_errors=False,
-                              meta_override=True)
+    try:
+        res = single_nb_execution(nb, cwd=str(Path(path).parent), timeout=timeout, allow_errors=False,
+                                  meta_override=True)
+    except Exception as e:             # noqa: BLE001 - a dead kernel, a kernel that does not start: reported by name
+        return "", 0.0, f"{type(e).__name__}: {e}"
     return nbformat.writes(res.nb), res.time, res.exc_string
 
 
@@ -423,7 +426,7 @@ def execute_notebooks(paths: Sequence[str | Path], cache: str | Path, workers: i
     if not todo:
         return done
     last = {}
-    for rec in db.list_cache_records():          # oldest first: a later run of the same file wins
+    for rec in sorted(db.list_cache_records(), key=lambda r: r.created):     # the latest run of a file wins
         last[rec.uri] = (rec.data or {}).get("execution_seconds", 0.0)
     todo.sort(key=lambda p: -last.get(str(p), p.stat().st_size / 1e6))
     failed = []
