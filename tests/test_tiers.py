@@ -11,6 +11,7 @@ import shutil
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 
@@ -67,16 +68,44 @@ def _collected(*args):
     return {line.split("::", 1)[1] for line in r.stdout.splitlines() if line.startswith("tests/test_book.py::")}
 
 
+class _Item:
+    def __init__(self, nodeid, book):
+        self.nodeid, self._book = nodeid, book
+
+    def get_closest_marker(self, name):
+        return object() if name == "book" and self._book else None
+
+
+def _kept(markexpr="", args=()):
+    """The node ids tests/conftest.py's book hook keeps of two book tests and one other test."""
+    from tests.conftest import _leave_out_the_book
+    gone = []
+    config = SimpleNamespace(option=SimpleNamespace(markexpr=markexpr), args=list(args),
+                             hook=SimpleNamespace(pytest_deselected=lambda items: gone.extend(items)))
+    items = [_Item("tests/test_book.py::test_a", True), _Item("tests/test_book.py::test_b[x]", True),
+             _Item("tests/test_book.py::test_fast", False)]
+    _leave_out_the_book(config, items)
+    assert len(items) + len(gone) == 3
+    return {i.nodeid.split("::")[1] for i in items}
+
+
+def test_book_hook_keeps_the_book_only_when_asked():
+    assert _kept() == {"test_fast"}                                   # the default run
+    assert _kept("not slow") == {"test_fast"}                         # (the book is also marked slow)
+    assert _kept("browser or slow") == {"test_fast"}
+    assert _kept("book") == {"test_a", "test_b[x]", "test_fast"}      # -m then selects
+    assert _kept("not book") == {"test_a", "test_b[x]", "test_fast"}  # ... and here excludes them
+    assert _kept("notebook") == {"test_fast"}                         # a word, not a substring
+    assert _kept(args=["tests/test_book.py::test_b"]) == {"test_b[x]", "test_fast"}
+
+
 @pytest.mark.slow
 def test_the_book_runs_only_when_asked():
-    """The book's build is out of the default `pytest` and of `-m "not slow"`; `-m book` and a named test run it."""
+    """With the repository's configuration: the book's tests are out of the default `pytest`, `-m book` runs them."""
     from tests import test_book as tb
     book_tests = {name for name in dir(tb) if name.startswith("test_")
                   and any(m.name == "book" for m in getattr(getattr(tb, name), "pytestmark", []))}
     assert len(book_tests) >= 4, book_tests          # the four build-reading tests of tests/test_book.py
     default = _collected("tests/test_book.py")
     assert default and not default & book_tests, default                 # the fast checks stay
-    assert not _collected("-m", "not slow", "tests/test_book.py") & book_tests
     assert _collected("-m", "book", "tests/test_book.py") == book_tests
-    one = sorted(book_tests)[0]
-    assert _collected(f"tests/test_book.py::{one}") == {one}
