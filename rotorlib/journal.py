@@ -393,19 +393,35 @@ def _gauss(n):
     return 0.5 * math.pi * (1.0 + x), 0.5 * math.pi * w
 
 
+@functools.lru_cache(maxsize=8)
+def _gauss_film(n):
+    """(cos xi, sin xi, [w sin xi cos xi, w sin^2 xi] (n, 2)) of the Gauss-Legendre rule over (0, pi)."""
+    xi, w = _gauss(n)
+    c, s = np.cos(xi), np.sin(xi)
+    return c, s, np.stack([w * s * c, w * s * s], axis=1)
+
+
 def _ocvirk(q, qd, spin, R, L, c, mu, n_points):
-    """ocvirk_force without checks (the time integrator's inner loop)."""
+    """ocvirk_force without checks (the time integrator's inner loop).
+
+    With rho (cos psi, sin psi) = (A, B) the pressurised arc theta = pi - psi + xi, xi in (0, pi), has
+    g = -rho sin(xi) and h = c + a cos(xi) + b sin(xi), a = (z A - x B) / rho, b = (x A + z B) / rho, so
+    F = R mu L^3 (-(B I1 - A I2), A I1 + B I2) with I1, I2 = int sin(xi) (cos xi, sin xi) / h^3 dxi:
+    one product with the rule's weights, no trigonometry per point.
+    """
     x, z = q[..., 0, None], q[..., 1, None]
     A = 0.5 * spin * z - qd[..., 0, None]
     B = -0.5 * spin * x - qd[..., 1, None]
-    psi = np.arctan2(B, A)
-    xi, w = _gauss(n_points)
-    th = math.pi - psi + xi                        # the arc where g = rho sin(theta + psi) < 0
-    s, co = np.sin(th), np.cos(th)
-    h = c - x * s - z * co
-    g = A * s + B * co
-    f = (R * mu * L ** 3) * g / h ** 3 * w
-    return np.stack([np.sum(f * s, axis=-1), np.sum(f * co, axis=-1)], axis=-1)
+    rho = np.hypot(A, B)
+    rho = np.where(rho > 0.0, rho, 1.0)            # rho = 0: no film wedge, A = B = 0 and the force is 0
+    a = (z * A - x * B) / rho
+    b = (x * A + z * B) / rho
+    cx, sx, W = _gauss_film(n_points)
+    ih = 1.0 / (c + a * cx + b * sx)
+    I = (ih * ih * ih) @ W                          # (..., 2): I1, I2
+    I1, I2 = I[..., 0:1], I[..., 1:2]
+    k = R * mu * L ** 3
+    return np.concatenate([-k * (B * I1 - A * I2), k * (A * I1 + B * I2)], axis=-1)
 
 
 def static_journal_position(load, spin, diameter, length, clearance, viscosity):

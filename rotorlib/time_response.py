@@ -44,6 +44,7 @@ from . import checks
 from .hysteretic import LossFactorSpring
 from .journal import _ocvirk, static_journal_position
 from .realization import DEFAULT_BAND_HZ, realize_sheet
+from .reduction import craig_bampton
 from .supports import JournalSpring, LinearSpring, ShearSheet
 from .system import RotorSystem
 from .threads import single_threaded
@@ -72,6 +73,22 @@ RADAU_LAM, RADAU_T = _lam[_o], _T[:, _o]
 RADAU_T[:, 2] = np.conj(RADAU_T[:, 1])
 RADAU_TI = np.linalg.inv(RADAU_T)
 RADAU_T0 = RADAU_T[:, :1].real.copy()
+
+
+def _predictor():
+    """(3, 3): stage increments of the next step (same h) from the last step's, by extrapolating its
+    collocation polynomial (through 0 at c = 0 and the stages at c_i) to 1 + c_j, less the new base."""
+    nodes = np.concatenate([[0.0], RADAU_C])
+    P = np.empty((3, 3))
+    for j, x in enumerate(1.0 + RADAU_C):
+        for i in range(3):
+            others = np.delete(nodes, i + 1)
+            P[j, i] = np.prod((x - others) / (nodes[i + 1] - others))
+    P[:, 2] -= 1.0
+    return P
+
+
+_PREDICT = _predictor()
 
 
 def radau_stability(z):
@@ -212,7 +229,7 @@ def _incidence(N, a, b):
 class _Model:
     """The first-order system y' = f(t, y), y = (q, v, z), of a RotorSystem in time."""
 
-    def __init__(self, system, journal, band_hz, spin_range):
+    def __init__(self, system, journal, band_hz, spin_range, n_modes=None):
         self.system = system
         self.journal = journal
         N = self.N = system.n_composed
@@ -259,20 +276,41 @@ class _Model:
         self.gz = np.concatenate(gz) if gz else np.zeros(0)            # N/m
         self.tz = np.concatenate(tz) if tz else np.zeros(0)            # s
         self.n_state = 2 * N + nz
-        Minv = np.linalg.inv(M)
-        self.Minv = Minv
-        self.MK0, self.MC0, self.MG, self.MKa = Minv @ K, Minv @ C, Minv @ G, Minv @ Ka
-        self.MBz = Minv @ (self.Pz.T * self.gz)                        # (N, nz)
-        self.MHyst = None if self.Hyst is None else Minv @ self.Hyst
         self.journals = journals
         if journals:
             self.Pj = np.vstack([P for _, P in journals])              # (2J, N)
-            self.MPj = Minv @ self.Pj.T                                # (N, 2J)
         # unbalance DOFs
         self.ub = [(4 * system.rotor.node_at(u.position), u.magnitude, u.phase) for u in system.unbalances]
-        self.Mub = np.array([[Minv[:, d], Minv[:, d + 1]] for d, _, _ in self.ub]).reshape(-1, N) if self.ub else None
         self.ub_me = np.array([me for _, me, _ in self.ub])
         self.ub_phase = np.array([ph for _, _, ph in self.ub])
+        # the integration coordinates: the composed DOFs, or a Craig-Bampton basis q = T p
+        self.n_modes = n_modes
+        if n_modes is None:
+            self.T = None
+            Tb = np.eye(N)
+        else:
+            bnd = [int(d) for d, _, _ in self.ub] + [int(d) + 1 for d, _, _ in self.ub]
+            for (node, sup), idof in zip(system.supports, system.internal_dofs):
+                bnd += [4 * node, 4 * node + 1]
+            bnd += list(range(system.n, N))
+            self.T = Tb = craig_bampton(M, K, bnd, n_modes)
+        self.Nr = Nr = Tb.shape[1]
+        self.n_int = 2 * Nr + nz
+        Mr = Tb.T @ M @ Tb
+        Minv = np.linalg.inv(Mr)
+        self.Minv = Minv
+        self.MK0, self.MC0 = Minv @ (Tb.T @ K @ Tb), Minv @ (Tb.T @ C @ Tb)
+        self.MG, self.MKa = Minv @ (Tb.T @ G @ Tb), Minv @ (Tb.T @ Ka @ Tb)
+        self.Pzr = self.Pz @ Tb                                         # (nz, Nr)
+        self.MBz = Minv @ (self.Pzr.T * self.gz)                        # (Nr, nz)
+        self.MHyst = None if self.Hyst is None else Minv @ (Tb.T @ self.Hyst @ Tb)
+        if journals:
+            self.Pjr = self.Pj @ Tb                                     # (2J, Nr)
+            self.MPj = Minv @ self.Pjr.T                                # (Nr, 2J)
+        self.TF = Minv @ Tb.T                                           # M_r^-1 T^T: force on the composed DOFs -> p''
+        self.Mub = np.array([[self.TF[:, d], self.TF[:, d + 1]] for d, _, _ in self.ub]).reshape(-1, Nr) \
+            if self.ub else None
+        self.Tproj = None if self.T is None else self.TF @ M             # M-orthogonal projection q -> p
         self._journal_setup(spin_range)
 
     # ------------------------------------------------------------ journals
@@ -339,10 +377,13 @@ class _Model:
         return K, C
 
     # ------------------------------------------------------------ right-hand side
-    def unbalance(self, spin, dspin, theta):
-        """Unbalance force contributions M^-1 F_u (..., N) at spin, spin rate and angle arrays."""
+    # (the integration state is y = (p, p', z): p the composed DOFs q, or the Craig-Bampton
+    #  coordinates with q = T p; Nr of them, n_int = 2 Nr + nz states)
+    def unbalance(self, spin, dspin, theta, full=False):
+        """Unbalance force contributions M^-1 F_u (..., Nr) at spin, spin rate and angle arrays
+        (``full``: the forces F_u [N] on the composed DOFs, (..., N))."""
         if self.Mub is None:
-            return np.zeros(np.shape(spin) + (self.N,))
+            return np.zeros(np.shape(spin) + ((self.N if full else self.Nr),))
         a = np.asarray(theta)[..., None] + self.ub_phase
         s, c = np.sin(a), np.cos(a)
         w2 = np.asarray(spin)[..., None] ** 2
@@ -350,11 +391,17 @@ class _Model:
         fu = self.ub_me * (w2 * s - dw * c)
         fw = self.ub_me * (w2 * c + dw * s)
         f = np.stack([fu, fw], axis=-1).reshape(fu.shape[:-1] + (-1,))
+        if full:
+            E = np.zeros((f.shape[-1], self.N))
+            for j, (d, _, _) in enumerate(self.ub):
+                E[2 * j, d] += 1.0
+                E[2 * j + 1, d + 1] += 1.0
+            return f @ E
         return f @ self.Mub
 
     def rhs(self, Y, spin, dspin, forcing):
-        """f for stacked states Y (s, n) at stage spins (s,), spin rates (s,) and M^-1 F_u (s, N)."""
-        N = self.N
+        """f for stacked states Y (s, n_int) at stage spins (s,), spin rates (s,) and M^-1 F_u (s, Nr)."""
+        N = self.Nr
         if not hasattr(self, "A0T"):
             self.A0T = np.ascontiguousarray(self._constant_matrix().T)
             self.MGT, self.MKaT = self.MG.T.copy(), self.MKa.T.copy()
@@ -369,8 +416,8 @@ class _Model:
             acc -= (v @ self.MHyst.T) / np.maximum(spin, OMEGA_HYSTERETIC)[:, None]
         if self.journals:
             J = len(self.journals)
-            d = (q @ self.Pj.T).reshape(-1, J, 2)
-            dd = (v @ self.Pj.T).reshape(-1, J, 2)
+            d = (q @ self.Pjr.T).reshape(-1, J, 2)
+            dd = (v @ self.Pjr.T).reshape(-1, J, 2)
             if self.journal == "linear":
                 Kj, Cj = self.journal_kc(spin)
                 f = -np.einsum("sjab,sjb->sja", Kj, d) - np.einsum("sjab,sjb->sja", Cj, dd)
@@ -389,22 +436,22 @@ class _Model:
             self.journals, self.MHyst = save
 
     def jacobian(self, spin, dspin, y=None):
-        """Linear(ised) first-order matrix at one spin (state y for the nonlinear film)."""
-        N, nz = self.N, self.nz
-        J = np.zeros((self.n_state, self.n_state))
+        """Linear(ised) first-order matrix (n_int, n_int) at one spin (integration state y for the nonlinear film)."""
+        N, nz = self.Nr, self.nz
+        J = np.zeros((self.n_int, self.n_int))
         J[:N, N:2 * N] = np.eye(N)
         MK, MC = self.blocks(spin, dspin, y)
         J[N:2 * N, :N] = -MK
         J[N:2 * N, N:2 * N] = -MC
         if nz:
             J[N:2 * N, 2 * N:] = self.MBz
-            J[2 * N:, :N] = self.Pz / self.tz[:, None]
+            J[2 * N:, :N] = self.Pzr / self.tz[:, None]
             J[2 * N:, 2 * N:] = -np.diag(1.0 / self.tz)
         return J
 
     def blocks(self, spin, dspin, y=None):
-        """M^-1 K_eff, M^-1 C_eff (N, N) of the linear(ised) system at one spin (sheet branches apart)."""
-        N = self.N
+        """M^-1 K_eff, M^-1 C_eff (Nr, Nr) of the linear(ised) system at one spin (sheet branches apart)."""
+        N = self.Nr
         MK = self.MK0 + dspin * self.MKa
         MC = self.MC0 + spin * self.MG
         if self.MHyst is not None:
@@ -414,32 +461,46 @@ class _Model:
             if self.journal == "linear":
                 Kj, Cj = self.journal_kc(spin)
             else:
-                d = (y[:N] @ self.Pj.T).reshape(nj, 2)
-                dd = (y[N:2 * N] @ self.Pj.T).reshape(nj, 2)
+                d = (y[:N] @ self.Pjr.T).reshape(nj, 2)
+                dd = (y[N:2 * N] @ self.Pjr.T).reshape(nj, 2)
                 Kj, Cj = self.film_kc(d, dd, spin)
             Kb = sla.block_diag(*Kj)
             Cb = sla.block_diag(*Cj)
-            MK = MK + self.MPj @ Kb @ self.Pj
-            MC = MC + self.MPj @ Cb @ self.Pj
+            MK = MK + self.MPj @ Kb @ self.Pjr
+            MC = MC + self.MPj @ Cb @ self.Pjr
         return MK, MC
 
     def steady_state(self, spin):
-        """State at t0 on the steady synchronous response at constant spin (theta = 0), (n_state,)."""
+        """Integration state at t0 on the steady synchronous response at constant spin (theta = 0), (n_int,)."""
         if spin == 0 or self.Mub is None:
-            return np.zeros(self.n_state)
+            return np.zeros(self.n_int)
         save = self.journal
         if self.journals and self.journal == "nonlinear":       # linearised about the static position
             self.journal = "linear"
             self.jgrid, self.jK, self.jC = None, *[np.array(a) for a in zip(*[sp.kc(spin) for sp, _ in self.journals])]
         J = self.jacobian(spin, 0.0)
         self.journal = save
-        b = np.zeros(self.n_state, dtype=complex)
+        b = np.zeros(self.n_int, dtype=complex)
         F = self.system.unbalance_force(np.array([spin]))[0]          # phasor on the rotor DOFs
         Fc = np.zeros(self.N, dtype=complex)
         Fc[:self.system.n] = F
-        b[self.N:2 * self.N] = self.Minv @ Fc
-        Y = np.linalg.solve(1j * spin * np.eye(self.n_state) - J, b)
+        b[self.Nr:2 * self.Nr] = self.TF @ Fc
+        Y = np.linalg.solve(1j * spin * np.eye(self.n_int) - J, b)
         return Y.real
+
+    def to_full(self, Y):
+        """Integration states (..., n_int) -> states (..., n_state): q = T p, q' = T p', z."""
+        if self.T is None:
+            return Y
+        Nr = self.Nr
+        return np.concatenate([Y[..., :Nr] @ self.T.T, Y[..., Nr:2 * Nr] @ self.T.T, Y[..., 2 * Nr:]], axis=-1)
+
+    def from_full(self, y):
+        """A state (n_state,) -> the integration state (n_int,) (M-orthogonal projection onto the basis)."""
+        if self.T is None:
+            return y
+        N = self.N
+        return np.concatenate([self.Tproj @ y[:N], self.Tproj @ y[N:2 * N], y[2 * N:]])
 
     # ------------------------------------------------------------ energy
     def energy(self, r):
@@ -457,7 +518,7 @@ class _Model:
         #  1/2 k_j d^2 counted in K0 is replaced)
         spin = r.spin
         dspin = self._spin_d(r.t)
-        Fu = self.unbalance(spin, dspin, r.theta) @ self.M.T             # M M^-1 F
+        Fu = self.unbalance(spin, dspin, r.theta, full=True)
         p_unb = np.einsum("ti,ti->t", Fu, v)
         Cs = 0.5 * (self.C0 + self.C0.T)
         p_dis = np.einsum("ti,ij,tj->t", v, Cs, v) + (np.einsum("tk,k,tk->t", ds, self.gz / self.tz, ds)
@@ -535,8 +596,9 @@ def _check_times(t):
 
 # ---------------------------------------------------------------- public API
 @single_threaded
-def time_response(system, t, spin, probe, *, q0="steady", journal="linear", rtol=1e-6, f_max_hz=None,
-                  band_hz=DEFAULT_BAND_HZ):
+def time_response(system: RotorSystem, t, spin, probe: float, *, q0="steady", journal: str = "linear",
+                  rtol: float = 1e-6, f_max_hz: float | None = None, band_hz=DEFAULT_BAND_HZ,
+                  n_modes: int | None = None) -> "TimeResponse":
     """Integrate a RotorSystem in time: run-up, run-down or constant speed, with unbalance.
 
     Parameters
@@ -562,10 +624,13 @@ def time_response(system, t, spin, probe, *, q0="steady", journal="linear", rtol
         Highest frequency to resolve [Hz] (default max(1.25 x the top spin in Hz, 100 Hz)).
     band_hz : (float, float)
         Band of the sheets' rational realisation [Hz] (default 0.5 Hz - 5 kHz).
-
-    Returns
-    -------
-    TimeResponse
+    n_modes : int, optional
+        Integrate in a Craig-Bampton basis (:func:`rotorlib.reduction.craig_bampton`): the shaft
+        translations at the supports and at the unbalances, and the support masses, kept physical,
+        plus the shaft's lowest ``n_modes`` fixed-interface modes [-] (0 .. the shaft's interior DOFs).
+        Default None: every composed DOF. The outputs are mapped back to the composed DOFs; an
+        initial state given as an array is projected on the basis. The error is the truncated
+        modes' (tests/test_time_response.py measures it on the paper's rotors).
 
     Raises
     ------
@@ -592,7 +657,9 @@ def time_response(system, t, spin, probe, *, q0="steady", journal="linear", rtol
         raise ValueError(f"journal must be 'linear' or 'nonlinear'; got {journal!r}")
     pdofs = system.probe_dofs(checks.real_scalar("probe", probe, "m"))
     sp, dsp, th, rng = _spin_schedule(t, spin)
-    model = _Model(system, journal, band_hz, rng)
+    if n_modes is not None:
+        n_modes = checks.integer("n_modes", n_modes, 0, system.n)
+    model = _Model(system, journal, band_hz, rng, n_modes=n_modes)
     model._spin_d = dsp
     e_ref = sum(u.magnitude for u in system.unbalances) / max(system.rotor.mass, 1e-9)   # m
     model.q_floor = max(e_ref, 1e-9)
@@ -606,46 +673,37 @@ def time_response(system, t, spin, probe, *, q0="steady", journal="linear", rtol
                          f"{f_ref:.4g} Hz); at most MAX_STEPS = {MAX_STEPS} steps are allowed: shorten t, raise rtol "
                          "or lower f_max_hz")
     n_state = model.n_state
+    y = None
     if isinstance(q0, str):
         if q0 == "steady":
-            y = model.steady_state(float(sp(t[0])))
+            y = model.steady_state(float(sp(t[0])))             # in the integration coordinates
+            yf = model.to_full(y)
         elif q0 == "rest":
-            y = np.zeros(n_state)
+            yf = np.zeros(n_state)
         else:
             raise ValueError(f"q0 must be 'steady', 'rest' or an array; got {q0!r}")
     else:
         a = checks.finite("q0", q0, "m")
         if a.shape == (n_state,):
-            y = a.astype(float).copy()
+            yf = a.astype(float).copy()
         elif a.shape == (model.N,):
-            y = np.zeros(n_state)
-            y[:model.N] = a
+            yf = np.zeros(n_state)
+            yf[:model.N] = a
             if model.nz:
-                y[2 * model.N:] = model.Pz @ a
+                yf[2 * model.N:] = model.Pz @ a
         else:
             raise ValueError(f"q0 [m] must be 'steady', 'rest', the composed displacements (shape ({model.N},)) or "
                              f"the whole state (shape ({n_state},)); got shape {a.shape}")
-    model.q_floor = max(model.q_floor, float(np.max(np.abs(y[:model.N]))))
+    if y is None:
+        y = model.from_full(yf)
+    model.q_floor = max(model.q_floor, float(np.max(np.abs(yf[:model.N]))))
     model.v_floor = max(model.v_floor, model.q_floor * max(rng[1], 1.0))
     Y, nfac = _integrate(model, t, nsub, y, sp, dsp, th)
+    Y = model.to_full(Y)
     spin_t = np.asarray(sp(t), dtype=float)
     return TimeResponse(t=t, spin=spin_t, theta=np.asarray(th(t), dtype=float), q=Y[:, pdofs],
                         probe=float(probe), y=Y, n_steps=int(nsub.sum()), step=float(np.max(np.diff(t) / nsub)),
                         n_factor=nfac, model=model)
-
-
-def _scale(model, y):
-    """Block scales for the Newton test: the state's own size, floored by the run's reference sizes."""
-    N = model.N
-    s = np.abs(y)
-    return np.array([max(float(s[:N].max()), model.q_floor), max(float(s[N:2 * N].max()), model.v_floor)])
-
-
-def _scaled_max(model, dZ, sc):
-    N = model.N
-    a = np.abs(dZ)
-    return max(float(a[:, :N].max()) / sc[0], float(a[:, N:2 * N].max()) / sc[1],
-               float(a[:, 2 * N:].max()) / sc[0] if model.nz else 0.0)
 
 
 class _Iteration:
@@ -654,65 +712,121 @@ class _Iteration:
     For each eigenvalue lambda of A^-1 (one real, one of a complex pair), mu = lambda / h, the
     transformed stage system (mu I - J) (dq, dv, dz) = (r1, r2, r3) is solved by eliminating
     dq = (r1 + dv) / mu and dz = (r3 + P dq / tau) / (mu + 1 / tau) (the sheet branches are diagonal):
-    [mu I + M^-1 C + M^-1 K / mu - M^-1 B diag(1 / (mu tau (mu + 1 / tau))) P] dv = rhs, an N x N
-    system (N composed DOFs) whatever the number of sheet branches.
+    [mu I + M^-1 C + M^-1 K / mu - M^-1 B diag(1 / (mu tau (mu + 1 / tau))) P] dv = rhs, an Nr x Nr
+    system (Nr integration DOFs) whatever the number of sheet branches. The right-hand side is
+    linear in (r1, r2, r3), so dv = (r1, r2, r3) G_k with one (n_int, Nr) matrix G_k per eigenvalue,
+    precomputed: a solve is one stacked product and the back-substitution of dq and dz.
     """
 
     def __init__(self, model, h, MK, MC):
         self.model, self.h = model, h
-        N = model.N
-        self.parts = []
-        for lam in (RADAU_LAM[0].real, RADAU_LAM[1]):
-            mu = lam / h
-            S = mu * np.eye(N) + MC + MK / mu
-            if model.nz:
-                d1 = 1.0 / (mu + 1.0 / model.tz)
-                d2 = d1 / (mu * model.tz)
-                S = S - model.MBz @ (d2[:, None] * model.Pz)
-            else:
-                d1 = d2 = None
-            self.parts.append((mu, np.linalg.inv(S), d1, d2))   # N x N: a product is cheaper than a solve
-        self.MK = MK
+        N = model.Nr
+        mu = np.array([RADAU_LAM[0].real, RADAU_LAM[1]], dtype=complex) / h
+        S = mu[:, None, None] * np.eye(N) + MC + MK / mu[:, None, None]
+        R = np.zeros((2, model.n_int, N), dtype=complex)
+        R[:, :N] = -MK.T[None, :, :] / mu[:, None, None]
+        R[:, N:2 * N] = np.eye(N)
+        if model.nz:
+            d1 = 1.0 / (mu[:, None] + 1.0 / model.tz)                     # (2, nz)
+            d2 = d1 / (mu[:, None] * model.tz)
+            S = S - (model.MBz[None, :, :] * d2[:, None, :]) @ model.Pzr
+            MBzT = model.MBz.T
+            R[:, :N] += model.Pzr.T[None, :, :] @ (d2[:, :, None] * MBzT)
+            R[:, 2 * N:] = d1[:, :, None] * MBzT
+            self.d1 = d1
+            self.d1t = d1 / model.tz
+        Sinv = np.linalg.inv(S)
+        self.G = R @ np.swapaxes(Sinv, 1, 2)                                # (2, n_int, Nr)
+        self.mu = mu[:, None]
 
-    def solve(self, k, r):
+    def solve(self, W):
+        """(dq, dv, dz) (2, n_int) of the two transformed stage systems with right-hand sides W (2, n_int)."""
         m = self.model
-        N = m.N
-        mu, lu, d1, d2 = self.parts[k]
-        r1, r2, r3 = r[:N], r[N:2 * N], r[2 * N:]
-        rhs = r2 - self.MK @ r1 / mu
+        N = m.Nr
+        dv = np.matmul(W[:, None, :], self.G)[:, 0]
+        dq = (W[:, :N] + dv) / self.mu
         if m.nz:
-            rhs = rhs + m.MBz @ (d1 * r3 + d2 * (m.Pz @ r1))
-        dv = lu @ rhs
-        dq = (r1 + dv) / mu
-        out = np.empty(m.n_state, dtype=rhs.dtype)
-        out[:N], out[N:2 * N] = dq, dv
-        if m.nz:
-            out[2 * N:] = d1 * (r3 + (m.Pz @ dq) / m.tz)
-        return out
+            return np.concatenate([dq, dv, self.d1 * W[:, 2 * N:] + self.d1t * (dq @ m.PzrTc)], axis=1)
+        return np.concatenate([dq, dv], axis=1)
+
+
+def _stage_matrices(model, om, dom):
+    """The acceleration rows of the linear part at stage spins om, spin rates dom (...,):
+    (..., 2 Nr, Nr) matrices B with p'' = (p, p') B + z M^-1 B_z^T + M^-1 F_u (+ the nonlinear film)."""
+    N = model.Nr
+    B = np.broadcast_to(model.B0, om.shape + model.B0.shape).copy()
+    B[..., N:2 * N, :] -= om[..., None, None] * model.MGT
+    if np.any(dom):
+        B[..., :N, :] -= dom[..., None, None] * model.MKaT
+    if model.MHyst is not None:
+        B[..., N:2 * N, :] -= model.MHyst.T / np.maximum(om, OMEGA_HYSTERETIC)[..., None, None]
+    if model.journals and model.journal == "linear":
+        nj = len(model.journals)
+        Kj, Cj = model.journal_kc(om)                                    # (..., J, 2, 2)
+        Pj = model.Pjr.reshape(nj, 2, N)
+        MPj = model.MPj.reshape(N, nj, 2)
+        B[..., :N, :] -= np.einsum("jai,...jba,kjb->...ik", Pj, Kj, MPj)
+        B[..., N:2 * N, :] -= np.einsum("jai,...jba,kjb->...ik", Pj, Cj, MPj)
+    return B
 
 
 def _integrate(model, t, nsub, y, sp, dsp, th):
-    """Fixed-step Radau IIA over every output interval; returns (outputs (nt, n), factorisations)."""
-    n = model.n_state
+    """Fixed-step Radau IIA over every output interval; returns (integration states at t (nt, n_int), factorisations).
+
+    Per Newton iteration: the stage states, one stacked product for the three stages' accelerations
+    (the spin-dependent matrices of each stage built once a step), the sheet branches, the film
+    force if nonlinear, and the two condensed solves (:class:`_Iteration`).
+    """
+    n = model.n_int
+    Nr = model.Nr
+    nz = model.nz
     out = np.empty((len(t), n))
     out[0] = y
     it_m = None
     slow = False
     nfac = 0
+    F = np.zeros((3, n))
     Z = np.zeros((3, n))
     tol = NEWTON_TOL
     spin_top = max(float(np.max(sp(t))), 1.0)
+    model.PzrT = np.ascontiguousarray(model.Pzr.T)
+    model.PzrTc = model.PzrT.astype(complex)
+    model.MBzT = np.ascontiguousarray(model.MBz.T)
+    model.MGT, model.MKaT = model.MG.T.copy(), model.MKa.T.copy()
+    B0 = np.zeros((2 * Nr, Nr))
+    B0[:Nr] = -model.MK0.T
+    B0[Nr:2 * Nr] = -model.MC0.T
+    model.B0 = B0
+    itz = 1.0 / model.tz if nz else None
+    film = bool(model.journals) and model.journal == "nonlinear"
+    if film:
+        nj = len(model.journals)
+        PjT = np.ascontiguousarray(model.Pjr.T)
+        MPjT = np.ascontiguousarray(model.MPj.T)
+    TI2 = RADAU_TI[:2]
+    TC = np.concatenate([RADAU_T0, 2.0 * RADAU_T[:, 1:2]], axis=1)           # (3, 2): D (2, n) -> dZ (3, n)
+    k_prev_ok, h_pred, Z_last = False, None, None
+    wts = np.empty(n)
+    h_prev = None
     for i in range(len(t) - 1):
         h = (t[i + 1] - t[i]) / nsub[i]
         m = int(nsub[i])
+        if h_prev is None or abs(h - h_prev) > 1e-12 * h:
+            TIA = TI2 @ _AINV / h
+            h_prev = h
         ts_all = t[i] + (np.arange(m)[:, None] + RADAU_C) * h                 # stage times (m, 3)
         om_all = np.asarray(sp(ts_all), float)
         dom_all = np.asarray(dsp(ts_all), float)
         f_all = model.unbalance(om_all, dom_all, np.asarray(th(ts_all), float))
+        B_all = _stage_matrices(model, om_all, dom_all)                      # (m, 3, n, Nr)
         for k in range(m):
-            t0 = t[i] + k * h
-            om, dom, forcing = om_all[k], dom_all[k], f_all[k]
-            sc0 = _scale(model, y)
+            om, dom, forcing, Bst = om_all[k], dom_all[k], f_all[k], B_all[k]
+            ay = np.abs(y)
+            sq = max(float(ay[:Nr].max()), model.q_floor)
+            sv = max(float(ay[Nr:2 * Nr].max()), model.v_floor)
+            wts[:Nr] = 1.0 / sq
+            wts[Nr:2 * Nr] = 1.0 / sv
+            wts[2 * Nr:] = 1.0 / sq
             for attempt in range(3):
                 if (it_m is None or abs(h - it_m.h) > 1e-9 * h or attempt > 0 or slow
                         or abs(float(om[1]) - it_m.spin) > REFRESH_SPIN * spin_top):
@@ -720,17 +834,30 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
                     it_m.spin = float(om[1])
                     nfac += 1
                     slow = False
-                Z[:] = 0.0
+                if attempt == 0 and k_prev_ok and abs(h - h_pred) <= 1e-12 * h:
+                    Z = _PREDICT @ Z_last                     # the last step's collocation polynomial, extrapolated
+                else:
+                    Z = np.zeros((3, n))
                 ok = False
                 prev = None
                 for it in range(NEWTON_MAX):
-                    F = model.rhs(y[None, :] + Z, om, dom, forcing)
-                    W = RADAU_TI @ (F - (_AINV @ Z) / h)
-                    d0 = it_m.solve(0, W[0].real)
-                    d1 = it_m.solve(1, W[1])
-                    dZ = RADAU_T0 * d0 + 2.0 * (RADAU_T[:, 1:2] * d1).real
+                    Y = y + Z
+                    F[:, :Nr] = Y[:, Nr:2 * Nr]
+                    acc = np.matmul(Y[:, None, :2 * Nr], Bst)[:, 0]
+                    acc += forcing
+                    if nz:
+                        acc += Y[:, 2 * Nr:] @ model.MBzT
+                    if film:
+                        d = (Y[:, :Nr] @ PjT).reshape(3, nj, 2)
+                        dd = (Y[:, Nr:2 * Nr] @ PjT).reshape(3, nj, 2)
+                        acc += model.film_force(d, dd, om).reshape(3, -1) @ MPjT
+                    F[:, Nr:2 * Nr] = acc
+                    if nz:
+                        F[:, 2 * Nr:] = (Y[:, :Nr] @ model.PzrT - Y[:, 2 * Nr:]) * itz
+                    D = it_m.solve(TI2 @ F - TIA @ Z)
+                    dZ = (TC @ D).real
                     Z += dZ
-                    nrm = _scaled_max(model, dZ, np.maximum(sc0, _scale(model, Z[2])))
+                    nrm = float(np.abs(dZ * wts).max())
                     if DEBUG:
                         print(it, nrm)
                     rho = nrm / prev if prev else 1.0
@@ -745,8 +872,9 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
                 if ok:
                     break
             else:
-                raise ValueError(f"time_response: the implicit step did not converge at t = {float(t0)!r} s (the "
-                                 "journal film may be near contact); lower rtol or check the system")
+                raise ValueError(f"time_response: the implicit step did not converge at t = {float(t[i] + k * h)!r} s "
+                                 "(the journal film may be near contact); lower rtol or check the system")
             y = y + Z[2]
+            Z_last, h_pred, k_prev_ok = Z, h, True
         out[i + 1] = y
     return out, nfac

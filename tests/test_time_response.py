@@ -12,8 +12,8 @@ from rotorlib.units import rpm_to_rad_s
 DIDACTIC_VE = (0.02, 0.02, 15.09)   #: m, m, kg: the didactic VE optimum (README Results), rounded
 
 
-def _steady_error(s, spin, probe, q0, t, skip=0.0):
-    r = time_response(s, t, spin, probe, q0=q0)
+def _steady_error(s, spin, probe, q0, t, skip=0.0, n_modes=None):
+    r = time_response(s, t, spin, probe, q0=q0, n_modes=n_modes)
     ss = response_direct(s, [spin], probe=probe).q[0]
     ref = (ss[None, :] * np.exp(1j * r.theta)[:, None]).real
     keep = r.t >= skip
@@ -104,12 +104,14 @@ def test_runup_through_a_critical_matches_the_sdof_theory():
     assert peak_rotor - 1 == pytest.approx(peak_sdof - 1, rel=0.05)     # the delay of the peak
 
 
-def test_energy_balance():
+@pytest.mark.parametrize("n_modes", [None, 20])
+def test_energy_balance(n_modes):
     """Work of the unbalance (+ the drive's work through the angular-acceleration term) equals the
-    dissipated energy plus the change of stored energy, didactic VE optimum, 1000 -> 2500 rpm in 0.1 s."""
+    dissipated energy plus the change of stored energy, didactic VE optimum, 1000 -> 2500 rpm in 0.1 s,
+    on every DOF and in the reduced basis (whose outputs, mapped back, keep the balance)."""
     s = cases.system("didactic", "ve", design=DIDACTIC_VE)
     t = np.linspace(0, 0.1, 2001)
-    r = time_response(s, t, rpm_to_rad_s(1000 + 15000 * t), 0.4)
+    r = time_response(s, t, rpm_to_rad_s(1000 + 15000 * t), 0.4, n_modes=n_modes)
     e = r.energy()
     lhs = e["unbalance"] + e["drive"]
     rhs = e["dissipated"] + e["stored"]
@@ -162,21 +164,93 @@ def test_bad_input():
         time_response(s, t, 100.0, 0.6, journal="cubic")
     with pytest.raises(ValueError, match="rtol"):
         time_response(s, t, 100.0, 0.6, rtol=0.5)
+    with pytest.raises(ValueError, match="n_modes"):
+        time_response(s, t, 100.0, 0.6, n_modes=-1)
+    with pytest.raises(ValueError, match="n_modes"):
+        time_response(s, t, 100.0, 0.6, n_modes=10 ** 6)
     sj = cases.system("commercial", "journal")
     with pytest.raises(ValueError, match="journal bearing"):
         time_response(sj, t, 0.0, 0.86)
 
 
-@pytest.mark.parametrize("kind", ["journal", "journal_ve"])
-def test_nonlinear_film_at_small_amplitude_is_the_linear_steady_state(kind):
-    """The nonlinear Ocvirk film, mounted directly or inside the VE chain: at the unbalance response's
-    few micrometres (a few % of the 150 um clearance) the run stays on the linear steady state to 1e-3."""
+@pytest.mark.parametrize("kind, n_modes", [("journal", None), ("journal_ve", None), ("journal", 40)])
+def test_nonlinear_film_at_small_amplitude_is_the_linear_steady_state(kind, n_modes):
+    """The nonlinear Ocvirk film, mounted directly or inside the VE chain, on every DOF or in the
+    reduced basis: at the unbalance response's few micrometres (a few % of the 150 um clearance) the
+    run stays on the linear steady state to 1e-3."""
     design = (2e-3, 2.93e-2, 200.0) if kind == "journal_ve" else None     # the commercial optimum, rounded
     s = cases.system("commercial", kind, design=design)
     w = rpm_to_rad_s(3000.0)
     t = np.linspace(0, 0.05, 51)
-    r = time_response(s, t, w, 0.86, journal="nonlinear")
+    r = time_response(s, t, w, 0.86, journal="nonlinear", n_modes=n_modes)
     ss = response_direct(s, [w], probe=0.86).q[0]
     ref = (ss[None, :] * np.exp(1j * r.theta)[:, None]).real
     err = np.abs(r.q - ref).max() / np.abs(ss).max()
     assert 1e-6 < err < 1e-3            # close, and not identical: the film really is nonlinear
+
+
+# ---------------------------------------------------------------- the reduced (Craig-Bampton) basis
+@pytest.mark.parametrize("case, kind, rpm, n_modes", [("didactic", "ve", 3600.0, 20), ("didactic", "roller", 3000.0, 20),
+                                                      ("commercial", "journal", 3000.0, 40)])
+def test_reduced_basis_stays_on_the_full_steady_state(case, kind, rpm, n_modes):
+    """In the Craig-Bampton basis (n_modes shaft modes; supports, support masses and unbalance nodes
+    physical) a constant-speed run from the reduced steady state stays on response_direct's steady
+    state of the full system to 1e-3 (measured: 1e-6 to 1e-5)."""
+    design = DIDACTIC_VE if kind == "ve" else None
+    s = cases.system(case, kind, design=design)
+    err = _steady_error(s, rpm_to_rad_s(rpm), cases.probe(case), "steady", np.linspace(0, 0.1, 101), n_modes=n_modes)
+    assert err < 1e-3
+
+
+def test_reduced_run_up_converges_to_the_full_run():
+    """The VE optimum run up 1000 -> 2500 rpm in 0.1 s: the reduced run's difference from the full
+    run falls as modes are added (4 modes visibly off, 20 modes <= 1e-4; measured 6e-6 on the
+    3 s run-up of rotorlib/paper/bench_time.py)."""
+    s = cases.system("didactic", "ve", design=DIDACTIC_VE)
+    t = np.linspace(0, 0.1, 101)
+    spin = rpm_to_rad_s(1000 + 15000 * t)
+    full = time_response(s, t, spin, 0.4)
+    scale = np.abs(full.q).max()
+    d = {m: np.abs(time_response(s, t, spin, 0.4, n_modes=m).q - full.q).max() / scale for m in (4, 20)}
+    assert d[20] < 1e-4
+    assert d[4] > 10 * d[20]                   # the truncation is real: the test can fail
+
+
+def test_reduced_basis_with_every_mode_is_the_full_system():
+    """Every fixed-interface mode kept: the basis spans the whole space and the run is the full one
+    (to the Newton tolerance)."""
+    s = rl.rotor_example()
+    bnd = {4 * node + a for node, _ in s.supports for a in (0, 1)}
+    bnd |= {4 * s.rotor.node_at(u.position) + a for u in s.unbalances for a in (0, 1)}
+    n_all = s.n - len(bnd)
+    t = np.linspace(0, 0.05, 51)
+    full = time_response(s, t, 100 + 2000 * t, 0.6)
+    red = time_response(s, t, 100 + 2000 * t, 0.6, n_modes=n_all)
+    assert red.model.Nr == s.n_composed
+    np.testing.assert_allclose(red.y, full.y, rtol=0, atol=1e-7 * np.abs(full.y).max(axis=0).max())
+
+
+def test_ocvirk_force_against_direct_quadrature():
+    """The film force (rotorlib.journal.ocvirk_force) against scipy's adaptive quadrature of the
+    short-bearing pi-film integral written directly in theta, F = R mu L^3 int_{g<0} g n / h^3."""
+    from scipy.integrate import quad
+    from rotorlib.journal import ocvirk_force
+    R, L, c, mu = 0.05, 0.03, 1e-4, 0.1
+    rng = np.random.default_rng(3)
+    for _ in range(6):
+        eps, ang = rng.uniform(0.05, 0.85), rng.uniform(0, 2 * np.pi)
+        q = eps * c * np.array([np.cos(ang), np.sin(ang)])
+        qd = rng.standard_normal(2) * 1e-3
+        spin = rng.uniform(50.0, 500.0)
+        A = 0.5 * spin * q[1] - qd[0]
+        B = -0.5 * spin * q[0] - qd[1]
+
+        def integrand(th, k):
+            g = A * np.sin(th) + B * np.cos(th)
+            h = c - q[0] * np.sin(th) - q[1] * np.cos(th)
+            return min(g, 0.0) * (np.sin(th), np.cos(th))[k] / h ** 3
+        brk = [th for th in (np.arctan2(-B, A) % np.pi, np.arctan2(-B, A) % np.pi + np.pi)]
+        ref = [R * mu * L ** 3 * quad(integrand, 0, 2 * np.pi, args=(k,), points=brk, epsabs=0, epsrel=1e-12,
+                                      limit=200)[0] for k in (0, 1)]
+        f = ocvirk_force(q, qd, spin, 2 * R, L, c, mu)
+        np.testing.assert_allclose(f, ref, rtol=1e-8, atol=1e-10 * np.abs(ref).max())
