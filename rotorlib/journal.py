@@ -322,7 +322,8 @@ def short_bearing(load, spin, diameter, length, clearance, viscosity) -> ShortBe
 OCVIRK_POINTS = 96  #: Gauss-Legendre points over the pressurised half of the film
 
 
-def ocvirk_force(q, qdot, spin, diameter, length, clearance, viscosity, n_points=OCVIRK_POINTS):
+def ocvirk_force(q, qdot, spin: float, diameter: float, length: float, clearance: float, viscosity: float,
+                 n_points: int = OCVIRK_POINTS) -> np.ndarray:
     """Nonlinear short-bearing (Ocvirk, pi-film) force of the oil film on the journal [N].
 
     Short-bearing Reynolds equation (the circumferential pressure flow dropped), surface speed
@@ -424,7 +425,8 @@ def _ocvirk(q, qd, spin, R, L, c, mu, n_points):
     return np.concatenate([-k * (B * I1 - A * I2), k * (A * I1 + B * I2)], axis=-1)
 
 
-def static_journal_position(load, spin, diameter, length, clearance, viscosity):
+def static_journal_position(load: float, spin: float, diameter: float, length: float, clearance: float,
+                            viscosity: float) -> np.ndarray:
     """Static equilibrium of the journal centre (x, z) [m] under a load W along -z (short bearing).
 
     x = -eps c sin(phi), z = -eps c cos(phi) with eps and phi of :func:`short_bearing`.

@@ -107,7 +107,8 @@ def _check_band(band_hz):
     return float(b[0]), float(b[1])
 
 
-def realize_modulus(material, temperature, band_hz=DEFAULT_BAND_HZ, per_decade=PER_DECADE):
+def realize_modulus(material, temperature: float, band_hz=DEFAULT_BAND_HZ,
+                    per_decade: int = PER_DECADE) -> MaxwellRealization:
     """Passive generalised-Maxwell realisation of a FractionalMaterial's G(s, T) over a band.
 
     Parameters
@@ -179,7 +180,7 @@ def _realize(material, T, lo_hz, hi_hz, per_decade):
     return MaxwellRealization(material.G0, g, tau, (wlo, whi), err)
 
 
-def realize_sheet(sheet, band_hz=DEFAULT_BAND_HZ, per_decade=PER_DECADE):
+def realize_sheet(sheet, band_hz=DEFAULT_BAND_HZ, per_decade: int = PER_DECADE) -> tuple:
     """The sheet stiffness k(s) = G(s, T) A / h as (k0 [N/m], branch stiffnesses [N/m], tau [s], realisation).
 
     Parameters

@@ -21,7 +21,7 @@ import scipy.linalg as sla
 from . import checks
 
 
-def craig_bampton(M, K, boundary, n_modes):
+def craig_bampton(M, K, boundary, n_modes: int) -> np.ndarray:
     """Craig-Bampton basis T (n, n_b + n_modes): q = T p, p = (boundary DOFs, modal amplitudes).
 
     Parameters

@@ -27,10 +27,18 @@ Equations (composed DOF-addition system of Eq. (6)-(9), q on the rotor and suppo
   directly or inside a chain.
 
 Integrator: the 3-stage Radau IIA collocation method (order 5, L-stable: the stiff internal
-variables and the unresolved shaft modes are damped, the resolved ones are not), fixed step,
-simplified Newton iterations with a frozen, factorised iteration matrix (refreshed when the spin has
-moved or the iteration slows). The step is the largest that divides every output interval and keeps
-the method's amplitude-and-phase error per period at ``f_max_hz`` below ``rtol``.
+variables and the unresolved shaft modes are damped, the resolved ones are not), fixed step in each
+output interval, simplified Newton iterations with a frozen, factorised iteration matrix (refreshed
+when the spin has moved or the iteration slows), started from the last step's collocation polynomial
+extrapolated. The step is the largest that divides the output interval and keeps the method's
+amplitude-and-phase error per period at ``f_max_hz`` below ``rtol`` (by default at the highest spin
+reached so far). The stage system is condensed to the Nr displacement DOFs (the sheet branches are
+diagonal) and its solution is precomputed as one matrix per eigenvalue of the method.
+
+Optionally (``n_modes=``) the run is integrated in a Craig-Bampton basis (:mod:`rotorlib.reduction`):
+the shaft translations at the supports and unbalances and the support masses physical, the rest of
+the shaft in its lowest fixed-interface modes -- a few tens of DOFs instead of hundreds, with the
+error of the truncated modes (tests/test_time_response.py, rotorlib/paper/bench_time.py).
 
 Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
 """
@@ -91,7 +99,7 @@ def _predictor():
 _PREDICT = _predictor()
 
 
-def radau_stability(z):
+def radau_stability(z: complex) -> complex:
     """Stability function R(z) = 1 + z b^T (I - z A)^-1 1 of the 3-stage Radau IIA method [-].
 
     Examples
@@ -105,7 +113,7 @@ def radau_stability(z):
     return complex(1 + z * RADAU_A[2] @ np.linalg.solve(np.eye(3) - z * RADAU_A, np.ones(3)))
 
 
-def step_for_accuracy(rtol, f_max_hz):
+def step_for_accuracy(rtol: float, f_max_hz: float) -> float:
     """Largest step [s] whose amplitude-and-phase error per period at f_max_hz is <= rtol.
 
     The error of one step on y' = i w y is |R(i w h) - e^{i w h}|; a period takes 2 pi / (w h)
@@ -203,7 +211,7 @@ class TimeResponse:
         """|q| = sqrt(u^2 + w^2) at the probe, (nt,) [m]."""
         return np.hypot(self.q[:, 0], self.q[:, 1])
 
-    def energy(self):
+    def energy(self) -> dict:
         """Energy balance of the run [J], cumulative from t[0] (trapezoid over the outputs).
 
         Returns dict: ``stored`` (kinetic + strain energy of the springs, shaft and sheets, minus its
@@ -621,7 +629,9 @@ def time_response(system: RotorSystem, t, spin, probe: float, *, q0="steady", jo
     rtol : float
         Amplitude-and-phase error per period at ``f_max_hz`` [-], in [1e-12, 1e-2] (sets the step).
     f_max_hz : float, optional
-        Highest frequency to resolve [Hz] (default max(1.25 x the top spin in Hz, 100 Hz)).
+        Highest frequency to resolve [Hz]. Default, in each output interval: max(1.25 x the highest
+        spin reached so far in Hz, 100 Hz) -- a run-up takes longer steps while it is slow; a
+        run-down keeps the step of its top speed.
     band_hz : (float, float)
         Band of the sheets' rational realisation [Hz] (default 0.5 Hz - 5 kHz).
     n_modes : int, optional
@@ -664,14 +674,19 @@ def time_response(system: RotorSystem, t, spin, probe: float, *, q0="steady", jo
     e_ref = sum(u.magnitude for u in system.unbalances) / max(system.rotor.mass, 1e-9)   # m
     model.q_floor = max(e_ref, 1e-9)
     model.v_floor = model.q_floor * max(rng[1], 1.0)
-    f_ref = max(1.25 * rng[1] / (2 * np.pi), 100.0) if f_max_hz is None else \
-        checks.positive_scalar("f_max_hz", f_max_hz, "Hz")
-    hmax = step_for_accuracy(rtol, f_ref)
+    if f_max_hz is None:
+        # the highest spin so far, per output interval (sampled at 8 points of each; PCHIP does not overshoot)
+        sub = t[:-1, None] + np.diff(t)[:, None] * np.linspace(0.0, 1.0, 9)
+        top = np.maximum.accumulate(np.max(np.asarray(sp(sub), dtype=float), axis=1))
+        f_ref = np.maximum(1.25 * top / (2 * np.pi), 100.0)
+    else:
+        f_ref = np.full(len(t) - 1, checks.positive_scalar("f_max_hz", f_max_hz, "Hz"))
+    hmax = step_for_accuracy(rtol, 1.0) / f_ref                      # the step scales as 1 / frequency
     nsub = np.ceil(np.diff(t) / hmax * (1 - 1e-12)).astype(np.int64)
     if nsub.sum() > MAX_STEPS:
-        raise ValueError(f"time_response: the run needs {int(nsub.sum())} steps of <= {hmax:.3g} s (rtol {rtol:g} at "
-                         f"{f_ref:.4g} Hz); at most MAX_STEPS = {MAX_STEPS} steps are allowed: shorten t, raise rtol "
-                         "or lower f_max_hz")
+        raise ValueError(f"time_response: the run needs {int(nsub.sum())} steps of <= {float(hmax.min()):.3g} s (rtol "
+                         f"{rtol:g} at up to {float(f_ref.max()):.4g} Hz); at most MAX_STEPS = {MAX_STEPS} steps are "
+                         "allowed: shorten t, raise rtol or lower f_max_hz")
     n_state = model.n_state
     y = None
     if isinstance(q0, str):

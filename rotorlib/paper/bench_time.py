@@ -74,7 +74,7 @@ def _run_info(seconds, r):
                 n_state=r.model.n_state, n_integrated=r.model.n_int)
 
 
-def run_time(runs=1, quick=False):
+def run_time(runs: int = 1, quick: bool = False) -> dict:
     """Time the time-domain runs (see the module docstring). ``quick``: shorter runs (for tests)."""
     out = {"targets_s": TARGETS_S, "baseline_s": _baseline(),
            "n_modes": {"didactic": N_MODES_DIDACTIC, "commercial": N_MODES_COMMERCIAL}}
@@ -127,7 +127,7 @@ def run_time(runs=1, quick=False):
     return out
 
 
-def format_time(res):
+def format_time(res: dict) -> str:
     """Markdown table of :func:`run_time`'s numbers."""
     b = res["baseline_s"]
     lines = ["| run | basis | time | steps | integrated states | difference from full | target |",
