@@ -834,14 +834,15 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
         dom_all = np.asarray(dsp(ts_all), float)
         f_all = model.unbalance(om_all, dom_all, np.asarray(th(ts_all), float))
         B_all = _stage_matrices(model, om_all, dom_all)                      # (m, 3, n, Nr)
+        # Newton-test weights for the interval: q and z by a displacement scale, q' by a velocity scale
+        ay = np.abs(y)
+        sq = max(float(ay[:Nr].max()), model.q_floor)
+        sv = max(float(ay[Nr:2 * Nr].max()), model.v_floor)
+        wts[:Nr] = 1.0 / sq
+        wts[Nr:2 * Nr] = 1.0 / sv
+        wts[2 * Nr:] = 1.0 / sq
         for k in range(m):
             om, dom, forcing, Bst = om_all[k], dom_all[k], f_all[k], B_all[k]
-            ay = np.abs(y)
-            sq = max(float(ay[:Nr].max()), model.q_floor)
-            sv = max(float(ay[Nr:2 * Nr].max()), model.v_floor)
-            wts[:Nr] = 1.0 / sq
-            wts[Nr:2 * Nr] = 1.0 / sv
-            wts[2 * Nr:] = 1.0 / sq
             for attempt in range(3):
                 if (it_m is None or abs(h - it_m.h) > 1e-9 * h or attempt > 0 or slow
                         or abs(float(om[1]) - it_m.spin) > REFRESH_SPIN * spin_top):
