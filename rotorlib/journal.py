@@ -419,8 +419,8 @@ def _ocvirk(q, qd, spin, R, L, c, mu, n_points):
     b = (x * A + z * B) / rho
     cx, sx, W = _gauss_film(n_points)
     ih = 1.0 / (c + a * cx + b * sx)
-    I = (ih * ih * ih) @ W                          # (..., 2): I1, I2
-    I1, I2 = I[..., 0:1], I[..., 1:2]
+    ints = (ih * ih * ih) @ W                       # (..., 2): I1, I2
+    I1, I2 = ints[..., 0:1], ints[..., 1:2]
     k = R * mu * L ** 3
     return np.concatenate([-k * (B * I1 - A * I2), k * (A * I1 + B * I2)], axis=-1)
 

@@ -1,7 +1,8 @@
 """Speed of the time integration (notebooks 15, 16), for ``python -m rotorlib.bench --sections time``.
 
 Timed in this process with the bench's one timer (:func:`rotorlib.paper.bench._timed`, wall
-time), medians over ``runs``:
+time; each call's process CPU time is recorded alongside -- on a busy machine the wall time is
+mostly waiting for a core), medians over ``runs``:
 
 * didactic VE optimum, run-up 0 -> 6000 rpm in 3 s of simulated time, output every 1 ms (target
   <= 5 s), on every composed DOF and in the Craig-Bampton basis of ``N_MODES_DIDACTIC`` shaft
@@ -40,8 +41,23 @@ N_MODES_DIDACTIC = 20     #: shaft modes of the reduced didactic runs
 N_MODES_COMMERCIAL = 40   #: shaft modes of the reduced commercial runs
 
 
+_CPU = []   #: process CPU times [s] of the calls timed by _median, in order (see _run_info)
+
+
 def _median(fun, runs):
-    times, out = _timed(fun, runs)      # the bench's one timer (rotorlib/paper/bench.py)
+    """Median wall time [s] of ``runs`` calls through the bench's one timer (rotorlib/paper/bench.py),
+    and the last result; the calls' process CPU times go to ``_CPU`` (on a busy machine the wall
+    time is mostly waiting for a core, the CPU time is the work)."""
+    cpu = []
+
+    def call():
+        c0 = time.process_time()
+        r = fun()
+        cpu.append(time.process_time() - c0)
+        return r
+
+    times, out = _timed(call, runs)
+    _CPU.append(float(statistics.median(cpu)))
     return float(statistics.median(times)), out
 
 
@@ -70,7 +86,7 @@ def _exponent(x, y):
 
 
 def _run_info(seconds, r):
-    return dict(seconds=seconds, steps=r.n_steps, step_s=r.step, factorisations=r.n_factor,
+    return dict(seconds=seconds, cpu_seconds=_CPU[-1], steps=r.n_steps, step_s=r.step, factorisations=r.n_factor,
                 n_state=r.model.n_state, n_integrated=r.model.n_int)
 
 
@@ -83,8 +99,9 @@ def run_time(runs: int = 1, quick: bool = False) -> dict:
     t = np.linspace(0.0, T, int(round(T / 1e-3)) + 1)
     spin = rpm_to_rad_s(6000.0) * t / T
     tt, r = _median(lambda: time_response(s, t, spin, 0.4), runs)
+    full = _run_info(tt, r)
     tr, rr = _median(lambda: time_response(s, t, spin, 0.4, n_modes=N_MODES_DIDACTIC), runs)
-    out["didactic_ve_runup_3s"] = dict(full=_run_info(tt, r), reduced=_run_info(tr, rr), reduced_diff=_diff(rr, r))
+    out["didactic_ve_runup_3s"] = dict(full=full, reduced=_run_info(tr, rr), reduced_diff=_diff(rr, r))
     Tn = 0.2 if quick else 2.0
     from .stability_maps import onset_rpm
     w = rpm_to_rad_s(1.05 * onset_rpm("commercial", "journal"))
@@ -97,8 +114,9 @@ def run_time(runs: int = 1, quick: bool = False) -> dict:
         return time_response(sw, tw, w, probe, q0=q0, journal="nonlinear", rtol=1e-6, n_modes=n_modes)
 
     tn, rn = _median(lambda: whip(None), 1)
+    full = _run_info(tn, rn)
     tnr, rnr = _median(lambda: whip(N_MODES_COMMERCIAL), runs)
-    out["commercial_nonlinear_2s"] = dict(full=_run_info(tn, rn), reduced=_run_info(tnr, rnr),
+    out["commercial_nonlinear_2s"] = dict(full=full, reduced=_run_info(tnr, rnr),
                                           reduced_diff=_diff(rnr, rn), setup_s=tq0)
     base = cases.system("didactic", "roller")
     scal = {}
@@ -138,7 +156,8 @@ def format_time(res: dict) -> str:
         nm = res["n_modes"]["didactic" if k.startswith("didactic") else "commercial"]
         for basis, lab2, diff in (("full", "every DOF", "-"), ("reduced", f"{nm} modes", f"{v['reduced_diff']:.1e}")):
             x = v[basis]
-            lines.append(f"| {lab} | {lab2} | {x['seconds']:.2f} s | {x['steps']} (h = {x['step_s'] * 1e3:.3g} ms) | "
+            lines.append(f"| {lab} | {lab2} | {x['seconds']:.2f} s ({x['cpu_seconds']:.2f} s CPU) | {x['steps']} "
+                         f"(h <= {x['step_s'] * 1e3:.3g} ms) | "
                          f"{x['n_integrated']} of {x['n_state']} | {diff} | {res['targets_s'][k]:g} s |")
     lines += ["", f"The commercial run's starting state (its least damped mode, complex_modes) took "
               f"{res['commercial_nonlinear_2s']['setup_s']:.2f} s more, outside these times.",
