@@ -659,6 +659,15 @@ def time_response(system: RotorSystem, t, spin, probe: float, *, q0="steady", jo
     >>> bool(np.allclose(r.q[:, 1], (ss[1] * np.exp(1j * r.theta)).real, rtol=0, atol=1e-4 * abs(ss[1])))
     True
 
+    The same run in the Craig-Bampton basis: 16 shaft modes, the support and unbalance nodes kept
+    physical -- 22 integrated DOFs instead of 100, the same answer to ~1e-6:
+
+    >>> rr = time_response(s, t, 300.0, 0.6, n_modes=16)
+    >>> rr.model.Nr, s.n_composed
+    (22, 100)
+    >>> bool(np.abs(rr.q - r.q).max() < 1e-5 * np.abs(r.q).max())
+    True
+
     Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
     """
     checks.instance("system", system, RotorSystem)
