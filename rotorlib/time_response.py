@@ -65,6 +65,7 @@ NEWTON_MAX = 7                #: simplified-Newton iterations before the iterati
 NEWTON_TOL = 1e-9             #: relative Newton increment that ends the iteration
 STALL_TOL = 1e-7              #: Newton increments below this (relative) that stop shrinking: rounding level
 REFRESH_SPIN = 2e-3            #: spin change (relative to the top spin) that refreshes the iteration matrix
+BLOCK_STEPS = 4096            #: steps whose stage spins and unbalance forces are evaluated together
 SLOW_ITERATIONS = 3           #: Newton iterations from which the iteration matrix is refreshed at the next step
 
 # ---------------------------------------------------------------- Radau IIA, 3 stages
@@ -832,17 +833,30 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
     k_prev_ok, h_pred, Z_last = False, None, None
     wts = np.empty(n)
     h_prev = None
+    starts = np.concatenate([[0], np.cumsum(nsub)])
+    per_stage = model.MHyst is not None or (bool(model.journals) and model.journal == "linear")
+    block_end = 0
     for i in range(len(t) - 1):
+        if i >= block_end:
+            # spins, spin rates and unbalance forces at every stage of the next intervals (<= BLOCK_STEPS steps)
+            block_end = max(i + 1, int(np.searchsorted(starts, starts[i] + BLOCK_STEPS, side="right")) - 1)
+            block_end = min(block_end, len(t) - 1)
+            ns = nsub[i:block_end]
+            first = np.repeat(starts[i:block_end], ns)
+            hs = np.repeat(np.diff(t[i:block_end + 1]) / ns, ns)
+            t0s = np.repeat(t[i:block_end], ns) + (np.arange(starts[i], starts[block_end]) - first) * hs
+            TS = t0s[:, None] + RADAU_C * hs[:, None]                         # (steps, 3)
+            OM, DOM = np.asarray(sp(TS), float), np.asarray(dsp(TS), float)
+            FU = model.unbalance(OM, DOM, np.asarray(th(TS), float))
+            base = starts[i]
         h = (t[i + 1] - t[i]) / nsub[i]
         m = int(nsub[i])
         if h_prev is None or abs(h - h_prev) > 1e-12 * h:
             TIA = TI2 @ _AINV / h
             h_prev = h
-        ts_all = t[i] + (np.arange(m)[:, None] + RADAU_C) * h                 # stage times (m, 3)
-        om_all = np.asarray(sp(ts_all), float)
-        dom_all = np.asarray(dsp(ts_all), float)
-        f_all = model.unbalance(om_all, dom_all, np.asarray(th(ts_all), float))
-        B_all = _stage_matrices(model, om_all, dom_all)                      # (m, 3, n, Nr)
+        j0 = starts[i] - base
+        om_all, dom_all, f_all = OM[j0:j0 + m], DOM[j0:j0 + m], FU[j0:j0 + m]
+        B_all = _stage_matrices(model, om_all, dom_all) if per_stage else None   # (m, 3, 2 Nr, Nr)
         # Newton-test weights for the interval: q and z by a displacement scale, q' by a velocity scale
         ay = np.abs(y)
         sq = max(float(ay[:Nr].max()), model.q_floor)
@@ -851,7 +865,12 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
         wts[Nr:2 * Nr] = 1.0 / sv
         wts[2 * Nr:] = 1.0 / sq
         for k in range(m):
-            om, dom, forcing, Bst = om_all[k], dom_all[k], f_all[k], B_all[k]
+            om, dom, forcing = om_all[k], dom_all[k], f_all[k]
+            if per_stage:
+                Bst = B_all[k]
+            else:
+                om_c, dom_c = om[:, None], dom[:, None]
+                ramp = bool(dom.any())
             for attempt in range(3):
                 if (it_m is None or abs(h - it_m.h) > 1e-9 * h or attempt > 0 or slow
                         or abs(float(om[1]) - it_m.spin) > REFRESH_SPIN * spin_top):
@@ -868,7 +887,13 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
                 for it in range(NEWTON_MAX):
                     Y = y + Z
                     F[:, :Nr] = Y[:, Nr:2 * Nr]
-                    acc = np.matmul(Y[:, None, :2 * Nr], Bst)[:, 0]
+                    if per_stage:
+                        acc = np.matmul(Y[:, None, :2 * Nr], Bst)[:, 0]
+                    else:                          # only the gyroscopic and angular-acceleration terms vary
+                        acc = Y[:, :2 * Nr] @ B0
+                        acc -= om_c * (Y[:, Nr:2 * Nr] @ model.MGT)
+                        if ramp:
+                            acc -= dom_c * (Y[:, :Nr] @ model.MKaT)
                     acc += forcing
                     if nz:
                         acc += Y[:, 2 * Nr:] @ model.MBzT
