@@ -33,7 +33,7 @@ import shutil
 import sys
 import time
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 from rotorlib import checks
 
@@ -416,7 +416,8 @@ def execute_notebooks(paths: Sequence[str | Path], cache: str | Path, workers: i
     if missing:
         raise ValueError(f"paths: no such notebook file(s): {missing[:3]}")
     db = get_cache(str(cache))
-    done, todo = {}, []
+    done: dict[str, Any] = {}
+    todo: list[Path] = []
     for p in paths:
         try:
             db.match_cache_notebook(_read_notebook(p))
@@ -516,7 +517,8 @@ def build(out: str | Path = DEFAULT_OUT, cache: str | Path = DEFAULT_CACHE, root
     warnings = _Counter()
     with docutils_namespace():
         app = Sphinx(str(src), str(root / "docs"), str(out), str(cache / "doctrees"), "html",
-                     confoverrides=overrides, status=None if quiet else sys.stdout, warning=warnings,
+                     confoverrides=overrides, status=None if quiet else sys.stdout,
+                     warning=warnings,  # type: ignore[arg-type]  # a write()-only counter stands in for a stream
                      freshenv=False, keep_going=True, parallel=workers if workers > 1 else 0)
         app.build()
     if app.statuscode:

@@ -68,12 +68,12 @@ def craig_bampton(M, K, boundary, n_modes: int) -> np.ndarray:
     n = M.shape[0]
     if M.shape != (n, n) or K.shape != (n, n):
         raise ValueError(f"M [kg] and K [N/m] must be square and of the same shape; got {M.shape} and {K.shape}")
-    b = []
+    kept: list[int] = []
     for d in boundary:
         d = checks.integer("boundary", d, 0, n - 1, count=False)
-        if d not in b:
-            b.append(d)
-    b = np.array(b, dtype=int)
+        if d not in kept:
+            kept.append(d)
+    b = np.array(kept, dtype=int)
     inner = np.setdiff1d(np.arange(n), b)
     n_modes = checks.integer("n_modes", n_modes, 0, len(inner))
     T = np.zeros((n, len(b) + n_modes))

@@ -69,10 +69,10 @@ class ShaftSection:
     length: float
     outer_diameter: float
     inner_diameter: float = 0.0
-    E: float = None
-    poisson: float = None
-    density: float = None
-    material: Material = None
+    E: float | None = None
+    poisson: float | None = None
+    density: float | None = None
+    material: Material | None = None
 
     def __post_init__(self):
         values = _material_fields(self, "ShaftSection", ("E", "poisson", "density"))
@@ -151,9 +151,9 @@ class Disc:
     position: float
     outer_diameter: float
     thickness: float
-    density: float = None
+    density: float | None = None
     inner_diameter: float = 0.0
-    material: Material = None
+    material: Material | None = None
 
     def __post_init__(self):
         values = _material_fields(self, "Disc", ("density",))

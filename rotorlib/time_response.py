@@ -38,18 +38,19 @@ diagonal) and its solution is precomputed as one matrix per eigenvalue of the me
 Optionally (``n_modes=``) the run is integrated in a Craig-Bampton basis (:mod:`rotorlib.reduction`):
 the shaft translations at the supports and unbalances and the support masses physical, the rest of
 the shaft in its lowest fixed-interface modes -- a few tens of DOFs instead of hundreds, with the
-error of the truncated modes (tests/test_time_response.py, rotorlib/paper/bench_time.py).
+error of the truncated modes (tests/test_time_response.py, rotorlib/paper/bench/time_domain.py).
 
 Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
 """
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import scipy.linalg as sla
 from scipy.interpolate import PchipInterpolator
 
 from . import checks
-from .hysteretic import LossFactorSpring
+from .supports import LossFactorSpring
 from .journal import _ocvirk, static_journal_position
 from .realization import DEFAULT_BAND_HZ, realize_sheet
 from .reduction import craig_bampton
@@ -184,7 +185,7 @@ class TimeResponse:
     n_steps: int
     step: float
     n_factor: int
-    model: object = field(repr=False, default=None)
+    model: Any = field(repr=False, default=None)
 
     @property
     def n_dof(self):
@@ -238,6 +239,10 @@ def _incidence(N, a, b):
 class _Model:
     """The first-order system y' = f(t, y), y = (q, v, z), of a RotorSystem in time."""
 
+    _spin_d: Any            #: Omega'(t) [rad/s^2], set by time_response
+    q_floor: float          #: m, displacement scale of the error control
+    v_floor: float          #: m/s, velocity scale of the error control
+
     def __init__(self, system, journal, band_hz, spin_range, n_modes=None):
         self.system = system
         self.journal = journal
@@ -248,13 +253,14 @@ class _Model:
         G = np.zeros((N, N))
         G[:n, :n] = system.rotor.G
         Ka = np.zeros((N, N))
-        Ka[3:n:4, :n] = system.rotor.G[3::4]                 # psi rows of G: Omega' rho I_p theta
+        psi = np.array([system.rotor.node_dofs(k)[3] for k in range(system.rotor.n_nodes)])
+        Ka[psi, :n] = system.rotor.G[psi]                     # psi rows of G: Omega' rho I_p theta
         K = np.zeros((N, N))
         K[:n, :n] = system.rotor.K
         C = np.zeros((N, N))
         hyst, journals, Pz, gz, tz = [], [], [], [], []
         for (node, sup), idof in zip(system.supports, system.internal_dofs):
-            chain = [np.array([4 * node, 4 * node + 1])] + [idof[j] for j in range(sup.n_internal)]
+            chain = [system.rotor.translation_dofs(node)] + [idof[j] for j in range(sup.n_internal)]
             for j, sp in enumerate(sup.springs):
                 P = _incidence(N, chain[j], chain[j + 1] if j + 1 < len(chain) else None)
                 if isinstance(sp, LinearSpring):
@@ -289,7 +295,8 @@ class _Model:
         if journals:
             self.Pj = np.vstack([P for _, P in journals])              # (2J, N)
         # unbalance DOFs
-        self.ub = [(4 * system.rotor.node_at(u.position), u.magnitude, u.phase) for u in system.unbalances]
+        self.ub = [(int(system.rotor.translation_dofs(system.rotor.node_at(u.position))[0]), u.magnitude, u.phase)
+                   for u in system.unbalances]
         self.ub_me = np.array([me for _, me, _ in self.ub])
         self.ub_phase = np.array([ph for _, _, ph in self.ub])
         # the integration coordinates: the composed DOFs, or a Craig-Bampton basis q = T p
@@ -300,7 +307,7 @@ class _Model:
         else:
             bnd = [int(d) for d, _, _ in self.ub] + [int(d) + 1 for d, _, _ in self.ub]
             for (node, sup), idof in zip(system.supports, system.internal_dofs):
-                bnd += [4 * node, 4 * node + 1]
+                bnd += [int(d) for d in system.rotor.translation_dofs(node)]
             bnd += list(range(system.n, N))
             self.T = Tb = craig_bampton(M, K, bnd, n_modes)
         self.Nr = Nr = Tb.shape[1]
@@ -486,7 +493,8 @@ class _Model:
         save = self.journal
         if self.journals and self.journal == "nonlinear":       # linearised about the static position
             self.journal = "linear"
-            self.jgrid, self.jK, self.jC = None, *[np.array(a) for a in zip(*[sp.kc(spin) for sp, _ in self.journals])]
+            jK, jC = (np.array(a) for a in zip(*[sp.kc(spin) for sp, _ in self.journals]))
+            self.jgrid, self.jK, self.jC = None, jK, jC
         J = self.jacobian(spin, 0.0)
         self.journal = save
         b = np.zeros(self.n_int, dtype=complex)

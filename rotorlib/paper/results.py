@@ -76,9 +76,9 @@ class DesignResult(OptimizationResult):
     Notebooks: 08_optimization.ipynb, 12_design_for_service.ipynb
     """
 
-    sag_limit_m: float = None
-    sag_m: float = None
-    least_sag_m: float = None
+    sag_limit_m: float | None = None
+    sag_m: float | None = None
+    least_sag_m: float | None = None
     feasible: bool = True
 
 

@@ -1,6 +1,6 @@
 """Speed of the time integration (notebooks 15, 16), for ``python -m rotorlib.bench --sections time``.
 
-Timed in this process with the bench's one timer (:func:`rotorlib.paper.bench._timed`, wall
+Timed in this process with the bench's one timer (:func:`rotorlib.bench.timing.timed`, wall
 time; each call's process CPU time is recorded alongside -- on a busy machine the wall time is
 mostly waiting for a core), medians over ``runs``:
 
@@ -41,7 +41,7 @@ N_MODES_DIDACTIC = 20     #: shaft modes of the reduced didactic runs
 N_MODES_COMMERCIAL = 40   #: shaft modes of the reduced commercial runs
 
 
-_CPU = []   #: process CPU times [s] of the calls timed by _median, in order (see _run_info)
+_CPU: list[float] = []   #: process CPU times [s] of the calls timed by _median, in order (see _run_info)
 
 
 def _median(fun, runs):
