@@ -22,6 +22,15 @@ if str(ROOT) not in sys.path:  # allow `pytest tests/` without PYTHONPATH or an 
     sys.path.insert(0, str(ROOT))
 
 import rotorlib.paper as paper  # noqa: E402
+import scipy.linalg  # noqa: E402,F401  -- load SciPy's own BLAS copy before limiting it
+from threadpoolctl import threadpool_limits  # noqa: E402
+
+# One BLAS thread per test process, for the whole session. `pytest` runs one xdist worker per core, so
+# OpenBLAS's own worker threads (2 by default on 2 cores) only wait for the core the other worker holds:
+# a dense eig of a 136 x 136 state matrix called by a test (not through rotorlib, which limits itself,
+# rotorlib/threads.py) took 7x longer with 2 threads than with 1 on the loaded 2-core machine. Tests that
+# are about thread counts (test_threads.py, test_degenerate.py) set their own inside a context.
+_ONE_BLAS_THREAD = threadpool_limits(limits=1, user_api="blas")
 from rotorlib.paper import results  # noqa: E402
 from rotorlib.response import response_direct  # noqa: E402
 
