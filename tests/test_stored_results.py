@@ -1,40 +1,151 @@
 """The stored heavy results (data/stored_results.json, read by notebooks 11 and 14) equal the model's.
 
-Every entry of :mod:`rotorlib.paper.stored` is recomputed here and compared with the file: the same
-numbers to 1e-6 relative (1e-3 for optimum locations, which a flat optimum may move with rounding), the
-same labels and counts. A stale or hand-edited file fails.
+Recomputing every entry from scratch (a global optimisation, a 12-speed stability map with its onset
+refined by Brent's method) took 10-30 s per entry. These tests verify the stored numbers at the stored
+points instead, with a few model evaluations each:
+
+* an optimum (a robust optimum, a bounds-sensitivity re-run, the stability-optimised journal-in-VE
+  support): the objective re-evaluated at the stored x equals the stored value (1e-6 relative), and a
+  short Nelder-Mead search started at x (in the optimiser's own unit-cube coordinates, inside the same
+  box, with the same penalty) finds nothing better by 0.1 %: x is a local minimum of the current model;
+* a stability map: every stored eigenvalue is an eigenvalue of the current model (the smallest singular
+  value of the DOF-added T_c(s) = s^2 M_c + s spin G_c + K_c(s), relative to its norm, is at rounding
+  level), the table is consistent with itself (log decrement from the damping ratio, the region, the
+  least log decrement, the speeds), a few rows -- the top speed, the least log decrement and the two
+  speeds around the onset -- are recomputed in full by complex_modes (count, whirl, completeness), and
+  the stored onset is a root of the least log decrement to the refinement's tolerance.
+
+A stale or hand-edited file fails. What is not redone is the global search: a model change that moved a
+global optimum to another basin while the stored point stays a local minimum would pass (the stored
+values would still be exact for that point); ``python -m rotorlib.paper.stored`` recomputes everything.
 """
 import numpy as np
 import pytest
+from scipy.optimize import minimize
 
-from rotorlib.paper import stored
+from rotorlib.optimize import check_bounds
+from rotorlib.paper import design, results, stability_maps as sm, stored
+from rotorlib.units import rpm_to_rad_s
+
+RTOL = 1e-6          #: stored numbers against the model at the stored point
+LOCAL_RTOL = 1e-3    #: improvement a short local search may find before x counts as not a local minimum
+LOCAL_MAXFEV = 40    #: objective evaluations of that search
+RESIDUAL_TOL = 1e-8  #: scaled sigma_min(T_c(s)) at a stored eigenvalue (eigen_residuals)
 
 
-def _same(a, b, path="value", rtol=1e-6):
-    if isinstance(a, dict):
-        assert isinstance(b, dict) and sorted(a) == sorted(b), path
-        for k in a:
-            tol = 1e-3 if k in ("x", "x_new", "x_global", "design") else rtol
-            _same(a[k], b[k], f"{path}.{k}", tol)
-    elif hasattr(a, "__dataclass_fields__"):
-        assert type(a) is type(b), path
-        for k in a.__dataclass_fields__:
-            if k in ("time_s", "n_evaluations", "nfev_global", "nfev_local"):
-                continue          # wall time, and evaluation counts of a re-run that may stop one step apart
-            tol = 1e-3 if k in ("x", "x_global", "design") else rtol
-            _same(getattr(a, k), getattr(b, k), f"{path}.{k}", tol)
-    elif isinstance(a, (list, tuple)) and not (len(a) and isinstance(a[0], (int, float, np.floating))):
-        assert len(a) == len(b), path
-        for i, (x, y) in enumerate(zip(a, b)):
-            _same(x, y, f"{path}[{i}]", rtol)
-    elif isinstance(a, np.ndarray) and a.dtype.kind in "OUS":
-        assert a.shape == np.shape(b) and (a == np.asarray(b)).all(), path
-    elif a is None or isinstance(a, (str, bool, np.bool_)):
-        assert a == b, (path, a, b)
+def check_local_minimum(fun, x, bounds, penalty=None, maxfev=LOCAL_MAXFEV, rtol=LOCAL_RTOL):
+    """x is a local minimum of f (1 + 100 g) inside ``bounds`` (the objective hybrid_minimize minimises):
+    Nelder-Mead from x, in unit-cube coordinates, finds no value below f(x) (1 - rtol). Returns f(x)."""
+    b = np.asarray(bounds, dtype=float)
+    lo, span = b[:, 0], b[:, 1] - b[:, 0]
+
+    def F(z):
+        xx = lo + span * np.clip(z, 0.0, 1.0)
+        v = float(fun(xx))
+        return v * (1.0 + 100.0 * float(penalty(xx))) if penalty is not None else v
+    z0 = np.clip((np.asarray(x, dtype=float) - lo) / span, 0.0, 1.0)
+    f0 = F(z0)
+    # a simplex of 1 % steps, pointing into the box on a bound
+    simplex = [z0] + [z0 + np.eye(len(z0))[i] * (0.01 if z0[i] < 0.5 else -0.01) for i in range(len(z0))]
+    r = minimize(F, z0, method="Nelder-Mead", bounds=[(0.0, 1.0)] * len(z0),
+                 options=dict(maxfev=maxfev, initial_simplex=np.array(simplex), xatol=1e-6, fatol=0.0))
+    assert r.fun >= f0 * (1.0 - rtol), f"not a local minimum: {r.fun!r} < {f0!r} at x = {lo + span * r.x}"
+    return f0
+
+
+def check_optimization_result(fun, r, bounds, penalty=None):
+    """A stored OptimizationResult: fun and fun_global re-evaluated, x a local minimum inside bounds."""
+    np.testing.assert_allclose(float(fun(np.asarray(r.x))), r.fun, rtol=RTOL, err_msg="fun at x")
+    g = float(fun(np.asarray(r.x_global)))
+    if penalty is not None:
+        g *= 1.0 + 100.0 * float(penalty(np.asarray(r.x_global)))
+    np.testing.assert_allclose(g, r.fun_global, rtol=RTOL, err_msg="fun_global at x_global")
+    assert r.fun <= r.fun_global * (1 + RTOL) or penalty is not None
+    check_local_minimum(fun, r.x, bounds, penalty)
+
+
+def _modes(system, rpm, f_max_hz):
+    return sm._modes(system, rpm, f_max_hz)
+
+
+def eigen_residuals(system, rpm, eigenvalues):
+    """sigma_min(D^-1/2 T_c(s) D^-1/2), D = diag |T_c(s)| (each DOF scaled to one), of each eigenvalue s
+    [1/s] at ``rpm`` [rpm]: rounding level at an eigenvalue of the model, ~1e-6 when s is off by 1e-6."""
+    spin = float(rpm_to_rad_s(rpm))
+    lam = np.asarray(eigenvalues, dtype=complex)
+    Mc, Gc, Kc = system.composed_laplace(lam, spin)
+    out = []
+    for s, K in zip(lam, Kc):
+        T = s * s * Mc + s * spin * Gc + K
+        d = 1.0 / np.sqrt(np.abs(np.diagonal(T)))
+        out.append(np.linalg.svd(d[:, None] * T * d[None, :], compute_uv=False)[-1])
+    return np.array(out)
+
+
+def _row(m, i):
+    k = int(np.sum(np.isfinite(m.frequency_hz[i])))
+    return k, m.frequency_hz[i, :k], m.damping_ratio[i, :k], m.log_dec[i, :k], list(m.whirl[i, :k])
+
+
+def check_stability_map(m, system, n_speeds):
+    """A stored StabilityMap of ``system`` against the model (see the module docstring)."""
+    speeds = m.max_rpm * np.arange(1, n_speeds + 1) / n_speeds
+    np.testing.assert_allclose(m.speeds_rpm, speeds, rtol=1e-12)
+    assert m.zeta_max == sm.ZETA_MAX and m.n_evaluations >= n_speeds
+    ok = np.isfinite(m.frequency_hz)
+    assert (ok == np.isfinite(m.damping_ratio)).all() and (ok == np.isfinite(m.log_dec)).all()
+    assert (ok == (m.whirl != "")).all() and set(m.whirl[ok]) <= {"forward", "backward"}
+    z = m.damping_ratio[ok]
+    np.testing.assert_allclose(m.log_dec[ok], 2 * np.pi * z / np.sqrt(1 - z ** 2), rtol=1e-9, atol=1e-12)
+    assert np.all(m.frequency_hz[ok] >= sm.F_MIN_HZ) and np.all(m.frequency_hz[ok] <= m.f_max_hz)
+    assert np.all(np.abs(z) <= m.zeta_max)
+    least = np.array([np.nanmin(m.log_dec[i]) if ok[i].any() else np.inf for i in range(len(speeds))])
+    assert m.min_log_decrement <= least.min() + 1e-12
+    # every stored eigenvalue is an eigenvalue of the current model
+    lam = m.eigenvalues
+    for i, v in enumerate(speeds):
+        res = eigen_residuals(system, v, lam[i, ok[i]])
+        assert np.all(res <= RESIDUAL_TOL), (v, res.max())
+    # rows recomputed in full: the top speed, the least log decrement, the onset's bracket
+    rows = {len(speeds) - 1, int(np.argmin(least))}
+    if m.onset_rpm is not None and m.onset_rpm > speeds[0]:
+        i = int(np.searchsorted(speeds, m.onset_rpm))
+        rows |= {i - 1, i}
+        assert least[i - 1] > 0 >= least[i], (m.onset_rpm, least)
+        assert np.all(least[:i - 1] > 0)            # the first sign change on the grid
+        lo_on, f_on, w_on = sm._least(_modes(system, m.onset_rpm, m.f_max_hz))
+        slope = abs(least[i] - least[i - 1]) / (speeds[i] - speeds[i - 1])
+        assert abs(lo_on) <= 2 * sm.ONSET_XTOL_RPM * slope + 1e-9, (lo_on, slope)
+        np.testing.assert_allclose(f_on, m.onset_frequency_hz, rtol=RTOL)
+        assert w_on == m.onset_whirl
+        assert m.min_log_decrement <= lo_on + 1e-12
+    elif m.onset_rpm is None:
+        assert np.all(least > 0) and m.onset_frequency_hz is None
     else:
-        x, y = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-        assert x.shape == y.shape, path
-        np.testing.assert_allclose(x, y, rtol=rtol, atol=0, equal_nan=True, err_msg=path)
+        assert least[0] <= 0 and m.onset_rpm == speeds[0]
+    for i in sorted(rows):
+        got = _modes(system, speeds[i], m.f_max_hz)
+        k, f, zt, ld, wh = _row(m, i)
+        assert len(got) == k and bool(got.complete) == bool(m.complete[i]), (speeds[i], len(got), k)
+        np.testing.assert_allclose(got.frequency_hz, f, rtol=RTOL)
+        np.testing.assert_allclose(got.damping_ratio, zt, rtol=RTOL, atol=1e-12)
+        assert list(got.whirl) == wh, speeds[i]
+    return sorted(rows)
+
+
+def _value(name):
+    data = stored._read()
+    assert name in data, f"{name} missing: run python -m rotorlib.paper.stored"
+    return stored._decode(data[name]["value"])
+
+
+def _names(prefix):
+    return [n for n in stored.names() if n.startswith(prefix)]
+
+
+def test_every_entry_is_checked_below():
+    checked = set(_names("stability_map.")) | set(_names("robust_optimum.")) | set(_names("bounds_table."))
+    assert checked | {"journal_ve_stability_optimum"} == set(stored.names())
 
 
 def test_every_entry_is_stored_with_the_current_fingerprint():
@@ -44,11 +155,89 @@ def test_every_entry_is_stored_with_the_current_fingerprint():
         assert data[name]["fingerprint"] == stored.fingerprint(name), f"{name} is stale: run python -m rotorlib.paper.stored"
 
 
-@pytest.mark.parametrize("name", stored.names())
-def test_stored_entry_equals_the_model(name):
-    data = stored._read()
-    assert name in data
-    _same(stored.compute(name), stored._decode(data[name]["value"]))
+@pytest.mark.parametrize("name", _names("stability_map."))
+def test_stored_stability_map_is_the_models(name):
+    m = _value(name)
+    _, case, kind = name.split(".")
+    assert (m.case, m.kind, m.max_rpm, m.f_max_hz) == (case, kind, sm.MAP_RPM[case], sm.MAP_HZ[case])
+    check_stability_map(m, sm.map_system(case, kind), sm.N_SPEEDS_KIND.get(kind, sm.N_SPEEDS))
+
+
+@pytest.mark.parametrize("name", _names("robust_optimum."))
+def test_stored_robust_optimum_is_the_models(name):
+    _, case, mat = name.split(".")
+    F = design.band_objective(case, mat)
+    check_optimization_result(F, _value(name), F.bounds)
+
+
+@pytest.mark.parametrize("case", ["didactic", "commercial"])
+def test_stored_bounds_table_is_the_models(case):
+    rows = _value(f"bounds_table.{case}")
+    f = results.objective(case)
+    optima = {"25 °C optimum (Butylic)": (f, results.optimum(case), None)}
+    con = results.optimum(case, sag_limit=results.SAG_LIMIT)
+    if con.feasible:
+        optima["sag ≤ 1 mm (Butylic)"] = (f, con, f.sag_penalty(results.SAG_LIMIT))
+    for mat in design.MATERIALS:
+        optima[f"robust ({mat})"] = (design.band_objective(case, mat), _value(f"robust_optimum.{case}.{mat}"), None)
+    expected = [(label, item) for label, (F, r, _) in optima.items()
+                for item in design.on_bound(r.x, F.bounds).split(", ") if item != "-"]
+    assert [(row["optimum"], row["bound"]) for row in rows] == expected
+    for row in rows:
+        F, r, pen = optima[row["optimum"]]
+        b = check_bounds(F.bounds)
+        var, side = row["bound"].split()
+        i, j = design.VARIABLES.index(var), (1 if side == "max" else 0)
+        wide = b.copy()
+        wide[i, j] = 2.0 * b[i, j] if side == "max" else 0.5 * b[i, j]
+        assert (row["old_bound"], row["new_bound"]) == (b[i, j], wide[i, j])
+        np.testing.assert_allclose(row["x_old"], r.x, rtol=1e-9)
+        np.testing.assert_allclose(row["peak_old_m"], r.fun, rtol=RTOL)
+        x_new = np.asarray(row["x_new"])
+        np.testing.assert_allclose(float(F(x_new)), row["peak_new_m"], rtol=RTOL)
+        check_local_minimum(F, x_new, wide, pen)
+        np.testing.assert_allclose(row["peak_change_pct"], 100.0 * (row["peak_new_m"] / row["peak_old_m"] - 1.0),
+                                   rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(row["max_move_pct"], 100.0 * np.max(np.abs(x_new - r.x) / np.abs(r.x)), rtol=1e-9)
+        assert row["on_bound_new"] == design.on_bound(x_new, wide)
+
+
+def test_stored_journal_ve_optimum_is_the_models():
+    o = _value("journal_ve_stability_optimum")
+    y = np.asarray(o.result.x)
+    np.testing.assert_allclose(o.design, (1.0 / y[0], 1.0 / y[1], y[2]), rtol=1e-12)
+    margin, peak = sm.journal_ve_margin(o.design), sm.journal_ve_peak(o.design)
+    rj = results.probe_response("commercial", "journal")
+    limit = max(results.peak(rj, 0)[0], results.peak(rj, 1)[0])
+    np.testing.assert_allclose([margin, peak, limit], [o.margin, o.peak_m, o.peak_limit_m], rtol=RTOL)
+    np.testing.assert_allclose(o.result.fun, np.exp(-margin), rtol=RTOL)      # fun: f at x (the penalty apart)
+    ref = sm.design("commercial", "journal_ve")
+    np.testing.assert_allclose(o.reference["design"], ref, rtol=1e-9)
+    np.testing.assert_allclose([o.reference["margin"], o.reference["peak_m"]],
+                               [sm.journal_ve_margin(ref), sm.journal_ve_peak(ref)], rtol=RTOL)
+    assert o.margin > o.reference["margin"] and o.peak_m <= o.peak_limit_m * (1 + 1e-6)
+    assert (o.map.case, o.map.kind) == ("commercial", "journal_ve")
+    check_stability_map(o.map, sm.map_system("commercial", "journal_ve", o.design), sm.N_SPEEDS)
+
+
+def test_the_checks_fail_on_an_edited_value():
+    """Each check can fail: a stored eigenvalue moved by 1e-6, a design off its optimum, a changed fun."""
+    m = _value("stability_map.didactic.roller")
+    s = sm.map_system("didactic", "roller")
+    lam = m.eigenvalues[0, np.isfinite(m.frequency_hz[0])]
+    assert eigen_residuals(s, m.speeds_rpm[0], lam).max() <= RESIDUAL_TOL
+    assert eigen_residuals(s, m.speeds_rpm[0], lam * (1 + 1e-6)).min() > RESIDUAL_TOL
+
+    def bowl(x):
+        return float(np.sum((np.asarray(x) - 0.3) ** 2) + 1.0)
+    check_local_minimum(bowl, [0.3, 0.3], [(0.0, 1.0)] * 2)
+    with pytest.raises(AssertionError, match="not a local minimum"):
+        check_local_minimum(bowl, [0.36, 0.3], [(0.0, 1.0)] * 2)
+    r = _value("robust_optimum.didactic.Butylic")
+    F = design.band_objective("didactic", "Butylic")
+    r.fun *= 1 + 1e-5
+    with pytest.raises(AssertionError, match="fun at x"):
+        check_optimization_result(F, r, F.bounds)
 
 
 def test_a_changed_input_is_recomputed(monkeypatch):
