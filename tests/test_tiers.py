@@ -56,3 +56,21 @@ def test_not_slow_leaves_the_notebooks_out(nbdir):
     assert "2 deselected" in out, out
     r = _pytest(nbdir, "-n", "0", "-m", "notebook", "--collect-only")
     assert "2 tests collected" in r.stdout + r.stderr, r.stdout + r.stderr
+
+
+def test_every_slow_test_entry_names_a_test_function():
+    """Each ``SLOW_TESTS`` entry (tests/conftest.py) is ``file::name`` of a test function that exists, so a renamed
+    test cannot drop out of the slow tier unnoticed (collection only warns, and only when the file is collected)."""
+    import ast
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("_tiers_conftest", ROOT / "tests" / "conftest.py")
+    conf = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(conf)
+    assert conf.SLOW_TESTS, "SLOW_TESTS is empty"
+    for entry in sorted(conf.SLOW_TESTS):
+        file, name = entry.split("::")
+        path = ROOT / "tests" / file
+        assert path.is_file(), entry
+        defs = {n.name for n in ast.walk(ast.parse(path.read_text(encoding="utf-8")))
+                if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef))}
+        assert name in defs and name.startswith("test_"), entry
