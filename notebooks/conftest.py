@@ -2,6 +2,8 @@
 
 * Every notebook is marked ``slow`` and ``notebook``: ``pytest -m "not slow"`` skips them,
   ``pytest -m notebook`` runs only them (CONTRIBUTING.md, *Test tiers*).
+* The notebooks run first, the slowest first (:data:`SLOW_FIRST`), so that no long notebook starts last and
+  leaves one xdist worker busy while the other idles.
 * A notebook that takes longer than the per-cell timeout (``--nbmake-timeout`` in pyproject.toml)
   fails, also under pytest-xdist (``tests/test_tiers.py`` checks this with a notebook that does).
 
@@ -12,16 +14,35 @@ after a full timeout. Every notebook runs in well under the timeout, so a run th
 has stalled (or has become too slow for CI); either way it must not pass silently.
 """
 import time
+from pathlib import Path
 
 import pytest
 
 
+# The slowest notebooks (README, *Run times*: measured alone), slowest first. pytest-xdist hands the items out in
+# collection order, so a 30 s notebook collected last would run alone on one core at the end of `pytest`.
+SLOW_FIRST = ("13_pareto_and_area", "12_design_for_service", "05_campbell", "15_run_up", "11_stability",
+              "09_commercial_rotor")
+
+
+def _is_notebook(item):
+    return getattr(item, "nbmake", False) or str(item.fspath).endswith(".ipynb")
+
+
+def _rank(item):
+    stem = Path(str(item.fspath)).stem
+    return SLOW_FIRST.index(stem) if stem in SLOW_FIRST else len(SLOW_FIRST)
+
+
 def pytest_collection_modifyitems(config, items):
-    """Mark every notebook item ``slow`` and ``notebook``."""
-    for item in items:
-        if getattr(item, "nbmake", False) or str(item.fspath).endswith(".ipynb"):
-            item.add_marker(pytest.mark.slow)
-            item.add_marker(pytest.mark.notebook)
+    """Mark every notebook item ``slow`` and ``notebook``, and move the notebooks to the front of the run, the
+    slowest (:data:`SLOW_FIRST`) first, so that the longest items start first on the xdist workers."""
+    nbs = [item for item in items if _is_notebook(item)]
+    for item in nbs:
+        item.add_marker(pytest.mark.slow)
+        item.add_marker(pytest.mark.notebook)
+    rest = [item for item in items if not _is_notebook(item)]
+    items[:] = sorted(nbs, key=_rank) + rest      # sorted() is stable: the other notebooks keep their order
 
 
 @pytest.hookimpl(wrapper=True)
