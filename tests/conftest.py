@@ -111,6 +111,15 @@ SLOW_TESTS = frozenset({
     "test_bench.py::test_format_table",
     "test_bench.py::test_main_writes_json",
     "test_stability_maps.py::test_figures_return_fig_and_axes",
+    # the heaviest of `pytest -m "not slow" --durations=60` once the degenerate-basis and stored-results tests were
+    # made cheap (2026-12-21, load 20-30 on the 2 cores; 1.5-4.3 s each idle by the integrator's earlier run)
+    "test_material_fit.py::test_round_trip_modulus_within_noise",          # their round-trip fits (setup)
+    "test_material_fit.py::test_round_trip_interval_coverage",
+    "test_time_cases.py::test_cached_growth_rate_is_the_model",
+    "test_time_cases.py::test_cached_didactic_runup_is_the_model",
+    "test_bad_input.py::test_batch_memory_is_bounded_by_chunking",
+    "test_time_response.py::test_sdof_reference_reproduces_lewis_asymptote",
+    "test_time_response.py::test_energy_balance",
 })
 
 

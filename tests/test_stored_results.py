@@ -30,7 +30,8 @@ from rotorlib.units import rpm_to_rad_s
 RTOL = 1e-6          #: stored numbers against the model at the stored point
 LOCAL_RTOL = 1e-3    #: improvement a short local search may find before x counts as not a local minimum
 LOCAL_MAXFEV = 40    #: objective evaluations of that search
-RESIDUAL_TOL = 1e-8  #: scaled sigma_min(T_c(s)) at a stored eigenvalue (eigen_residuals)
+RESIDUAL_TOL = 1e-12  #: scaled sigma_min(T_c(s)) at a stored eigenvalue (eigen_residuals): at most 8e-14 on the stored
+#: maps, 6e-12 or more (1e-10 typically) when an eigenvalue is off by 1e-6 relative
 
 
 def check_local_minimum(fun, x, bounds, penalty=None, maxfev=LOCAL_MAXFEV, rtol=LOCAL_RTOL):
