@@ -24,6 +24,15 @@ if str(ROOT) not in sys.path:  # allow `pytest tests/` without PYTHONPATH or an 
     sys.path.insert(0, str(ROOT))
 
 import rotorlib.paper as paper  # noqa: E402
+import scipy.linalg  # noqa: E402,F401  -- load SciPy's own BLAS copy before limiting it
+from threadpoolctl import threadpool_limits  # noqa: E402
+
+# One BLAS thread per test process, for the whole session. `pytest` runs one xdist worker per core, so
+# OpenBLAS's own worker threads (2 by default on 2 cores) only wait for the core the other worker holds:
+# a dense eig of a 136 x 136 state matrix called by a test (not through rotorlib, which limits itself,
+# rotorlib/threads.py) took 7x longer with 2 threads than with 1 on the loaded 2-core machine. Tests that
+# are about thread counts (test_threads.py, test_degenerate.py) set their own inside a context.
+_ONE_BLAS_THREAD = threadpool_limits(limits=1, user_api="blas")
 from rotorlib.paper import results  # noqa: E402
 from rotorlib.response import response_direct  # noqa: E402
 
@@ -104,6 +113,16 @@ SLOW_TESTS = frozenset({
     "test_bench.py::test_format_table",
     "test_bench.py::test_main_writes_json",
     "test_stability_maps.py::test_figures_return_fig_and_axes",
+    # the heaviest of `pytest -m "not slow" --durations=60` once the degenerate-basis and stored-results tests were
+    # made cheap (2026-12-21, load 20-30 on the 2 cores; 1.5-4.3 s each idle by the integrator's earlier run)
+    "test_material_fit.py::test_round_trip_modulus_within_noise",          # their round-trip fits (setup)
+    "test_material_fit.py::test_round_trip_interval_coverage",
+    "test_time_cases.py::test_cached_growth_rate_is_the_model",
+    "test_time_cases.py::test_cached_didactic_runup_is_the_model",
+    "test_bad_input.py::test_batch_memory_is_bounded_by_chunking",
+    "test_time_response.py::test_sdof_reference_reproduces_lewis_asymptote",
+    "test_time_response.py::test_energy_balance",
+    "test_speed_paths.py::test_free_free_rotor",      # 4 s per spin at load 3 (2026-12-21, after the moves above)
 })
 
 
