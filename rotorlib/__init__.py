@@ -38,7 +38,7 @@ Examples
 """
 from .dma import read_dma_csv
 from .element import ShaftElement, TimoshenkoElement
-from .material import FractionalMaterial, load_table4, material_example
+from .viscoelastic import FractionalMaterial, load_table4, material_example
 from .material_fit import MaterialFit, fit_fractional_material
 from .modal import Modes, auxiliary_campbell, campbell, crossings, modal_analysis, natural_frequencies_fd
 from .optimize import OptimizationResult, hybrid_minimize
@@ -47,7 +47,7 @@ from .pritz import PritzMaterial
 from .response import (LowRankGEP, PrimarySystem, Response, response_direct, response_gep_modal,
                        response_modal_dof, transmissibility)
 from .rotor import Disc, Rotor, ShaftSection
-from .shaft_material import STEEL, Material
+from .elastic import STEEL, Material
 from .stability import ComplexModes, complex_modes, energy_balance
 from .supports import (ChainSupport, JournalBearing, JournalSpring, LinearBearing, LinearSpring, LossFactorBearing,
                        LossFactorSpring, ShearSheet, SleeveBearing, Spring, VESupport, gep_stiffness, support_example)

@@ -101,7 +101,7 @@ def example_path(name: str = EXAMPLE_FILE) -> Path:
 
     Notebook: 17_your_material.ipynb
     """
-    from .material import DATA_DIR
+    from .viscoelastic import DATA_DIR
 
     for d in (DATA_DIR, Path(__file__).resolve().parent.parent / "data"):
         if (d / name).is_file():

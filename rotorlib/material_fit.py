@@ -28,7 +28,7 @@ from numpy.typing import ArrayLike
 
 from . import checks
 from .dma import MAX_LOSS_FACTOR, group_isotherms
-from .material import FractionalMaterial
+from .viscoelastic import FractionalMaterial
 from .pritz import PritzMaterial
 from .tts import shift_isotherms
 from .units import ZERO_CELSIUS
@@ -217,7 +217,7 @@ def fit_fractional_material(frequency_hz: "ArrayLike | pd.DataFrame", temperatur
     name : str
         Name of the material.
     model : {"four", "five"}
-        Four-parameter model (Eq. 5, :class:`rotorlib.material.FractionalMaterial`) or Pritz's
+        Four-parameter model (Eq. 5, :class:`rotorlib.viscoelastic.FractionalMaterial`) or Pritz's
         five-parameter model (:class:`rotorlib.pritz.PritzMaterial`).
     isotherm : array_like of int, optional
         Isotherm of each point; default grouped by :func:`rotorlib.dma.group_isotherms`
@@ -236,7 +236,7 @@ def fit_fractional_material(frequency_hz: "ArrayLike | pd.DataFrame", temperatur
 
     Examples
     --------
-    >>> from rotorlib.material import material_example
+    >>> from rotorlib.viscoelastic import material_example
     >>> m = material_example("Butylic")
     >>> f = np.tile(np.logspace(-1, 2, 7), 5); T = np.repeat([-20.0, 5.0, 30.0, 55.0, 80.0], 7)
     >>> G = np.concatenate([m.shear_modulus(2 * np.pi * f[:7], t + 273.15) for t in (-20.0, 5.0, 30.0, 55.0, 80.0)])

@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 
 from . import checks
 from .checks import ComplexOrArray
-from .material import FractionalMaterial
+from .viscoelastic import FractionalMaterial
 
 
 @dataclass(frozen=True)
@@ -28,13 +28,13 @@ class PritzMaterial(FractionalMaterial):
     """Five-parameter fractional shear modulus (Pritz 2003) with WLF temperature shift.
 
     G(Omega, T) = (G0 + G1 x) / (1 + x^(alpha/beta)),  x = b1 (i Omega a(T))^beta, with the WLF shift
-    a(T) of Eq. (2). The fields are those of :class:`rotorlib.material.FractionalMaterial` (same
+    a(T) of Eq. (2). The fields are those of :class:`rotorlib.viscoelastic.FractionalMaterial` (same
     units and meaning, b1 = tau^beta [s^beta]) and ``stress_order``.
 
     Parameters
     ----------
     name, G0, G1, b1, beta, phi1, phi2, T0, T_valid, f_valid
-        As :class:`rotorlib.material.FractionalMaterial` (G0, G1 [Pa], b1 [s^beta], beta [-],
+        As :class:`rotorlib.viscoelastic.FractionalMaterial` (G0, G1 [Pa], b1 [s^beta], beta [-],
         phi1 [-], phi2 [K], T0 [K], T_valid [K], f_valid [Hz]). G1 is the coefficient of the
         high-frequency branch: for alpha < beta, |G| grows as Omega^(beta - alpha) past it.
     stress_order : float
@@ -43,7 +43,7 @@ class PritzMaterial(FractionalMaterial):
 
     Examples
     --------
-    >>> from rotorlib.material import material_example
+    >>> from rotorlib.viscoelastic import material_example
     >>> m4 = material_example("Butylic")
     >>> m5 = PritzMaterial(**{**m4.__dict__, "name": "p"}, stress_order=m4.beta)   # alpha = beta
     >>> w = 2 * np.pi * np.array([1.0, 100.0])

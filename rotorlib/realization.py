@@ -137,7 +137,7 @@ def realize_modulus(material, temperature: float, band_hz=DEFAULT_BAND_HZ,
 
     Notebook: 15_run_up.ipynb
     """
-    from .material import FractionalMaterial
+    from .viscoelastic import FractionalMaterial
     checks.instance("material", material, FractionalMaterial)
     T = material.check_temperature(temperature)
     lo, hi = _check_band(band_hz)

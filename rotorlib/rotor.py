@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import checks
-from .shaft_material import STEEL, Material
+from .elastic import STEEL, Material
 from .element import NDOF_NODE, ShaftElement, TimoshenkoElement, cowper_shear_coefficient, disc_matrices
 
 POSITION_TOL = 1e-9  #: m, tolerance for "a node at this position"

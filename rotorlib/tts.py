@@ -103,7 +103,7 @@ def shift_isotherms(frequency_hz, storage_pa, loss_pa, isotherm, reference):
 
     Examples
     --------
-    >>> from rotorlib.material import material_example
+    >>> from rotorlib.viscoelastic import material_example
     >>> m = material_example()
     >>> f = np.tile(np.logspace(-1, 2, 10), 3); T = np.repeat([273.15, 283.15, 293.15], 10)
     >>> G = np.concatenate([m.shear_modulus(2 * np.pi * f[:10], t) for t in (273.15, 283.15, 293.15)])

@@ -727,7 +727,7 @@ def _table(tmp_path, name, lines):
 
 
 def test_load_table4_refuses_a_corrupt_csv(tmp_path):
-    from rotorlib.material import DATA_DIR
+    from rotorlib.viscoelastic import DATA_DIR
     header, *rows = (DATA_DIR / "table4_vem.csv").read_text().splitlines()
     check(lambda: load_table4(_table(tmp_path, "dup.csv", [header, rows[0], rows[1], rows[1]])),
           r"^path must be a CSV file with one row per material; got .*dup\.csv' with material 'Butylic' twice")

@@ -14,7 +14,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 CONVERTED = (
     "rotorlib/bench/__init__.py", "rotorlib/bench/cli.py", "rotorlib/bench/environment.py",
     "rotorlib/bench/fit.py", "rotorlib/bench/general.py", "rotorlib/bench/registry.py", "rotorlib/bench/timing.py",
-    "rotorlib/derivations.py", "rotorlib/material.py", "rotorlib/modal.py", "rotorlib/optimize.py",
+    "rotorlib/derivations.py", "rotorlib/viscoelastic.py", "rotorlib/modal.py", "rotorlib/optimize.py",
     "rotorlib/pritz.py", "rotorlib/response.py", "rotorlib/spectra.py", "rotorlib/stability.py",
     "rotorlib/threads.py", "rotorlib/units.py",
     "rotorlib/paper/bench/__init__.py", "rotorlib/paper/bench/browser.py", "rotorlib/paper/bench/routes.py",

@@ -36,7 +36,7 @@ from hypothesis import strategies as st
 
 import rotorlib as rl
 from rotorlib import journal, paper
-from rotorlib.material import DATA_DIR
+from rotorlib.viscoelastic import DATA_DIR
 
 OMEGA = np.array([20.0, 150.0, 600.0, 2000.0])      # a short speed grid [rad/s]
 SCALE = float(os.environ.get("ROTORLIB_FUZZ_SCALE", "1"))   #: multiplies every entry's example count

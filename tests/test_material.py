@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize_scalar
 
-from rotorlib.material import FractionalMaterial, load_table4
+from rotorlib.viscoelastic import FractionalMaterial, load_table4
 from rotorlib.units import MPA, celsius_to_kelvin
 
 # Ribeiro, Pereira & Bavastri (2015), Table 4 "VEM's characteristics", as printed:
@@ -37,7 +37,7 @@ def test_table4_has_the_papers_numbers(table4):
 
 
 def eq5_by_hand(m, omega, T):
-    """Eq. (2) and (5) written out by hand (independent of rotorlib.material)."""
+    """Eq. (2) and (5) written out by hand (independent of rotorlib.viscoelastic)."""
     log_alpha = -m.phi1 * (T - m.T0) / (T - m.T0 + m.phi2)
     x = m.b1 * (1j * omega * 10.0 ** log_alpha) ** m.beta
     return (m.G0 + m.G1 * x) / (1 + x)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from rotorlib import paper
-from rotorlib.material import load_table4
+from rotorlib.viscoelastic import load_table4
 from rotorlib.paper import cases, design, results
 from rotorlib.paper.objective import AreaObjective, check_area_bounds
 from rotorlib.response import response_direct

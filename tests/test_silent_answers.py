@@ -9,7 +9,7 @@ import pytest
 
 import rotorlib as rl
 from rotorlib import paper
-from rotorlib.material import DATA_DIR, FractionalMaterial, load_table4, material_example
+from rotorlib.viscoelastic import DATA_DIR, FractionalMaterial, load_table4, material_example
 from rotorlib.optimize import hybrid_minimize
 from rotorlib.orbit import orbit
 from rotorlib.paper import design

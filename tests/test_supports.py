@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import rotorlib.paper as paper
-from rotorlib.material import load_table4
+from rotorlib.viscoelastic import load_table4
 from rotorlib.response import response_direct, transmissibility
 from rotorlib.supports import (ChainSupport, LinearBearing, LinearSpring, ShearSheet, SleeveBearing, VESupport,
                                gep_stiffness)

@@ -4,7 +4,7 @@ Builds a wheel of a clean copy of the repository (``pip wheel --no-deps``), inst
 fresh venv (``--system-site-packages``, plus a path to this environment's packages so numpy & co.
 need no download; the editable install of this checkout is not seen: a ``.pth`` path entry does
 not run the checkout's import hooks), then from an unrelated directory checks that ``rotorlib``
-is imported from the venv, that ``rotorlib.material.DATA_DIR`` is inside it, and runs
+is imported from the venv, that ``rotorlib.viscoelastic.DATA_DIR`` is inside it, and runs
 ``python -m rotorlib.paper --no-figures --no-timings --out X``.
 """
 import importlib.util
@@ -76,7 +76,7 @@ def test_installed_wheel_runs_the_main_job_from_elsewhere(wheel, tmp_path):
     work.mkdir()
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
     env.update(MPLBACKEND="Agg", OPENBLAS_NUM_THREADS="1", PYTHONNOUSERSITE="1")
-    where = _run([str(py), "-c", "import rotorlib, rotorlib.material as m; print(rotorlib.__file__); "
+    where = _run([str(py), "-c", "import rotorlib, rotorlib.viscoelastic as m; print(rotorlib.__file__); "
                                  "print(m.DATA_DIR); print(sorted(m.load_table4()))"], cwd=work, env=env)
     lib_file, data_dir, materials = where.stdout.strip().splitlines()
     assert Path(lib_file).resolve().is_relative_to(site.resolve()), f"imported {lib_file}, not the wheel in {site}"

@@ -387,7 +387,7 @@ def test_dashboard_template_removes_every_cdn_link_of_voilas_lab_template():
 def test_material_view_moves_its_curves_in_place_and_records_errors():
     """Notebook 01's temperature slider: one figure, curves moved in place; a callback exception is
     kept in .errors (no Output widget swallows it); out-of-range values are refused."""
-    from rotorlib.material import load_table4
+    from rotorlib.viscoelastic import load_table4
     mats = load_table4()
     v = widgets.material_view(mats, (-20.0, 80.0))
     line = v.artists["lines"][0][0]

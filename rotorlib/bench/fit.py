@@ -27,7 +27,7 @@ import numpy as np
 
 from .. import checks
 from ..dma import example_path, read_dma_csv
-from ..material import FractionalMaterial, material_example
+from ..viscoelastic import FractionalMaterial, material_example
 from ..material_fit import fit_fractional_material
 from .registry import Options, register
 from .timing import median_time

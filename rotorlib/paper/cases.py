@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 
 from .. import checks
-from ..material import DATA_DIR, FractionalMaterial, load_table4
+from ..viscoelastic import DATA_DIR, FractionalMaterial, load_table4
 from ..rotor import Disc, Rotor, ShaftSection
 from ..supports import (
     ChainSupport,

@@ -25,7 +25,7 @@ from functools import lru_cache
 import numpy as np
 
 from .. import checks
-from ..material import TABLE4_MATERIALS, FractionalMaterial
+from ..viscoelastic import TABLE4_MATERIALS, FractionalMaterial
 from ..optimize import check_bounds, hybrid_minimize
 from ..units import celsius_to_kelvin
 from . import cases, results
@@ -58,7 +58,7 @@ def check_band(band_K, material, name="band_K"):
 
     ValueError for anything but two finite temperatures with T_lo < T_hi (an empty or reversed
     band), a band reaching the WLF singularity T0 - phi2, or one leaving the material's stated
-    validity range (:meth:`rotorlib.material.FractionalMaterial.validity_range`).
+    validity range (:meth:`rotorlib.viscoelastic.FractionalMaterial.validity_range`).
 
     Returns
     -------

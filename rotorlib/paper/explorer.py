@@ -20,7 +20,7 @@ transmissibility of the isotropic VE chain has a closed form (:func:`ve_transmis
 an update's computation costs well under a millisecond.
 
 The sheet temperature is limited to the material's stated validity range
-(:meth:`rotorlib.material.FractionalMaterial.validity_range`; an assumption, row
+(:meth:`rotorlib.viscoelastic.FractionalMaterial.validity_range`; an assumption, row
 ``common,vem_validity`` of ``data/assumptions.csv``), not merely kept above the WLF singularity.
 
 Why the UI holds no ``ipywidgets.Output``: nbclient (nbmake, nbconvert, voila) mimics an Output
@@ -42,7 +42,7 @@ from typing import Any
 import numpy as np
 
 from .. import checks
-from ..material import TABLE4_MATERIALS, load_table4
+from ..viscoelastic import TABLE4_MATERIALS, load_table4
 from ..units import celsius_to_kelvin, kelvin_to_celsius, m_to_mm, m_to_um, mm_to_m, rad_s_to_rpm
 from . import cases, results
 from .figures.explorer import ExplorerFigure, live_figure, plot_explorer, plot_temperature_sweep  # noqa: F401
@@ -69,7 +69,7 @@ def register_material(mat):
 
     Examples
     --------
-    >>> from rotorlib.material import material_example
+    >>> from rotorlib.viscoelastic import material_example
     >>> from dataclasses import replace
     >>> register_material(replace(material_example(), name="my rubber"))
     'my rubber'
@@ -79,7 +79,7 @@ def register_material(mat):
 
     Notebook: 17_your_material.ipynb
     """
-    from ..material import FractionalMaterial
+    from ..viscoelastic import FractionalMaterial
     checks.instance("material", mat, FractionalMaterial)
     if mat.name in MATERIALS:
         checks.fail("material.name", None, f"differ from the Table 4 names {MATERIALS}", repr(mat.name))

@@ -5,7 +5,7 @@ Notebooks: 07_gep_response.ipynb, 08_optimization.ipynb
 import numpy as np
 
 from .. import checks
-from ..material import FractionalMaterial
+from ..viscoelastic import FractionalMaterial
 from ..response import LowRankGEP, transmissibility
 from ..supports import gep_stiffness
 from ..system import RotorSystem

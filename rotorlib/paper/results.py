@@ -38,7 +38,7 @@ def objective(case, material_name=None, temperature_K=None):
     base = _base_objective(case)
     if material_name is None and temperature_K is None:
         return base
-    from ..material import load_table4
+    from ..viscoelastic import load_table4
     mat = None
     if material_name is not None:
         table = load_table4()

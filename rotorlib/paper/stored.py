@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from ..material import DATA_DIR
+from ..viscoelastic import DATA_DIR
 
 def _store_dir():
     """data/ of the checkout this module sits in (a repository or worktree), else the installed rotorlib.data."""

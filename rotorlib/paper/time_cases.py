@@ -32,7 +32,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from .. import checks
-from ..material import DATA_DIR
+from ..viscoelastic import DATA_DIR
 from ..stability import complex_modes
 from ..system import RotorSystem
 from ..time_response import time_response

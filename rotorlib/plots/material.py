@@ -7,7 +7,7 @@ Notebook: 01_viscoelastic_material.ipynb
 """
 import numpy as np
 
-from ..material import load_table4
+from ..viscoelastic import load_table4
 from ..units import MPA, celsius_to_kelvin, hz_to_rad_s, kelvin_to_celsius, rad_s_to_hz
 from .common import new_figure, plt
 

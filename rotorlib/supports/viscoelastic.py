@@ -10,7 +10,7 @@ from typing import Any, Optional
 import numpy as np
 
 from .. import checks
-from ..material import FractionalMaterial
+from ..viscoelastic import FractionalMaterial
 from .base import EYE2, ArrayLike, ComplexArray, FloatArray, Spring, _laplace_spin, _laplace_variable, _omega, check_spring
 from .chain import ChainSupport
 from .linear import LinearBearing, LinearSpring
@@ -181,7 +181,7 @@ def support_example(kind: str = "ve") -> ChainSupport:
 
     Notebook: 04_support_models.ipynb
     """
-    from ..material import material_example
+    from ..viscoelastic import material_example
     mat = material_example("Butylic")
     kb = LinearSpring(2e7, cxx=2000.0)
     if kind == "roller":

@@ -1,6 +1,6 @@
 """Structural (linear elastic, isotropic) material of shafts and discs.
 
-The viscoelastic sheet material of the supports is :class:`rotorlib.material.FractionalMaterial`;
+The viscoelastic sheet material of the supports is :class:`rotorlib.viscoelastic.FractionalMaterial`;
 this module holds the elastic one: Young's modulus E, shear modulus G or Poisson's ratio nu
 (G = E / (2 (1 + nu))) and density rho.
 

@@ -124,7 +124,7 @@ class FractionalMaterial:
         Every evaluation of the model (shift factor, moduli, the sheets of a support, the paper's
         objectives) goes through this check, so no temperature outside the fit gives a number.
 
-        >>> from rotorlib.material import material_example
+        >>> from rotorlib.viscoelastic import material_example
         >>> material_example().check_temperature(5000.0)
         Traceback (most recent call last):
         ...
