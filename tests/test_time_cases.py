@@ -162,7 +162,9 @@ def test_growth_integral_is_the_model():
     d = time_cases.cached()
     rpm, sig = d["commercial/whipup/growth_rpm"], d["commercial/whipup/growth_sigma"]
     k = len(rpm) // 2
-    assert time_cases.least_damped_mode(rpm_to_rad_s(rpm[k]))[0].real == pytest.approx(sig[k], rel=1e-9)
+    lam = time_cases.least_damped_mode(rpm_to_rad_s(rpm[k]))[0]
+    # the real part is a small difference of large numbers: it is known to rounding relative to |lambda|, not to itself
+    assert lam.real == pytest.approx(sig[k], abs=1e-9 * abs(lam))
     assert abs(sig[0]) < 1e-2 and np.all(sig[1:] > 0)
     rate = np.diff(time_cases.COMMERCIAL_RPM)[0] / time_cases.COMMERCIAL_RUNUP_S
     f, secs = d["commercial/whipup/growth_integral"]
