@@ -119,7 +119,7 @@ def results_page(readme_text: str) -> str:
     """
     m = re.search(r"^## Results[ \t]*\n(.*?)(?=^## |\Z)", readme_text, flags=re.M | re.S)
     if m is None:
-        raise ValueError("readme_text: README.md has no '## Results' section (the book's results page)")
+        checks.error("readme_text: README.md has no '## Results' section (the book's results page)")
     intro = "From the repository's README.md.\n\n"
     return "# Results\n\n" + intro + m.group(1).strip() + "\n"
 
@@ -277,7 +277,7 @@ def stage(root: str | Path, src: str | Path) -> list[str]:
     root, src = Path(root), Path(src)
     for folder in ("docs", "notebooks", "data"):
         if not (root / folder).is_dir():
-            raise ValueError(f"root: {root} has no {folder}/ folder (the book is built from the repository)")
+            checks.error(f"root: {root} has no {folder}/ folder (the book is built from the repository)")
     wanted = set()
     chapters = [f"notebooks/{p.stem}" for p in notebook_order(root / "notebooks")]
     for p in notebook_order(root / "notebooks"):
@@ -343,7 +343,7 @@ def book_notebooks(src: str | Path) -> list[Path]:
     from myst_nb.core.read import is_myst_markdown_notebook
     src = Path(src)
     if not src.is_dir():
-        raise ValueError(f"src: {src} is not a folder (the staged book, rotorlib.book.stage)")
+        checks.error(f"src: {src} is not a folder (the staged book, rotorlib.book.stage)")
     found = [p for p in src.rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts]
     found += [p for p in src.rglob("*.md") if is_myst_markdown_notebook(p.read_text(encoding="utf-8"))]
     return sorted(found)
@@ -414,7 +414,7 @@ def execute_notebooks(paths: Sequence[str | Path], cache: str | Path, workers: i
     paths = [Path(p).resolve() for p in paths]
     missing = [str(p) for p in paths if not p.is_file()]
     if missing:
-        raise ValueError(f"paths: no such notebook file(s): {missing[:3]}")
+        checks.error(f"paths: no such notebook file(s): {missing[:3]}")
     db = get_cache(str(cache))
     done: dict[str, Any] = {}
     todo: list[Path] = []

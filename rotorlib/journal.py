@@ -380,7 +380,7 @@ def ocvirk_force(q, qdot, spin: float, diameter: float, length: float, clearance
     q = np.asarray(checks.finite("q", q, "m"), dtype=float)
     qd = np.asarray(checks.finite("qdot", qdot, "m/s"), dtype=float)
     if q.shape[-1:] != (2,) or qd.shape != q.shape:
-        raise ValueError(f"q [m] and qdot [m/s] must have the same shape (..., 2); got {q.shape} and {qd.shape}")
+        checks.error(f"q [m] and qdot [m/s] must have the same shape (..., 2); got {q.shape} and {qd.shape}")
     ecc = np.hypot(q[..., 0], q[..., 1])
     if np.any(ecc >= c):
         checks.fail("q", "m", f"lie inside the clearance circle, |q| < clearance = {c!r} m (eccentricity ratio < 1)",

@@ -101,9 +101,9 @@ class MaxwellRealization:
 def _check_band(band_hz):
     b = checks.finite("band_hz", band_hz, "Hz")
     if b.shape != (2,) or not 0 < b[0] < b[1]:
-        raise ValueError(f"band_hz [Hz] must be (low, high) with 0 < low < high; got {band_hz!r}")
+        checks.error(f"band_hz [Hz] must be (low, high) with 0 < low < high; got {band_hz!r}")
     if b[1] / b[0] > 1e8:
-        raise ValueError(f"band_hz [Hz] must span at most 8 decades (high / low <= 1e8); got {band_hz!r}")
+        checks.error(f"band_hz [Hz] must span at most 8 decades (high / low <= 1e8); got {band_hz!r}")
     return float(b[0]), float(b[1])
 
 

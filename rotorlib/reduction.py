@@ -67,7 +67,7 @@ def craig_bampton(M, K, boundary, n_modes: int) -> np.ndarray:
     K = np.asarray(checks.finite("K", K, "N/m"), dtype=float)
     n = M.shape[0]
     if M.shape != (n, n) or K.shape != (n, n):
-        raise ValueError(f"M [kg] and K [N/m] must be square and of the same shape; got {M.shape} and {K.shape}")
+        checks.error(f"M [kg] and K [N/m] must be square and of the same shape; got {M.shape} and {K.shape}")
     kept: list[int] = []
     for d in boundary:
         d = checks.integer("boundary", d, 0, n - 1, count=False)
@@ -85,8 +85,10 @@ def craig_bampton(M, K, boundary, n_modes: int) -> np.ndarray:
     try:
         cf = sla.cho_factor(Kii)
     except np.linalg.LinAlgError:
-        raise ValueError("craig_bampton: the interior stiffness K_ii [N/m] is not positive definite: the boundary "
-                         "DOFs must hold the interior (e.g. supports at two or more shaft nodes)") from None
+        cf = None
+    if cf is None:
+        checks.error("craig_bampton: the interior stiffness K_ii [N/m] is not positive definite: the boundary "
+                     "DOFs must hold the interior (e.g. supports at two or more shaft nodes)")
     T[inner, :len(b)] = -sla.cho_solve(cf, K[np.ix_(inner, b)])
     if n_modes:
         _, phi = sla.eigh(Kii, Mii, subset_by_index=[0, n_modes - 1])

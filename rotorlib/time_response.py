@@ -335,8 +335,8 @@ class _Model:
             return
         lo, hi = spin_range
         if lo <= 0:
-            raise ValueError(f"spin [rad/s] must stay > 0 with a journal bearing (it has no film at zero speed); "
-                             f"the run's spin reaches {lo!r} rad/s")
+            checks.error(f"spin [rad/s] must stay > 0 with a journal bearing (it has no film at zero speed); "
+                         f"the run's spin reaches {lo!r} rad/s")
         if self.journal == "linear":
             if hi - lo < 1e-9 * hi:
                 self.jgrid = None
@@ -374,8 +374,8 @@ class _Model:
         x = self.e0 + d
         if np.any(np.hypot(x[..., 0], x[..., 1]) >= self.jc[:, 0]):
             j = int(np.flatnonzero(np.any(np.hypot(x[..., 0], x[..., 1]) >= self.jc[:, 0], axis=tuple(range(x.ndim - 2))))[0])
-            raise ValueError(f"time_response: journal bearing {j} reached its clearance c = {float(self.jc[j, 0])!r} m "
-                             "(eccentricity ratio >= 1: the journal touches the bearing; the film model ends there)")
+            checks.error(f"time_response: journal bearing {j} reached its clearance c = {float(self.jc[j, 0])!r} m "
+                         "(eccentricity ratio >= 1: the journal touches the bearing; the film model ends there)")
         sp = np.asarray(spin, dtype=float)
         sp = sp if sp.ndim == 0 else sp[..., None, None]
         return _ocvirk(x, dd, sp, self.jR, self.jL, self.jc, self.jmu, 96) - self.jload
@@ -522,7 +522,7 @@ class _Model:
     # ------------------------------------------------------------ energy
     def energy(self, r):
         if self.journals and self.journal == "nonlinear":
-            raise ValueError("energy() is for linear runs; journal='nonlinear' is not supported")
+            checks.error("energy() is for linear runs; journal='nonlinear' is not supported")
         N = self.N
         q, v, z = r.y[:, :N], r.y[:, N:2 * N], r.y[:, 2 * N:]
         K = self.K0.copy()
@@ -583,13 +583,13 @@ def _spin_schedule(t, spin):
         if vals.ndim == 0:
             vals = np.full(len(t), float(vals))
         if vals.shape != t.shape:
-            raise ValueError(f"spin [rad/s] must be a callable Omega(t), a single speed or an array of t's length "
-                             f"{len(t)}; got shape {vals.shape}")
+            checks.error(f"spin [rad/s] must be a callable Omega(t), a single speed or an array of t's length "
+                         f"{len(t)}; got shape {vals.shape}")
     if not np.all(np.isfinite(vals)):
-        raise ValueError("spin [rad/s] must be finite at every time; got NaN or inf")
+        checks.error("spin [rad/s] must be finite at every time; got NaN or inf")
     if np.any(vals < 0) or np.any(vals > checks.MAX_SPEED):
-        raise ValueError(f"spin [rad/s] must be in [0, {checks.MAX_SPEED:g}] rad/s at every time; got values in "
-                         f"[{float(np.min(vals))!r}, {float(np.max(vals))!r}]")
+        checks.error(f"spin [rad/s] must be in [0, {checks.MAX_SPEED:g}] rad/s at every time; got values in "
+                     f"[{float(np.min(vals))!r}, {float(np.max(vals))!r}]")
     if np.all(vals == vals[0]):
         c = float(vals[0])
         return (lambda x: np.full(np.shape(x), c), lambda x: np.zeros(np.shape(x)),
@@ -604,10 +604,10 @@ def _spin_schedule(t, spin):
 def _check_times(t):
     t = checks.finite("t", t, "s")
     if t.ndim != 1 or len(t) < 2:
-        raise ValueError(f"t [s] must be a 1-D array of at least 2 output times; got shape {t.shape}")
+        checks.error(f"t [s] must be a 1-D array of at least 2 output times; got shape {t.shape}")
     if not np.all(np.diff(t) > 0):
         i = int(np.flatnonzero(np.diff(t) <= 0)[0])
-        raise ValueError(f"t [s] must be strictly increasing; got t[{i}] = {t[i]!r} >= t[{i + 1}] = {t[i + 1]!r}")
+        checks.error(f"t [s] must be strictly increasing; got t[{i}] = {t[i]!r} >= t[{i + 1}] = {t[i + 1]!r}")
     return t
 
 
@@ -682,7 +682,7 @@ def time_response(system: RotorSystem, t, spin, probe: float, *, q0="steady", jo
     checks.instance("system", system, RotorSystem)
     t = _check_times(t)
     if journal not in ("linear", "nonlinear"):
-        raise ValueError(f"journal must be 'linear' or 'nonlinear'; got {journal!r}")
+        checks.error(f"journal must be 'linear' or 'nonlinear'; got {journal!r}")
     pdofs = system.probe_dofs(checks.real_scalar("probe", probe, "m"))
     sp, dsp, th, rng = _spin_schedule(t, spin)
     if n_modes is not None:
@@ -702,9 +702,9 @@ def time_response(system: RotorSystem, t, spin, probe: float, *, q0="steady", jo
     hmax = step_for_accuracy(rtol, 1.0) / f_ref                      # the step scales as 1 / frequency
     nsub = np.ceil(np.diff(t) / hmax * (1 - 1e-12)).astype(np.int64)
     if nsub.sum() > MAX_STEPS:
-        raise ValueError(f"time_response: the run needs {int(nsub.sum())} steps of <= {float(hmax.min()):.3g} s (rtol "
-                         f"{rtol:g} at up to {float(f_ref.max()):.4g} Hz); at most MAX_STEPS = {MAX_STEPS} steps are "
-                         "allowed: shorten t, raise rtol or lower f_max_hz")
+        checks.error(f"time_response: the run needs {int(nsub.sum())} steps of <= {float(hmax.min()):.3g} s (rtol "
+                     f"{rtol:g} at up to {float(f_ref.max()):.4g} Hz); at most MAX_STEPS = {MAX_STEPS} steps are "
+                     "allowed: shorten t, raise rtol or lower f_max_hz")
     n_state = model.n_state
     y = None
     if isinstance(q0, str):
@@ -714,7 +714,7 @@ def time_response(system: RotorSystem, t, spin, probe: float, *, q0="steady", jo
         elif q0 == "rest":
             yf = np.zeros(n_state)
         else:
-            raise ValueError(f"q0 must be 'steady', 'rest' or an array; got {q0!r}")
+            checks.error(f"q0 must be 'steady', 'rest' or an array; got {q0!r}")
     else:
         a = checks.finite("q0", q0, "m")
         if a.shape == (n_state,):
@@ -725,8 +725,8 @@ def time_response(system: RotorSystem, t, spin, probe: float, *, q0="steady", jo
             if model.nz:
                 yf[2 * model.N:] = model.Pz @ a
         else:
-            raise ValueError(f"q0 [m] must be 'steady', 'rest', the composed displacements (shape ({model.N},)) or "
-                             f"the whole state (shape ({n_state},)); got shape {a.shape}")
+            checks.error(f"q0 [m] must be 'steady', 'rest', the composed displacements (shape ({model.N},)) or "
+                         f"the whole state (shape ({n_state},)); got shape {a.shape}")
     if y is None:
         y = model.from_full(yf)
     model.q_floor = max(model.q_floor, float(np.max(np.abs(yf[:model.N]))))
@@ -930,8 +930,8 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
                 if ok:
                     break
             else:
-                raise ValueError(f"time_response: the implicit step did not converge at t = {float(t[i] + k * h)!r} s "
-                                 "(the journal film may be near contact); lower rtol or check the system")
+                checks.error(f"time_response: the implicit step did not converge at t = {float(t[i] + k * h)!r} s "
+                             "(the journal film may be near contact); lower rtol or check the system")
             y = y + Z[2]
             Z_last, h_pred, k_prev_ok = Z, h, True
         out[i + 1] = y

@@ -1,8 +1,7 @@
-"""Every error of the converted modules is raised through rotorlib/checks.py (one message style:
-parameter, unit, valid range): no bare ``raise ValueError(...)`` in them, so drift fails here.
+"""Every error of rotorlib is raised through rotorlib/checks.py (one message style: parameter, unit,
+valid range): no bare ``raise ValueError(...)`` in any module but checks.py itself, so drift fails here.
 
-CONVERTED lists the modules whose errors all go through checks; a module joins it once its bare
-raises are converted (the rest of rotorlib: their owners convert them, then add them here).
+MODULES is every ``.py`` file of the package found on disk, so a new module is covered the day it is added.
 """
 import ast
 import pathlib
@@ -11,18 +10,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
-CONVERTED = (
-    "rotorlib/bench/__init__.py", "rotorlib/bench/cli.py", "rotorlib/bench/environment.py",
-    "rotorlib/bench/fit.py", "rotorlib/bench/general.py", "rotorlib/bench/registry.py", "rotorlib/bench/timing.py",
-    "rotorlib/derivations.py", "rotorlib/viscoelastic.py", "rotorlib/modal.py", "rotorlib/optimize.py",
-    "rotorlib/pritz.py", "rotorlib/response.py", "rotorlib/spectra.py", "rotorlib/stability.py",
-    "rotorlib/threads.py", "rotorlib/units.py",
-    "rotorlib/paper/bench/__init__.py", "rotorlib/paper/bench/browser.py", "rotorlib/paper/bench/routes.py",
-    "rotorlib/paper/bench/service.py", "rotorlib/paper/bench/stability.py",
-    "rotorlib/paper/explorer.py", "rotorlib/paper/report.py", "rotorlib/paper/stability_maps.py",
-    "rotorlib/paper/figures/explorer.py", "rotorlib/paper/figures/stability.py",
-    "rotorlib/plots/common.py", "rotorlib/plots/response.py",
-)
+MODULES = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "rotorlib").rglob("*.py") if p.name != "checks.py")
 
 
 def bare_raises(path):
@@ -45,8 +33,11 @@ def test_the_counter_finds_a_bare_raise(tmp_path):
     assert bare_raises(f) == []
 
 
-@pytest.mark.parametrize("module", CONVERTED)
+def test_every_module_is_covered():
+    assert len(MODULES) > 60 and "rotorlib/response.py" in MODULES and "rotorlib/paper/design.py" in MODULES
+
+
+@pytest.mark.parametrize("module", MODULES)
 def test_no_bare_value_error(module):
     path = ROOT / module
-    assert path.is_file(), f"{module} is listed in CONVERTED but does not exist"
     assert bare_raises(path) == [], f"{module}: raise ValueError at lines {bare_raises(path)}; use rotorlib/checks.py"

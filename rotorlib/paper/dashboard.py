@@ -22,6 +22,8 @@ import os
 import pathlib
 import sys
 
+from .. import checks
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]  #: the repository checkout
 NOTEBOOK = ROOT / "dashboard" / "explorer.ipynb"  #: the dashboard's notebook
 JUPYTER_DIR = ROOT / "dashboard" / "jupyter"  #: holds voila/templates/rotorlib (prepended to JUPYTER_PATH)
@@ -53,7 +55,7 @@ def voila_arguments(extra=()):
     """
     extra = list(extra)
     if not all(isinstance(a, str) for a in extra):
-        raise ValueError(f"extra must be a sequence of str (voila arguments); got {extra!r}")
+        checks.error(f"extra must be a sequence of str (voila arguments); got {extra!r}")
     return [str(NOTEBOOK), f"--template={TEMPLATE}", "--preheat_kernel=True", "--pool_size=1",
             f"--VoilaKernelManager.fill_delay={FILL_DELAY_S:g}", *extra]
 

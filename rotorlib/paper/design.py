@@ -48,7 +48,7 @@ def service_band(case):
     Notebook: 12_design_for_service.ipynb
     """
     if case not in cases.CASES:
-        raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
+        checks.error(f"case must be one of {cases.CASES}; got {case!r}")
     lo, hi = cases.assumption(case, "service_band")
     return float(celsius_to_kelvin(lo)), float(celsius_to_kelvin(hi))
 
@@ -67,21 +67,21 @@ def check_band(band_K, material, name="band_K"):
     Notebook: 12_design_for_service.ipynb
     """
     if not isinstance(material, FractionalMaterial):
-        raise ValueError(f"material must be a FractionalMaterial; got {type(material).__name__}")
+        checks.error(f"material must be a FractionalMaterial; got {type(material).__name__}")
     b = checks.finite(name, band_K, "K")
     if b.shape != (2,):
-        raise ValueError(f"{name} [K] must be a pair (T_lo, T_hi); got shape {b.shape}")
+        checks.error(f"{name} [K] must be a pair (T_lo, T_hi); got shape {b.shape}")
     lo, hi = float(b[0]), float(b[1])
     if not lo < hi:
         kind = "empty" if lo == hi else "reversed"
-        raise ValueError(f"{name} [K] must be (T_lo, T_hi) with T_lo < T_hi (the band is {kind}); got ({lo!r}, {hi!r})")
+        checks.error(f"{name} [K] must be (T_lo, T_hi) with T_lo < T_hi (the band is {kind}); got ({lo!r}, {hi!r})")
     if lo <= material.T_min:
-        raise ValueError(f"{name} [K] must lie above T0 - phi2 = {material.T_min:.2f} K (WLF singularity of "
-                         f"{material.name}); got ({lo!r}, {hi!r})")
+        checks.error(f"{name} [K] must lie above T0 - phi2 = {material.T_min:.2f} K (WLF singularity of "
+                     f"{material.name}); got ({lo!r}, {hi!r})")
     vlo, vhi = material.validity_range()
     if lo < vlo or hi > vhi:
-        raise ValueError(f"{name} [K] must lie within [{vlo:g}, {vhi:g}] K, the validity range of the {material.name} "
-                         f"fit ({vlo - 273.15:.0f} to {vhi - 273.15:.0f} degC); got ({lo!r}, {hi!r})")
+        checks.error(f"{name} [K] must lie within [{vlo:g}, {vhi:g}] K, the validity range of the {material.name} "
+                     f"fit ({vlo - 273.15:.0f} to {vhi - 273.15:.0f} degC); got ({lo!r}, {hi!r})")
     return lo, hi
 
 
@@ -123,11 +123,11 @@ class BandObjective:
 
     def __init__(self, objective, band_K=None, band_step=None, refine_steps=None):
         if not isinstance(objective, SupportObjective):
-            raise ValueError(f"objective must be a SupportObjective; got {type(objective).__name__}")
+            checks.error(f"objective must be a SupportObjective; got {type(objective).__name__}")
         f = self.base = objective
         if f._fast is None:
-            raise ValueError("objective: BandObjective needs the exact closed-form (forward-whirl) objective of two "
-                             "isotropic supports; this objective's solver has no forward_coefficients")
+            checks.error("objective: BandObjective needs the exact closed-form (forward-whirl) objective of two "
+                         "isotropic supports; this objective's solver has no forward_coefficients")
         self.case, self.material, self.bounds = f.case, f.material, f.bounds
         self.band = check_band(service_band(f.case) if band_K is None else band_K, f.material)
         step = BAND_STEP if band_step is None else checks.positive("band_step", band_step, "K")
@@ -169,8 +169,8 @@ class BandObjective:
         v = self.base._peak_fast(*h, GA, stride=stride)
         if np.isfinite(v).all():
             return v
-        raise ValueError("BandObjective: the peak [m] is not finite for a design (an undamped internal resonance "
-                         "on a grid speed omega [rad/s]); check the design and the speed grid")
+        checks.error("BandObjective: the peak [m] is not finite for a design (an undamped internal resonance "
+                     "on a grid speed omega [rad/s]); check the design and the speed grid")
 
     def _coarse(self, X, chunk=2):
         out = np.empty((X.shape[1], len(self.temperatures)))
@@ -196,7 +196,7 @@ class BandObjective:
             checks.fail("T_K", "K", "hold at least one temperature", "an empty sequence")
         lo, hi = self.band
         if np.any(T < lo - 1e-9) or np.any(T > hi + 1e-9):
-            raise ValueError(f"T_K [K] must lie in the band [{lo:g}, {hi:g}] K; got {float(T.min())!r}..{float(T.max())!r}")
+            checks.error(f"T_K [K] must lie in the band [{lo:g}, {hi:g}] K; got {float(T.min())!r}..{float(T.max())!r}")
         one = X.ndim == 1
         X2 = X[:, None] if one else X
         GA = self.GA_at(T)
@@ -281,15 +281,15 @@ class BandObjective:
         """Worst peak [m] over the band of one design x = (h1 [m], h2 [m], m [kg])."""
         X = self._design(x)
         if X.ndim != 1:
-            raise ValueError(f"x must be one design (h1 [m], h2 [m], m [kg]), shape (3,); got shape {X.shape}; "
-                             "use batch() for (3, P)")
+            checks.error(f"x must be one design (h1 [m], h2 [m], m [kg]), shape (3,); got shape {X.shape}; "
+                         "use batch() for (3, P)")
         return self.worst(X)[0]
 
     def batch(self, X):
         """Worst peak [m] over the band for a population X (3, P): (P,)."""
         X = self._design(X)
         if X.ndim != 2:
-            raise ValueError(f"X must be a population (h1 [m], h2 [m], m [kg]) of shape (3, P); got shape {X.shape}")
+            checks.error(f"X must be a population (h1 [m], h2 [m], m [kg]) of shape (3, P); got shape {X.shape}")
         return self.worst(X)[0]
 
     def nominal(self, x):
@@ -335,10 +335,10 @@ def _band_key(band_K):
 def _keys(case, material_name):
     """(case, material_name) checked before they key a cache: a case name and None or a Table 4 name."""
     if not isinstance(case, str) or case not in cases.CASES:
-        raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
+        checks.error(f"case must be one of {cases.CASES}; got {case!r}")
     if material_name is not None and (not isinstance(material_name, str) or material_name not in MATERIALS):
-        raise ValueError(f"material_name must be None or one of the Table 4 materials {list(MATERIALS)}; "
-                         f"got {material_name!r}")
+        checks.error(f"material_name must be None or one of the Table 4 materials {list(MATERIALS)}; "
+                     f"got {material_name!r}")
     return case, material_name
 
 
@@ -537,7 +537,7 @@ def area_for_sag(case, sag_limit, material_name=None):
     c0, w1, g = f.sag_terms()
     h1, h2, m = f.bounds[:, 0]
     if not sag_limit > c0:
-        raise ValueError(f"sag_limit [m] must be > {c0:.4g} m, the bearing's own sag W / k_b; got {sag_limit!r}")
+        checks.error(f"sag_limit [m] must be > {c0:.4g} m, the bearing's own sag W / k_b; got {sag_limit!r}")
     return float((w1 * h1 + (w1 + g * m) * h2) / (f.material.G0 * (sag_limit - c0)))
 
 
@@ -632,7 +632,7 @@ def pareto_front(case, material_name=None, n_points=40, area_bounds=None, sag_ra
     else:
         lo, hi = (float(v) for v in np.ravel(checks.positive("sag_range", sag_range, "m")))
         if not lo < hi:
-            raise ValueError(f"sag_range [m] must be ordered, low < high; got ({lo!r}, {hi!r})")
+            checks.error(f"sag_range [m] must be ordered, low < high; got ({lo!r}, {hi!r})")
         lo = max(lo, least)
     limits = np.geomspace(lo, hi, n_points)
     opts = dict(PARETO_DE if de_options is None else de_options)
@@ -706,7 +706,7 @@ def front_check(pf, points=FRONT_CHECK_POINTS):
     Notebook: 13_pareto_and_area.ipynb
     """
     if not isinstance(pf, ParetoFront):
-        raise ValueError(f"pf must be a ParetoFront; got {type(pf).__name__}")
+        checks.error(f"pf must be a ParetoFront; got {type(pf).__name__}")
     bounds = default_area_bounds(pf.case) if pf.area else None
     rows = []
     for i in points:
@@ -876,7 +876,7 @@ def sheet_strain(case, x, material_name=None, temperature_K=None):
     else:
         x3 = f.check_design(x)
         if x3.ndim != 1:
-            raise ValueError(f"x must be one design, shape (3,) or (4,); got shape {x3.shape}")
+            checks.error(f"x must be one design, shape (3,) or (4,); got shape {x3.shape}")
         h = x3[:2]
     q, xU = f.response(x3)
     sup = f.support(x3)

@@ -42,7 +42,7 @@ class SupportObjective:
 
     def __init__(self, case, temperature_K=None, material=None, omega=None):
         if case not in cases.CASES:
-            raise ValueError(f"case must be one of {cases.CASES}; got {case!r}")
+            checks.error(f"case must be one of {cases.CASES}; got {case!r}")
         self.case = case
         self.omega = cases.speed_grid(case) if omega is None else checks.speeds("omega", omega, allow_zero=False)
         self.temperature = cases.temperature() if temperature_K is None else _temperature(temperature_K)
@@ -191,10 +191,10 @@ class SupportObjective:
         except (TypeError, ValueError):
             numeric = False
         if not numeric:
-            raise ValueError(f"x must be real numbers (h1 [m], h2 [m], m [kg]); got {x!r}")
+            checks.error(f"x must be real numbers (h1 [m], h2 [m], m [kg]); got {x!r}")
         x = arr.astype(float)
         if x.ndim not in (1, 2) or x.shape[0] != 3:
-            raise ValueError(f"x must be (h1 [m], h2 [m], m [kg]), shape (3,) or (3, P); got shape {x.shape}")
+            checks.error(f"x must be (h1 [m], h2 [m], m [kg]), shape (3,) or (3, P); got shape {x.shape}")
         if population is not None and x.ndim != (2 if population else 1):
             want = "a population (h1 [m], h2 [m], m [kg]) of shape (3, P)" if population else \
                 "one design (h1 [m], h2 [m], m [kg]) of shape (3,)"
@@ -204,10 +204,10 @@ class SupportObjective:
         for name, v, unit in (("h1", x[0], "m"), ("h2", x[1], "m"), ("m", x[2], "kg")):
             if not np.all(np.isfinite(v)):
                 bad = v if v.ndim == 0 else v[~np.isfinite(v)][0]
-                raise ValueError(f"x: {name} [{unit}] must be finite (no NaN or inf); got {float(bad)!r}")
+                checks.error(f"x: {name} [{unit}] must be finite (no NaN or inf); got {float(bad)!r}")
             if np.any(v <= 0):
                 bad = v if v.ndim == 0 else v[v <= 0][0]
-                raise ValueError(f"x: {name} [{unit}] must be > 0; got {float(bad)!r}")
+                checks.error(f"x: {name} [{unit}] must be > 0; got {float(bad)!r}")
             checks.positive(f"x: {name}", v, unit)       # the unit's physical range (no overflow of G A / h)
         return x
 
@@ -370,7 +370,7 @@ class AreaObjective:
 
     def __init__(self, objective, area_bounds=None):
         if not isinstance(objective, SupportObjective):
-            raise ValueError(f"objective must be a SupportObjective; got {type(objective).__name__}")
+            checks.error(f"objective must be a SupportObjective; got {type(objective).__name__}")
         self.base = objective
         self.case = objective.case
         self.area_bounds = check_area_bounds(default_area_bounds(objective.case) if area_bounds is None
@@ -382,9 +382,11 @@ class AreaObjective:
         try:
             arr = np.asarray(x, dtype=float)
         except (TypeError, ValueError):
-            raise ValueError(f"x must be real numbers (h1 [m], h2 [m], m [kg], A [m^2]); got {x!r}") from None
+            arr = None
+        if arr is None:
+            checks.error(f"x must be real numbers (h1 [m], h2 [m], m [kg], A [m^2]); got {x!r}")
         if arr.ndim not in (1, 2) or arr.shape[0] != 4:
-            raise ValueError(f"x must be (h1 [m], h2 [m], m [kg], A [m^2]), shape (4,) or (4, P); got shape {arr.shape}")
+            checks.error(f"x must be (h1 [m], h2 [m], m [kg], A [m^2]), shape (4,) or (4, P); got shape {arr.shape}")
         for name, v, unit in zip(("h1", "h2", "m", "A"), arr, ("m", "m", "kg", "m^2")):
             checks.positive(f"x: {name}", v, unit)
         return arr
@@ -448,12 +450,12 @@ def check_area_bounds(area_bounds):
     """
     b = checks.finite("area_bounds", area_bounds, "m^2")
     if b.shape != (2,):
-        raise ValueError(f"area_bounds [m^2] must be a pair (A_lo, A_hi); got shape {b.shape}")
+        checks.error(f"area_bounds [m^2] must be a pair (A_lo, A_hi); got shape {b.shape}")
     lo, hi = float(b[0]), float(b[1])
     if not lo > 0:
-        raise ValueError(f"area_bounds [m^2] must be > 0 (a sheet area); got ({lo!r}, {hi!r})")
+        checks.error(f"area_bounds [m^2] must be > 0 (a sheet area); got ({lo!r}, {hi!r})")
     if not lo < hi:
-        raise ValueError(f"area_bounds [m^2] must be ordered, 0 < A_lo < A_hi; got ({lo!r}, {hi!r})")
+        checks.error(f"area_bounds [m^2] must be ordered, 0 < A_lo < A_hi; got ({lo!r}, {hi!r})")
     return lo, hi
 
 
@@ -461,13 +463,13 @@ def check_area_bounds(area_bounds):
 def _temperature(T):
     T = checks.finite("temperature_K", T, "K")
     if T.ndim != 0:
-        raise ValueError(f"temperature_K [K] must be a single temperature; got shape {T.shape}")
+        checks.error(f"temperature_K [K] must be a single temperature; got shape {T.shape}")
     return float(T)
 
 
 def _material(material):
     if not isinstance(material, FractionalMaterial):
-        raise ValueError(f"material must be a FractionalMaterial; got {type(material).__name__}")
+        checks.error(f"material must be a FractionalMaterial; got {type(material).__name__}")
     return material
 
 

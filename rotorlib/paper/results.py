@@ -43,8 +43,8 @@ def objective(case, material_name=None, temperature_K=None):
     if material_name is not None:
         table = load_table4()
         if material_name not in table:
-            raise ValueError(f"material_name must be one of the Table 4 materials {sorted(table)}; "
-                             f"got {material_name!r}")
+            checks.error(f"material_name must be one of the Table 4 materials {sorted(table)}; "
+                         f"got {material_name!r}")
         mat = table[material_name]
     return base.at(temperature_K, mat)
 

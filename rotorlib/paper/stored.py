@@ -23,6 +23,7 @@ import math
 
 import numpy as np
 
+from .. import checks
 from ..viscoelastic import DATA_DIR
 
 def _store_dir():
@@ -154,7 +155,7 @@ def fingerprint(name):
     """
     entries = _entries()
     if name not in entries:
-        raise ValueError(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
+        checks.error(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
     h = hashlib.sha256()
     for p in sorted(p for p in _store_dir().glob("*.csv") if p.name in TABLES):
         h.update(p.name.encode())
@@ -201,7 +202,7 @@ def _decode(v):
     if "__dataclass__" in v:
         mod, qual = v["__dataclass__"].split(":")
         if not mod.startswith("rotorlib."):
-            raise ValueError(f"stored results: class {v['__dataclass__']!r} is not a rotorlib class")
+            checks.error(f"stored results: class {v['__dataclass__']!r} is not a rotorlib class")
         cls = getattr(importlib.import_module(mod), qual)
         return cls(**{k: _decode(x) for k, x in v["fields"].items()})
     return {k: _decode(x) for k, x in v.items()}
@@ -238,7 +239,7 @@ def get(name):
     """
     entries = _entries()
     if name not in entries:
-        raise ValueError(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
+        checks.error(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
     item = _read().get(name)
     if item is not None and item.get("fingerprint") == fingerprint(name):
         return _decode(item["value"])
@@ -261,7 +262,7 @@ def compute(name):
     """
     entries = _entries()
     if name not in entries:
-        raise ValueError(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
+        checks.error(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
     return entries[name][0]()
 
 

@@ -148,7 +148,7 @@ def growth_rate(t, q):
     i = np.flatnonzero((u[1:-1] > u[:-2]) & (u[1:-1] >= u[2:])) + 1        # maxima of w
     i = i[u[i] > 0]
     if len(i) < 4:
-        raise ValueError("growth_rate: fewer than 4 whirl periods in the run; lengthen it")
+        checks.error("growth_rate: fewer than 4 whirl periods in the run; lengthen it")
     # sub-sample peak times by a parabola through the three samples
     y0, y1, y2 = u[i - 1], u[i], u[i + 1]
     dt = t[1] - t[0]
@@ -181,8 +181,8 @@ def nonlinear_onset_rpm(lo_factor=0.97, hi_factor=1.03, T=WHIP_RUN_S, linear_ons
     a, b = lo_factor * lin, hi_factor * lin
     fa, fb = g(a), g(b)
     if not fa < 0 < fb:
-        raise ValueError(f"nonlinear_onset_rpm: the bracket [{a:.0f}, {b:.0f}] rpm does not hold the threshold "
-                         f"(growth rates {fa:.3g}, {fb:.3g} 1/s)")
+        checks.error(f"nonlinear_onset_rpm: the bracket [{a:.0f}, {b:.0f}] rpm does not hold the threshold "
+                     f"(growth rates {fa:.3g}, {fb:.3g} 1/s)")
     side = 0
     while (b - a) > ONSET_RTOL * lin:
         c = b - fb * (b - a) / (fb - fa)
@@ -351,7 +351,7 @@ def journal_positions(r):
     """
     m = r.model
     if not getattr(m, "journals", None) or m.journal != "nonlinear":
-        raise ValueError("r must be a journal='nonlinear' run of a system with journal bearings")
+        checks.error("r must be a journal='nonlinear' run of a system with journal bearings")
     d = (r.y[:, :m.N] @ m.Pj.T).reshape(len(r.t), -1, 2)
     return m.e0 + d
 
@@ -365,13 +365,13 @@ def _rigid_shift(system, delta):
     n = system.n
     null = sla.null_space(system.rotor.K, rcond=1e-9)           # the rotor's rigid-body motions
     if null.shape[1] != 4:
-        raise ValueError(f"the rotor's stiffness has {null.shape[1]} rigid-body motions; expected 4")
+        checks.error(f"the rotor's stiffness has {null.shape[1]} rigid-body motions; expected 4")
     Z = np.zeros((m.N, 4))
     Z[:n] = null
     c, *_ = np.linalg.lstsq(m.Pj @ Z, np.ravel(delta), rcond=None)
     d = Z @ c
     if not np.allclose(m.Pj @ d, np.ravel(delta), rtol=1e-9, atol=1e-12 * max(np.abs(delta).max(), 1e-9)):
-        raise ValueError("the journals' shift cannot be made by a rigid motion of the rotor")
+        checks.error("the journals' shift cannot be made by a rigid motion of the rotor")
     return d
 
 
@@ -639,7 +639,7 @@ def build_cache(path=None, parts=PARTS, verbose=True):
     path = CACHE if path is None else Path(path)
     bad = [p for p in parts if p not in PARTS]
     if bad:
-        raise ValueError(f"parts must be among {PARTS}; got {bad}")
+        checks.error(f"parts must be among {PARTS}; got {bad}")
     out = dict(_load(str(path))) if path.is_file() else {}
     builders = dict(didactic=_build_didactic, commercial=_build_commercial, whip=_build_whip, cycle=_build_cycle,
                     whipup=_build_whipup)
@@ -676,7 +676,7 @@ def cached(key=None, path=None):
     if key is None:
         return d
     if key not in d:
-        raise ValueError(f"key must be one of the cached runs {sorted(d)}; got {key!r}")
+        checks.error(f"key must be one of the cached runs {sorted(d)}; got {key!r}")
     return d[key]
 
 
