@@ -81,7 +81,7 @@ def waterfall(t: ArrayLike, spin: ArrayLike, x: ArrayLike, window_s: float, n_wi
         keep = freqs >= 0
         freqs, amp = freqs[keep], 2 * amp[:, keep]
     if return_times:
-        return spins, freqs, amp, t[starts] + 0.5 * (m - 1) * dt
+        return spins, freqs, amp, t[starts] + 0.5 * (m - 1) * step
     return spins, freqs, amp
 
 

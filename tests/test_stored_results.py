@@ -145,8 +145,11 @@ def _names(prefix):
 
 
 def test_every_entry_is_checked_below():
-    checked = set(_names("stability_map.")) | set(_names("robust_optimum.")) | set(_names("bounds_table."))
-    assert checked | {"journal_ve_stability_optimum"} == set(stored.names())
+    checked = set()
+    for prefix in ("stability_map.", "robust_optimum.", "bounds_table.", "optimum.", "pareto_front.", "front_check."):
+        checked |= set(_names(prefix))
+    checked |= {"journal_ve_stability_optimum", "area_for_sag.commercial", "campbell_surface.fig05"}
+    assert checked == set(stored.names())
 
 
 def test_every_entry_is_stored_with_the_current_fingerprint():
@@ -169,6 +172,91 @@ def test_stored_robust_optimum_is_the_models(name):
     _, case, mat = name.split(".")
     F = design.band_objective(case, mat)
     check_optimization_result(F, _value(name), F.bounds)
+
+
+@pytest.mark.parametrize("name", [n for n in _names("optimum.") if not n.endswith(".sag_limited")])
+def test_stored_nominal_optimum_is_the_models(name):
+    _, case, mat = name.split(".")
+    f = results.objective(case, mat)
+    check_optimization_result(f, _value(name), f.bounds)
+
+
+@pytest.mark.parametrize("case", ["didactic", "commercial"])
+def test_stored_sag_limited_optimum_is_the_models(case):
+    r, f = _value(f"optimum.{case}.sag_limited"), results.objective(case)
+    np.testing.assert_allclose(float(f.static_sag(np.asarray(r.x))), r.sag_m, rtol=RTOL)
+    if r.feasible:                      # didactic: an optimisation with the sag penalty
+        assert r.sag_m <= results.SAG_LIMIT * (1 + 1e-9)
+        check_optimization_result(f, r, f.bounds, f.sag_penalty(results.SAG_LIMIT))
+    else:                               # commercial: no design meets the limit; the least-sag corner, no search
+        live = results.optimum(case, sag_limit=results.SAG_LIMIT)
+        assert not live.feasible and r.nfev_global == 0
+        np.testing.assert_allclose([*r.x, r.fun, r.least_sag_m], [*live.x, live.fun, live.least_sag_m], rtol=RTOL)
+
+
+def _front_objective(name):
+    case = name.split(".")[1]
+    area = name.endswith(".area")
+    return design.design_objective(case, area_bounds=design.default_area_bounds(case) if area else None)
+
+
+@pytest.mark.parametrize("name", _names("pareto_front."))
+def test_stored_pareto_front_is_the_models(name):
+    """Every front point's peak and sag are the model's at its design; the front is monotone and meets its
+    limits; two interior points (a quarter and three quarters along) are local minima under their sag limit."""
+    pf, f = _value(name), _front_objective(name)
+    np.testing.assert_allclose(f.batch(pf.X), pf.peak_m, rtol=RTOL)
+    np.testing.assert_allclose(f.static_sag(pf.X), pf.sag_m, rtol=RTOL)
+    assert len(pf.sag_m) >= 40 and np.all(np.diff(pf.peak_m) <= 0)
+    assert np.all(pf.sag_m <= pf.sag_limit_m * (1 + 1e-9))
+    n = len(pf.sag_m)
+    for k in (n // 4, 3 * n // 4):
+        check_local_minimum(f, pf.X[:, k], f.bounds, f.sag_penalty(pf.sag_limit_m[k]))
+
+
+@pytest.mark.parametrize("name", _names("front_check."))
+def test_stored_front_check_is_consistent(name):
+    """The stored comparison rows refer to the stored front and agree with it to 0.5 % (the full hybrid
+    optimisations behind ``full_peak_m`` are not redone here; ``python -m rotorlib.paper.stored`` does)."""
+    rows, pf = _value(name), _value("pareto_front." + name.split(".", 1)[1])
+    assert rows
+    for row in rows:
+        k = row["point"]
+        assert row["front_peak_m"] == pf.peak_m[k] and row["sag_limit_m"] == pf.sag_limit_m[k]
+        np.testing.assert_allclose(row["rel_diff"], row["front_peak_m"] / row["full_peak_m"] - 1, rtol=1e-9, atol=1e-15)
+        assert abs(row["rel_diff"]) < 5e-3
+
+
+def test_stored_area_for_sag_is_the_models():
+    """The least sheet area from the sag formula in a few lines (notebook 13), the stored designs' peaks."""
+    a = _value("area_for_sag.commercial")
+    f = results.objective("commercial")
+    c0, w1, g = f.sag_terms()
+    h_lo, m_lo = f.bounds[0, 0], f.bounds[2, 0]
+    A_min = (w1 * h_lo + (w1 + g * m_lo) * h_lo) / (f.material.G0 * (results.SAG_LIMIT - c0))
+    np.testing.assert_allclose([a["area_m2"], design.area_for_sag("commercial", results.SAG_LIMIT)], A_min, rtol=1e-9)
+    fa = a["free_area"]
+    f4 = design.design_objective("commercial", area_bounds=fa["area_bounds_m2"])
+    np.testing.assert_allclose([f4(np.array(a["design"])), f4(np.array(fa["design"]))], [a["peak_m"], fa["peak_m"]],
+                               rtol=RTOL)
+    assert fa["sag_m"] <= results.SAG_LIMIT * (1 + 1e-9)
+
+
+def test_stored_campbell_surface_is_the_models():
+    """Fig. 5's surface: its grids are the figure's, and two rows (0 and 3000 rpm) recomputed equal the stored ones."""
+    from rotorlib.modal import campbell_surface
+    from rotorlib.paper import cases
+    from rotorlib.paper.figures.campbell import FIG5_SPINS_RPM, FIG5_TRIAL_HZ
+    from rotorlib.units import hz_to_rad_s
+    surf = _value("campbell_surface.fig05")
+    np.testing.assert_allclose(surf.spins, rpm_to_rad_s(FIG5_SPINS_RPM), rtol=1e-12)
+    np.testing.assert_allclose(surf.trial_omegas, hz_to_rad_s(FIG5_TRIAL_HZ), rtol=1e-12)
+    s_ve = cases.system("didactic", "ve", design=tuple(_value("optimum.didactic.Butylic").x))
+    for rpm in (0.0, 3000.0):
+        i = int(np.argmin(np.abs(FIG5_SPINS_RPM - rpm)))
+        row = campbell_surface(s_ve, surf.spins[i:i + 1], surf.trial_omegas)
+        np.testing.assert_allclose(row.frequencies[0], surf.frequencies[i], rtol=1e-9)
+        assert list(row.whirl[0].ravel()) == list(np.asarray(surf.whirl[i]).ravel())
 
 
 @pytest.mark.parametrize("case", ["didactic", "commercial"])

@@ -9,8 +9,10 @@ Pareto fronts of notebook 13 (40 optimisations each) and the Fig. 5 Campbell sur
 by :func:`get`. Each entry carries a fingerprint of the inputs it depends on (the data tables and
 the settings named in :data:`ENTRIES`); when the fingerprint does not match -- a data table was
 edited -- :func:`get` recomputes the entry instead of returning a stale value.
-``tests/test_stored_results.py`` recomputes every entry and compares it with the file, so the file
-cannot drift from the model.
+``tests/test_stored_results.py`` checks every entry against the model at its stored point (an optimum
+re-evaluated and shown to be a local minimum, a stored eigenvalue shown to be one of the current model, a
+front's designs re-evaluated, rows of the Campbell surface recomputed), so the file cannot drift from the
+model; :func:`refresh` recomputes everything, global searches included.
 
 Notebooks: 05_campbell.ipynb, 11_stability.ipynb, 12_design_for_service.ipynb, 13_pareto_and_area.ipynb,
 14_bounds_sensitivity.ipynb
