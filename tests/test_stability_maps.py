@@ -190,7 +190,8 @@ def test_fig12_journal_curve_dashed_beyond_the_onset():
     (lambda: sm.stability_map("didactic", "roller", max_rpm=-1.0), r"max_rpm \[rpm\] must be > 0"),
     (lambda: sm.stability_map("didactic", "roller", f_max_hz=0.5), r"f_max_hz \[Hz\] must be > f_min"),
     (lambda: sm.stability_map("didactic", "ve", design=(0.01, 0.01)), r"design \[m, m, kg\] must be \(h1"),
-    (lambda: sm.map_system("didactic", "roller", design_override=(0.01, 0.01, 5.0)), r"design_override must be None unless kind is a VE kind"),
+    (lambda: sm.map_system("didactic", "roller", design_override=(0.01, 0.01, 5.0)),
+     r"design_override must be None unless kind is a VE kind"),
     (lambda: paper.system("didactic", "journal_ve", design=(0.01, 0.01, 5.0)), r"exists for case 'commercial' only"),
     (lambda: paper.system("commercial", "journal_ve"), r"design .* is needed for kind='journal_ve'"),
 ])
