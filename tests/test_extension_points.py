@@ -122,7 +122,8 @@ def test_every_spring_class_of_rotorlib_is_a_spring():
     for cls in (rotorlib.LinearSpring, rotorlib.ShearSheet, rotorlib.LossFactorSpring, rotorlib.JournalSpring,
                 RossBearingSpring):
         assert issubclass(cls, Spring), cls
-    from rotorlib import hysteretic, supports
+    from rotorlib import supports
+    from rotorlib.supports import hysteretic
     assert hysteretic.LossFactorSpring is supports.LossFactorSpring is rotorlib.LossFactorSpring
 
 
