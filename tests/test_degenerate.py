@@ -62,10 +62,9 @@ def scrambled_solver(monkeypatch):
     monkeypatch.setattr(modal, "_modes_shift_invert", si_mixed)
 
 
-@pytest.fixture
-def scrambled_modes(monkeypatch):
-    """modal_analysis itself returns a scrambled basis inside every degenerate eigenspace (campbell's input)."""
-    rng = np.random.default_rng(11)
+def scramble_modal_analysis(monkeypatch, seed=11):
+    """Make modal_analysis itself return a scrambled basis inside every degenerate eigenspace (campbell's input)."""
+    rng = np.random.default_rng(seed)
     orig = modal.modal_analysis
 
     def mixed(system, *a, **k):
@@ -73,6 +72,12 @@ def scrambled_modes(monkeypatch):
         shapes = _mix(m.eigenvalues, m.shapes, rng)
         return modal.Modes(m.spin, m.eigenvalues, shapes, modal._whirl(system, shapes))
     monkeypatch.setattr(modal, "modal_analysis", mixed)
+
+
+@pytest.fixture
+def scrambled_modes(monkeypatch):
+    """modal_analysis itself returns a scrambled basis inside every degenerate eigenspace (campbell's input)."""
+    scramble_modal_analysis(monkeypatch)
 
 
 def dense_reference(system, spin, n):
@@ -194,14 +199,7 @@ def test_the_old_tracking_fails_on_the_scramble(name, monkeypatch):
     s = SYSTEMS[name]()
     spins = COARSE[:3]
     assert _failures(name, *_per_vector_campbell(s, spins, 6), spins) == []
-    rng = np.random.default_rng(11)          # the scrambled_modes fixture's scramble
-    orig = modal.modal_analysis
-
-    def mixed(system, *a, **k):
-        m = orig(system, *a, **k)
-        shapes = _mix(m.eigenvalues, m.shapes, rng)
-        return modal.Modes(m.spin, m.eigenvalues, shapes, modal._whirl(system, shapes))
-    monkeypatch.setattr(modal, "modal_analysis", mixed)
+    scramble_modal_analysis(monkeypatch)          # the scrambled_modes fixture's scramble
     assert _failures(name, *_per_vector_campbell(s, spins, 6), spins) != []
     f, w = modal.campbell(s, spins, n_modes=6, method="dense")      # the eigenspace tracking passes
     assert _failures(name, f, w, spins) == []

@@ -21,6 +21,13 @@ def new_figure(nrows=1, ncols=1, figsize=None, **kw):
     return fig, ax
 
 
+def figure_and_axes(ax=None, figsize=None):
+    """(fig, ax): ``ax``'s figure when an axes is given, else a new figure of ``figsize`` (default FIGSIZE)."""
+    if ax is None:
+        return plt.subplots(figsize=figsize or FIGSIZE)
+    return ax.figure, ax
+
+
 def amplitude_phase_axes(title=None):
     """(fig, (ax_amp, ax_phase)): log amplitude [um] over phase [deg], speed [rpm] below, as in Figs. 7, 9, 12."""
     fig, (a, p) = plt.subplots(2, 1, figsize=FIGSIZE_TALL, sharex=True, gridspec_kw=dict(height_ratios=[2, 1]))

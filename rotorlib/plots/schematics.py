@@ -9,7 +9,7 @@ Notebooks: 02_timoshenko_element.ipynb, 04_support_models.ipynb
 import numpy as np
 from matplotlib.patches import Circle, FancyBboxPatch, Rectangle
 
-from .common import plt
+from .common import figure_and_axes
 
 C_SHAFT = "#c9d3e0"
 C_SHELL = "#8fa3bf"
@@ -21,10 +21,7 @@ C_NODE = "k"
 
 # ====================================================================== primitives
 def _canvas(figsize, xlim, ylim, ax=None):
-    if ax is None:
-        fig, ax = plt.subplots(figsize=figsize)
-    else:
-        fig = ax.figure
+    fig, ax = figure_and_axes(ax, figsize)
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
     ax.set_aspect("equal")

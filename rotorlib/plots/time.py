@@ -9,7 +9,7 @@ import numpy as np
 from matplotlib import animation
 
 from ..units import m_to_um, rad_s_to_rpm
-from .common import FIGSIZE
+from .common import FIGSIZE, figure_and_axes
 
 
 def plot_runup(runs, steady=None, ax=None, title=None):
@@ -34,10 +34,7 @@ def plot_runup(runs, steady=None, ax=None, title=None):
 
     Notebook: 15_run_up.ipynb
     """
-    if ax is None:
-        fig, ax = plt.subplots(figsize=FIGSIZE)
-    else:
-        fig = ax.figure
+    fig, ax = figure_and_axes(ax, FIGSIZE)
     for lab, w, a in runs:
         ax.plot(rad_s_to_rpm(np.asarray(w)), m_to_um(np.asarray(a)), lw=0.8, label=lab)
     for lab, w, a in steady or ():
@@ -67,10 +64,7 @@ def plot_waterfall(spins, freqs, amp, ax=None, title=None, whip_hz=None, floor=1
 
     Notebook: 16_oil_whip.ipynb
     """
-    if ax is None:
-        fig, ax = plt.subplots(figsize=FIGSIZE)
-    else:
-        fig = ax.figure
+    fig, ax = figure_and_axes(ax, FIGSIZE)
     rpm = rad_s_to_rpm(np.asarray(spins))
     a = np.log10(np.maximum(m_to_um(np.asarray(amp)), floor))
     im = ax.pcolormesh(rpm, freqs, a.T, shading="nearest", cmap="viridis")
@@ -112,10 +106,7 @@ def plot_waterfall_time(times, spins, freqs, amp, ax=None, title=None, whip_hz=N
 
     Notebook: 16_oil_whip.ipynb
     """
-    if ax is None:
-        fig, ax = plt.subplots(figsize=FIGSIZE)
-    else:
-        fig = ax.figure
+    fig, ax = figure_and_axes(ax, FIGSIZE)
     a = np.log10(np.maximum(m_to_um(np.asarray(amp)), floor))
     im = ax.pcolormesh(np.asarray(times), freqs, a.T, shading="nearest", cmap="viridis")
     fig.colorbar(im, ax=ax, label="log10 amplitude [µm]")
