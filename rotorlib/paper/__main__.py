@@ -4,8 +4,9 @@ Writes the paper's figures fig01...fig12, the stability figures fig13-fig14 and 
 figures service_*.png, claims.md and summary.json (SI; speeds in rpm) into DIR
 (default: ./figures, git-ignored), showing progress. The independent parts (summary, Campbell
 surface, the three Pareto fronts, the other figures: :mod:`rotorlib.paper.jobs`) run in ``--jobs``
-processes (default: one per core, at most 4); the timing rows of claims.md are measured afterwards,
-alone.
+processes (default: one per core, at most 4); the timing rows of claims.md are one more task,
+submitted last, so that it fills a worker that would otherwise wait for the others (it times
+single-threaded code inside one process; the other worker holds the other core).
 """
 import argparse
 import os
@@ -46,11 +47,12 @@ def _executor(n_jobs):
     return ProcessPoolExecutor(max_workers=n_jobs, mp_context=get_context("spawn"), initializer=jobs._agg)
 
 
-def run(out, figures=True, n_jobs=1, step=print):
-    """Run the summary and (optionally) every figure with ``n_jobs`` processes; return the summary dict.
+def run(out, figures=True, n_jobs=1, step=print, timings=False):
+    """Run the summary, (optionally) every figure and (optionally) the timing rows with ``n_jobs``
+    processes; return ``(summary dict, timings dict or None)``.
 
-    The tasks are submitted longest first (summary, Campbell surface, Pareto fronts, other figures);
-    ``service_pareto`` is drawn as soon as the three fronts are back.
+    The tasks are submitted longest first (summary, Campbell surface, Pareto fronts, other figures,
+    the timings); ``service_pareto`` is drawn as soon as the three fronts are back.
     """
     ex = _executor(n_jobs)
     try:
@@ -61,7 +63,9 @@ def run(out, figures=True, n_jobs=1, step=print):
                 pending[ex.submit(jobs.front_task, case, area)] = "front"
             for chunk in jobs.figure_chunks():
                 pending[ex.submit(jobs.figures_task, str(out), chunk)] = "figures"
-        fronts, s = {}, None
+        if timings:
+            pending[ex.submit(jobs.timings_task)] = "timings"
+        fronts, s, t = {}, None, None
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for fut in done:
@@ -79,11 +83,16 @@ def run(out, figures=True, n_jobs=1, step=print):
                         pending[ex.submit(jobs.figures_task_with, str(out), "service_pareto",
                                           fronts=ordered)] = "figures"
                     continue
+                elif kind == "timings":
+                    t, t_timings = res
+                    step(f"timed the objective: exact low-rank GEP vs the paper's DOF-addition modal route "
+                         f"({t_timings:.1f} s)")
+                    continue
                 else:
                     drawn = res
                 for name, sec in drawn:
                     step(f"{name}.png ({sec:.1f} s)")
-        return s
+        return s, t
     finally:
         ex.shutdown(wait=True, cancel_futures=True)
 
@@ -112,13 +121,9 @@ def main(argv=None):
     n = args.jobs if not args.no_figures else 1
     step(f"summary{'' if args.no_figures else ' and ' + str(len(jobs.all_figures())) + ' figures'} "
          f"in {n} process{'es' if n > 1 else ''} ...")
-    s = run(out, figures=not args.no_figures, n_jobs=n, step=step)
+    s, t = run(out, figures=not args.no_figures, n_jobs=n, step=step, timings=not args.no_timings)
     (out / "summary.json").write_text(report.summary_json(s))
     step(f"wrote {out / 'summary.json'}")
-    t = None
-    if not args.no_timings:
-        step("timing the objective: exact low-rank GEP vs the paper's DOF-addition modal route ...")
-        t = report.timings()
     (out / "claims.md").write_text(report.claims_markdown(s, t))
     step(f"wrote {out / 'claims.md'}")
     d, c = s["didactic"], s["commercial"]

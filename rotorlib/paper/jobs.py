@@ -11,7 +11,8 @@ cached per process (``functools.lru_cache`` in :mod:`rotorlib.paper.results`, ``
 * ``front`` -- one Pareto front each (the three are independent), then ``service_pareto`` is
   drawn from the fronts the tasks returned;
 * ``figures`` -- every other figure (a new figure in ``report.FIGURES`` lands here without edits), in
-  ``FIGURE_CHUNKS`` tasks (:func:`figure_chunks`), so that a worker done with its long task draws a share.
+  ``FIGURE_CHUNKS`` tasks (:func:`figure_chunks`), so that a worker done with its long task draws a share;
+* ``timings`` -- the timing rows of claims.md (:func:`rotorlib.paper.report.timings`), submitted last.
 
 Running the tasks serially in one process (``--jobs 1``) gives the same files: each task computes
 the same numbers whichever process runs it (summary.json and every PNG were byte-identical between a
@@ -165,6 +166,19 @@ def figure_chunks(n=FIGURE_CHUNKS):
             k += 1
         chunks[k].extend(members)
     return [c for c in chunks if c]
+
+
+@single_threaded
+def timings_task():
+    """The timing rows of claims.md (:func:`rotorlib.paper.report.timings`).
+
+    Returns
+    -------
+    (timings, seconds) : tuple
+    """
+    from . import report
+    t0 = time.perf_counter()
+    return report.timings(), time.perf_counter() - t0
 
 
 @single_threaded

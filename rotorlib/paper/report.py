@@ -194,7 +194,8 @@ def timings(n_calls=200, runs=TIMING_RUNS, setup_runs=SETUP_RUNS):
 
     * ``dof_modal_s``: DOF addition, modal route with modes at every speed (Eq. 26-28; the
       paper's "about 20 min"), timed on every ``DOF_STRIDE``-th speed and scaled up (its cost
-      is linear in the number of speeds); median of ``runs`` runs.
+      is linear in the number of speeds); median of ``setup_runs`` runs (each ~1 s; their spread
+      is a few per cent of a figure that is compared with the others to one significant digit).
     * ``gep_modal_s``: the paper's GEP route, Eq. (33)-(36) in the primary system's modal basis
       truncated at ``sqrt|lambda| <= TRUNCATION x top speed`` (as :mod:`rotorlib.paper.bench.routes`),
       per design; ``gep_modal_setup_s`` the one-off primary modes (Eq. 30-32).
@@ -210,7 +211,8 @@ def timings(n_calls=200, runs=TIMING_RUNS, setup_runs=SETUP_RUNS):
     n_calls : int
         Calls of the low-rank objective per timed run [-].
     runs, setup_runs : int
-        Timed runs of each route / of each one-off set-up [-]; the medians are reported.
+        Timed runs of each fast route / of each one-off set-up and of the slow DOF-addition route [-];
+        the medians are reported.
 
     Returns
     -------
@@ -266,7 +268,7 @@ def timings(n_calls=200, runs=TIMING_RUNS, setup_runs=SETUP_RUNS):
         s = cases.system(case, "ve", design=design)
         r = response_modal_dof(s, w[::DOF_STRIDE], probe=probe)
         return float(np.max(r.amplitude))
-    med, t = _median_time(dof_modal, runs)
+    med, t = _median_time(dof_modal, setup_runs)
     scale = len(w) / len(w[::DOF_STRIDE])
     out["dof_modal_s"], out["dof_modal_runs_s"] = med * scale, [v * scale for v in t]
     return out
@@ -389,7 +391,7 @@ def claims_markdown(s, t=None):
         dof = t["dof_modal_s"]
         rows += [
             ("Objective evaluation by DOF addition, modal route, Eq. (26)-(28) (Sec. 6: ~20 min; "
-             f"median of {t['runs']} runs, each on {t['n_speeds'] // t['dof_stride']} of the {t['n_speeds']} speeds, "
+             f"median of {t['setup_runs']} runs, each on {t['n_speeds'] // t['dof_stride']} of the {t['n_speeds']} speeds, "
              f"x{t['dof_stride']})",
              f"{P['dof_objective_s']:.0f} s", _fmt_s(dof), dof / P["dof_objective_s"]),
             ("Objective evaluation by GEP, the paper's route: truncated primary modal basis, Eq. (33)-(36), "
@@ -410,7 +412,8 @@ def claims_markdown(s, t=None):
         ]
     lines = ["# The paper's claims against this model", "",
              "Computed by `python -m rotorlib.paper`. Timings: wall time on this machine, each the median of "
-             "several runs (they vary with the machine and its load and are not in summary.json). "
+             "several runs in one process, single-threaded, with the main job's other workers running alongside "
+             "(they vary with the machine and its load and are not in summary.json). "
              "The last column is given only where the paper gives a number.", "",
              "| claim | paper | ours | ours / paper |", "|---|---|---|---|"]
     for claim, paper, ours, ratio in rows:
