@@ -962,6 +962,21 @@ def campbell_surface(system: RotorSystem, spins: ArrayLike, trial_omegas: ArrayL
                      n_modes: int = 8) -> "CampbellSurface":
     """3D Campbell surface: modal analysis (Eq. 13-17) on a grid of spin x trial frequency.
 
+    Every grid point is the ``n_modes`` lowest positive-frequency modes of
+    :func:`modal_analysis` (dense) with K_c at the trial frequency: frequencies and whirl labels.
+    A system that a quarter turn about the shaft axis leaves unchanged (an axisymmetric rotor on
+    isotropic supports, e.g. the didactic rotor on VE supports; checked on M, C and K_c) is solved
+    in two halves: the turn's eigenspaces (the backward and the forward circular orbits) split the
+    state space of size 2 N exactly into two of size N (:func:`_isotropic_surface_row`), and the
+    whirl of a mode is the half it lives in. Each half is solved densely (eigenvalues only) at
+    every :data:`SURFACE_ANCHOR_STEP`-th trial frequency and the last; in between its lowest
+    modes and a buffer of :data:`SURFACE_POOL_EXTRA` more are followed by Newton's method on
+    (K + s C + s^2 M) q = 0 to rounding level, and an interval whose followed modes do not
+    arrive on the next anchor's dense set (all of its lowest included), or whose steps fail to
+    converge or lose a shape, is solved densely instead. Notebook 05 and
+    ``tests/test_campbell_surface.py`` check the result against :func:`modal_analysis` at every
+    point. Any other system runs :func:`modal_analysis` at every point.
+
     Parameters
     ----------
     system : RotorSystem
@@ -971,26 +986,361 @@ def campbell_surface(system: RotorSystem, spins: ArrayLike, trial_omegas: ArrayL
     trial_omegas : array_like
         Trial excitation frequencies Omega [rad/s], > 0.
     n_modes : int
-        Lowest positive-frequency modes kept.
+        Lowest positive-frequency modes kept [-], >= 1.
 
     Returns
     -------
     CampbellSurface
-        Cost: len(spins) * len(trial_omegas) modal analyses (~20 ms each for 76 DOFs).
+        Cost: len(spins) * len(trial_omegas) modal analyses (~20 ms each for 76 DOFs), or
+        about 1/6 of that for an isotropic system (Fig. 5's 13 x 36 grid: ~2 s instead of 13 s).
+        A mode that moves no rotor translation has no whirl; its label is its half's.
+
+    Examples
+    --------
+    >>> from rotorlib.paper import cases
+    >>> s = cases.system("didactic", "ve", design=(0.01, 0.01, 5.0))
+    >>> surf = campbell_surface(s, [0.0, 300.0], [100.0, 400.0], n_modes=4)
+    >>> m = modal_analysis(s, 300.0, trial_omega=400.0, n_modes=4, method="dense")
+    >>> bool(np.allclose(surf.frequencies[1, 1], m.damped_frequency, rtol=1e-9)), list(surf.whirl[1, 1]) == m.whirl
+    (True, True)
+    >>> list(surf.whirl[0, 0])            # at rest: each pair is one backward and one forward orbit
+    ['backward', 'forward', 'backward', 'forward']
 
     Notebook: 05_campbell.ipynb
     """
     spins = checks.speeds("spins", spins)
     trial = checks.speeds("trial_omegas", trial_omegas, allow_zero=False)
+    n_modes = checks.integer("n_modes", n_modes, low=1)
+    checks.instance("system", system, RotorSystem)
     freqs = np.full((len(spins), len(trial), n_modes), np.nan)
     whirl = np.full(freqs.shape, "", dtype=object)
+    pairs = _quarter_turn_pairs(system)
     for i, s in enumerate(spins):
+        row = None
+        if pairs is not None:
+            Mc, Gc, Kc = system.composed_matrices(trial, spin=np.array([s]))
+            row = _isotropic_surface_row(pairs, Mc, s * Gc.astype(complex), Kc, trial, n_modes)
+        if row is not None:
+            freqs[i], whirl[i] = row
+            continue
         for j, w in enumerate(trial):
             m = modal_analysis(system, s, trial_omega=w, n_modes=n_modes)
             k = len(m.eigenvalues)
             freqs[i, j, :k] = m.damped_frequency
             whirl[i, j, :k] = m.whirl
     return CampbellSurface(spins, trial, freqs, whirl)
+
+
+ISOTROPY_RTOL = 1e-12   #: relative defect [-] of M, C, K under a quarter turn below which the split solver is used
+
+
+def _quarter_turn_pairs(system):
+    """DOF pairs (a, b) that a quarter turn about the shaft axis maps into each other, or None.
+
+    The turn R takes q_a -> q_b and q_b -> -q_a for every pair: the rotor's (u, w) and
+    (theta, psi) at each node and the (x, z) of each internal mass (all composed DOFs, each once).
+    The second candidate pairs (u, w) with (psi, theta), for a rotation sign convention with
+    psi = -du/dy; :func:`_split` decides which (if any) the system's matrices commute with.
+    """
+    r = system.rotor
+    inner = [d for idof in system.internal_dofs for d in np.asarray(idof, dtype=int).reshape(-1, 2)]
+    out = []
+    for rot in ((2, 3), (3, 2)):
+        a, b = [], []
+        for node in range(r.n_nodes):
+            d = r.node_dofs(node)
+            a += [d[0], d[rot[0]]]
+            b += [d[1], d[rot[1]]]
+        a += [int(x) for x, _ in inner]
+        b += [int(z) for _, z in inner]
+        a, b = np.array(a, dtype=int), np.array(b, dtype=int)
+        if np.array_equal(np.sort(np.concatenate([a, b])), np.arange(system.n_composed)):
+            out.append((a, b))
+    return out or None
+
+
+def _split(pair, X):
+    """The halves of X (..., N, N) on the quarter turn's eigenspaces, or None if X does not commute with it.
+
+    With T_+- columns (e_a -+ i e_b) / sqrt(2) (R T_+- = +-i T_+-), T^H X T = (X_aa + X_bb) / 2 +- i (X_ba - X_ab) / 2;
+    X commutes with R (and the two halves hold all of X) when X_aa = X_bb and X_ab = -X_ba to
+    :data:`ISOTROPY_RTOL` (relative to max |X|). Returns (X on the +i space, X on the -i space).
+    """
+    a, b = pair
+    scale = max(float(np.abs(X).max()), 1e-300)
+    Xaa, Xbb = X[..., a[:, None], a], X[..., b[:, None], b]
+    Xab, Xba = X[..., a[:, None], b], X[..., b[:, None], a]
+    if max(float(np.abs(Xaa - Xbb).max()), float(np.abs(Xab + Xba).max())) > ISOTROPY_RTOL * scale:
+        return None
+    P, Q = 0.5 * (Xaa + Xbb), 0.5j * (Xba - Xab)
+    return P + Q, P - Q
+
+
+SURFACE_ANCHOR_STEP = 6     #: every 6th trial frequency (and the last) of a spin is solved densely; the rest are continued
+SURFACE_POOL_EXTRA = 2      #: modes continued in each half beyond n_modes (a buffer no outside mode can cross unseen)
+SURFACE_NEWTON_TOL = 1e-13  #: backward error ||Z(s) q||_1 / ((|K| + |s||C| + |s|^2|M|) ||q||_1) of a continued mode
+SURFACE_NEWTON_STEP = 1e-11  #: relative size of the last Newton step of a continued eigenvalue
+SURFACE_NEWTON_FLOOR = 1e-15  #: ... or a backward error at rounding level (the eigenvalue as exact as it gets)
+SURFACE_NEWTON_LOOSE = 1e-9  #: ... or a backward error this small before a step whose quadratic rate leaves
+SURFACE_NEWTON_LEFT = 1e-14  #: ... an estimated relative error below this
+SURFACE_NEWTON_MAX = 8      #: Newton steps of a continued mode before its interval is solved densely
+SURFACE_MAC_MIN = 0.9       #: a continued shape must keep this MAC with its predecessor
+SURFACE_SECANT = 3          #: points of the polynomial that predicts a continued mode from the previous steps
+SURFACE_MATCH_RTOL = 1e-8   #: a continued eigenvalue and a dense one this close (relative) are one mode
+
+
+class _Half:
+    """One half (an eigenspace of the quarter turn) of the composed system at one spin: M, C (n, n), K (nt, n, n)."""
+
+    def __init__(self, M, C, K, min_frequency, rigid_tol):
+        self.M, self.C, self.K = M, C, K
+        self.min_frequency, self.rigid_tol = min_frequency, rigid_tol
+        self.nM, self.nC = (float(np.abs(X).sum(axis=0).max()) for X in (M, C))
+        self.nK = np.abs(K).sum(axis=1).max(axis=1)
+
+    def dense(self, js):
+        """The modes kept at trial points js: eigenvalues of the half's (2n, 2n) state matrix as
+        :func:`_modes_dense` forms it, rigid-body zeros and wd <= min_frequency left out, sorted by wd."""
+        n = self.M.shape[0]
+        Minv = np.linalg.inv(self.M)
+        A = np.zeros((len(js), 2 * n, 2 * n), dtype=complex)
+        A[:, :n, n:] = np.eye(n)
+        A[:, n:, :n] = -Minv @ self.K[js]
+        A[:, n:, n:] = -Minv @ self.C
+        out = []
+        for j, lam in zip(js, np.linalg.eigvals(A)):
+            lam = lam[(lam.imag > self.min_frequency) & ~(np.abs(lam) <= self.rigid_tol[j])]
+            out.append(lam[np.argsort(lam.imag, kind="stable")])
+        return out
+
+    def newton(self, j, lam, X, c):
+        """Newton's method (nonlinear inverse iteration) on Z(s) x = 0, c^H x = 1, at trial point j for every
+        column, from the eigenvalues lam (p,) and shapes X (n, p). Stops when every step is below
+        SURFACE_NEWTON_STEP (relative; quadratic convergence leaves an error ~ its square) at a point whose
+        backward error is <= SURFACE_NEWTON_TOL; returns (lam, X with c^H x = 1), or None."""
+        M, C, K = self.M, self.C, self.K[j]
+        x, last = X, None
+        for _ in range(SURFACE_NEWTON_MAX):
+            Z = K[None] + lam[:, None, None] * C[None] + (lam ** 2)[:, None, None] * M[None]
+            R = np.einsum("pij,jp->ip", Z, x)
+            a = np.abs(lam)
+            be = np.abs(R).sum(axis=0) / ((self.nK[j] + a * self.nC + a * a * self.nM) * np.abs(x).sum(axis=0))
+            dZx = C @ x + 2 * lam * (M @ x)
+            try:
+                u = np.linalg.solve(Z, dZx.T[:, :, None])[:, :, 0].T
+            except np.linalg.LinAlgError:
+                return None
+            cu = np.sum(c.conj() * u, axis=0)
+            if not np.all(np.isfinite(u)) or np.any(cu == 0):
+                return None
+            step = np.abs(1.0 / cu) / np.maximum(np.abs(lam), 1e-300)
+            lam, x = lam - 1.0 / cu, u / cu
+            ok = (be <= SURFACE_NEWTON_FLOOR) | ((be <= SURFACE_NEWTON_TOL) & (step <= SURFACE_NEWTON_STEP))
+            if last is not None:
+                # quadratic convergence: the error left after a step d is ~ (d / d_prev^2) d^2
+                left = step ** 3 / np.maximum(last, 1e-300) ** 2
+                ok |= (be <= SURFACE_NEWTON_LOOSE) & (left <= SURFACE_NEWTON_LEFT) & (step < 1e-3 * last)
+            if np.all(ok):
+                return lam, x
+            last = step
+        return None
+
+    def seed(self, j, lam):
+        """Unit shapes (n, p) of the (exact, dense) eigenvalues lam at trial point j: one inverse iteration from a
+        fixed start, then Newton; or None."""
+        n = self.M.shape[0]
+        x0 = np.exp(2j * np.pi * np.arange(n) / (n + 0.5))        # a fixed, deterministic start vector
+        a = np.abs(lam)
+        Z = self.K[j][None] + lam[:, None, None] * self.C[None] + (lam ** 2)[:, None, None] * self.M[None]
+        Z = Z + np.eye(n)[None] * (1e-14 * (self.nK[j] + a * self.nC + a * a * self.nM))[:, None, None]
+        u = np.linalg.solve(Z, np.broadcast_to(x0, (len(lam), n))[:, :, None])[:, :, 0].T
+        u = u / np.linalg.norm(u, axis=0)
+        got = self.newton(j, lam, u, u)
+        return None if got is None else got[1] / np.linalg.norm(got[1], axis=0)
+
+
+def _match(cont, dense):
+    """Index of the dense eigenvalue each continued one is (relative distance <= SURFACE_MATCH_RTOL), or None."""
+    if not len(dense):
+        return None if len(cont) else np.zeros(0, dtype=int)
+    d = np.abs(cont[:, None] - dense[None, :]) / np.abs(dense)[None, :]
+    idx = np.argmin(d, axis=1)
+    if np.any(d[np.arange(len(cont)), idx] > SURFACE_MATCH_RTOL) or len(set(idx.tolist())) < len(idx):
+        return None
+    return idx
+
+
+def _continue_half(half, order, anchors, dense, limit):
+    """The kept modes of one half at every trial point (in ``order``, increasing trial frequency).
+
+    ``dense`` holds the half's modes at the anchors (:meth:`_Half.dense`), ``limit`` the wd [rad/s] of the
+    n_modes-th mode of both halves together there. From each anchor the half's modes up to its limit and
+    SURFACE_POOL_EXTRA more (the pool) are followed by Newton's method (:meth:`_Half.newton`) from a secant
+    prediction of eigenvalue and shape to the next anchor. An interval is accepted when every step
+    converged, kept each shape (MAC >= SURFACE_MAC_MIN with the previous step) and no two modes met, and
+    the followed modes arrive at the next anchor on distinct dense eigenvalues that include all of the
+    half's modes up to that anchor's limit; otherwise its points are solved densely.
+
+    Returns (list of eigenvalue arrays sorted by wd, list of the pool's top wd [rad/s] at each continued
+    point -- the merged n_modes must stay below it -- or None where every mode of the half was followed
+    or the point is dense).
+    """
+    nt = len(order)
+    out, top = [None] * nt, [None] * nt
+    for a in anchors:
+        out[a] = dense[a]
+    known, hist = {}, []                   # dense index at the current anchor -> unit shape; secant history
+    for a, b in zip(anchors[:-1], anchors[1:]):
+        inner = list(range(a + 1, b))
+        pool = min(int(np.sum(dense[a].imag <= limit[a])) + SURFACE_POOL_EXTRA, len(dense[a]))
+        got = None
+        if pool and inner:
+            new = [i for i in range(pool) if i not in known]
+            if new:
+                hist = []
+            X0 = np.zeros((half.M.shape[0], pool), dtype=complex)
+            for i in range(pool):
+                if i in known:
+                    X0[:, i] = known[i]
+            seeded = half.seed(order[a], dense[a][new]) if new else np.zeros((half.M.shape[0], 0))
+            if seeded is not None:
+                X0[:, new] = seeded
+                hist = [(w, lam[:pool], X[:, :pool]) for w, lam, X in hist] if hist and hist[-1][1].shape[0] >= pool \
+                    else []
+                got = _follow(half, order, dense[a][:pool], X0, a, b, hist)
+        known, ok = {}, got is not None
+        if ok:
+            steps, hist = got
+            lam_b, X_b = steps[b]
+            idx = _match(lam_b, dense[b])
+            need = int(np.sum(dense[b].imag <= limit[b]))
+            ok = idx is not None and set(range(need)) <= set(idx.tolist())
+        if ok:
+            known = {int(i): X_b[:, c] / np.linalg.norm(X_b[:, c]) for c, i in enumerate(idx)}
+            if not np.array_equal(idx, np.arange(len(idx))):
+                hist = []                        # the pool at b is not the followed set in order: restart the secant
+            for k in inner:
+                lam = steps[k][0]
+                out[k] = lam[np.argsort(lam.imag, kind="stable")]
+                top[k] = float(out[k][-1].imag) if len(dense[a]) > pool else None
+        else:
+            hist = []
+            if inner:
+                out[a + 1:b] = half.dense([order[k] for k in inner])
+                half.fallbacks += len(inner)
+    return out, top
+
+
+def _follow(half, order, lam0, X0, a, b, hist):
+    """({step: (eigenvalues, shapes)}, secant history) of the modes (lam0, unit shapes X0), exact at anchor
+    step a, followed to steps a+1..b from the history [(trial [rad/s], eigenvalues, shapes)] (at most the
+    two previous steps, the last one at a); or None."""
+    omega = half.omega
+    lam, X = lam0, X0
+    c = X0                                                        # the normalisation c^H x = 1 of the interval
+    if len(hist) >= 2:                                            # carried over from the previous interval
+        hist = [(w, l_, x_ / np.sum(c.conj() * x_, axis=0)) for w, l_, x_ in hist]
+        hist[-1] = (omega[order[a]], lam0, X0)
+    else:
+        hist = [(omega[order[a]], lam, X)]
+    got = {}
+    for k in range(a + 1, b + 1):
+        w = omega[order[k]]
+        ws = [h[0] for h in hist]                                 # Lagrange extrapolation through the history
+        wt = [np.prod([(w - ws[m]) / (ws[i] - ws[m]) for m in range(len(ws)) if m != i]) for i in range(len(ws))]
+        pred = sum(f * h[1] for f, h in zip(wt, hist))
+        xp = sum(f * h[2] for f, h in zip(wt, hist))
+        new = half.newton(order[k], pred, xp, c)
+        if new is None:
+            return None
+        lam_k, X_k = new
+        unit_prev, unit = X / np.linalg.norm(X, axis=0), X_k / np.linalg.norm(X_k, axis=0)
+        mac_ = np.abs(np.sum(unit_prev.conj() * unit, axis=0)) ** 2
+        if np.any(mac_ < SURFACE_MAC_MIN) or np.any(lam_k.imag <= half.min_frequency) \
+                or np.any(np.abs(lam_k) <= half.rigid_tol[order[k]]):
+            return None
+        close = np.abs(lam_k[:, None] - lam_k[None, :]) <= SURFACE_MATCH_RTOL * np.abs(lam_k)[:, None]
+        np.fill_diagonal(close, False)
+        if close.any():
+            return None
+        got[k], lam, X = (lam_k, X_k), lam_k, X_k
+        hist = (hist + [(w, lam_k, X_k)])[-SURFACE_SECANT:]
+    return got, hist
+
+
+def _isotropic_surface_row(pairs, M, C, K, trial, n_modes, min_frequency=1e-3):
+    """One spin's row of :func:`campbell_surface` for a system invariant under a quarter turn, or None.
+
+    (K + s C + s^2 M) q = 0 with M, C, K commuting with the turn R splits into the same problem
+    on R's eigenspaces: q = T_+ y (R q = i q) or q = T_- y. On T_+ each rotor node moves as
+    u = y / sqrt(2), w = -i y / sqrt(2), so |w + i u| = 0: a backward circular orbit when
+    wd > 0 (``_whirl``'s forward share is exactly zero); on T_- a forward one. The modes of the
+    composed system are those of the two halves together (:func:`_continue_half` on each: dense
+    eigenvalues of the half's (N, N) state matrix at every :data:`SURFACE_ANCHOR_STEP`-th trial
+    frequency, Newton continuation between), merged and sorted by wd; inside a degenerate eigenspace
+    (:func:`clusters`, e.g. each pair at rest) the backward mode comes first, as
+    :func:`whirl_basis` orders it in :func:`modal_analysis`.
+
+    Parameters: pairs from :func:`_quarter_turn_pairs`; M (N, N), C (N, N), K (nt, N, N) on the
+    composed DOFs [kg, N s/m, N/m] (the composed system at one spin and the trial frequencies
+    ``trial`` [rad/s]). Returns (freqs (nt, n_modes) [rad/s], whirl (nt, n_modes)), or None when no
+    candidate turn commutes with M, C and K.
+    """
+    for pair in pairs:
+        got = [_split(pair, X) for X in (M, C, K)]
+        if all(g is not None for g in got):
+            break
+    else:
+        return None
+    nt = K.shape[0]
+    rigid_tol = np.array([rigid_tolerance(M, K[j]) for j in range(nt)])
+    order = np.argsort(trial, kind="stable")
+    anchors = sorted(set(range(0, nt, SURFACE_ANCHOR_STEP)) | {nt - 1})
+    if np.any(np.diff(np.asarray(trial, dtype=float)[order]) <= 0):
+        anchors = list(range(nt))                                 # a repeated trial frequency: every point dense
+    halves, dense = [], []
+    for h in range(2):                                          # 0: the +i space (backward), 1: the -i space (forward)
+        half = _Half(got[0][h], got[1][h], got[2][h], min_frequency, rigid_tol)
+        half.omega, half.fallbacks = np.asarray(trial, dtype=float), 0
+        halves.append(half)
+        dense.append(dict(zip(anchors, half.dense([order[a] for a in anchors]))))
+    limit = {}
+    for a in anchors:
+        both = np.sort(np.concatenate([dense[0][a].imag, dense[1][a].imag]))
+        limit[a] = float(both[n_modes - 1]) if len(both) >= n_modes else np.inf
+    per, tops = [], []
+    for h in range(2):
+        res, top = _continue_half(halves[h], order, anchors, dense[h], limit)
+        lam, tp = [None] * nt, [None] * nt
+        for k, j in enumerate(order):
+            lam[j], tp[j] = res[k], top[k]
+        per.append(lam), tops.append(tp)
+    freqs = np.full((nt, n_modes), np.nan)
+    whirl = np.full((nt, n_modes), "", dtype=object)
+    for j in range(nt):
+        for attempt in range(2):
+            lj = np.concatenate([per[0][j], per[1][j]])
+            wj = np.array(["backward"] * len(per[0][j]) + ["forward"] * len(per[1][j]), dtype=object)
+            o = np.argsort(lj.imag, kind="stable")
+            lj, wj = lj[o], wj[o]
+            k = min(n_modes, len(lj))
+            # a continued half vouches only for modes below the top of its followed pool
+            if attempt or not any(t[j] is not None and (k < n_modes or lj[k - 1].imag >= t[j]) for t in tops):
+                break
+            for h in range(2):
+                per[h][j] = halves[h].dense([j])[0]
+                halves[h].fallbacks += 1
+        for r in clusters(lj):
+            if len(r) > 1:                                      # backward first inside a degenerate eigenspace
+                sl = slice(r.start, r.stop)
+                wj[sl] = sorted(wj[sl], key=lambda w: w != "backward")
+        freqs[j, :k] = lj.imag[:k]
+        whirl[j, :k] = wj[:k]
+    _LAST_SURFACE["fallbacks"] += sum(h.fallbacks for h in halves)
+    return freqs, whirl
+
+
+_LAST_SURFACE = {"fallbacks": 0}   #: trial points of the last campbell_surface calls re-solved densely (diagnostics)
 
 
 def surface_crossings(surface: "CampbellSurface", system: RotorSystem | None = None,
