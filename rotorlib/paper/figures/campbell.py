@@ -13,11 +13,12 @@ Notebook: 05_campbell.ipynb
 from functools import lru_cache
 
 import numpy as np
+from scipy.optimize import brentq
 from matplotlib.cm import ScalarMappable
 from matplotlib.colors import BoundaryNorm
 
 from ... import checks
-from ...modal import (auxiliary_campbell, campbell_surface, crossings, modal_analysis, split_degenerate,
+from ...modal import (campbell_surface, crossings, modal_analysis, split_degenerate,
                       surface_crossings)
 from ...plots.campbell import WHIRL_STYLE, branches
 from ...plots.common import new_figure, plt
@@ -62,6 +63,82 @@ def didactic_ve_system(design=None):
 def _default_surface():
     """The Fig. 5 surface of the default system on the default grid, cached (shared by Figs. 5a and 5c)."""
     return campbell_surface(didactic_ve_system(), rpm_to_rad_s(FIG5_SPINS_RPM), hz_to_rad_s(FIG5_TRIAL_HZ))
+
+
+def auxiliary_campbell_fast(system, spin, trial_omegas, n_modes=N_MODES):
+    """:func:`rotorlib.modal.auxiliary_campbell` [rad/s], (n_trial, n_modes), as one spin of
+    :func:`rotorlib.modal.campbell_surface` (the same modes -- the n_modes lowest of
+    :func:`rotorlib.modal.modal_analysis` at each trial frequency -- by its fast path for an
+    isotropic system).
+
+    Parameters
+    ----------
+    system : RotorSystem
+    spin : float
+        Spin speed [rad/s], >= 0.
+    trial_omegas : array_like
+        Trial frequencies [rad/s], > 0.
+    n_modes : int
+        Modes kept [-].
+
+    Examples
+    --------
+    >>> from rotorlib.modal import auxiliary_campbell
+    >>> s = didactic_ve_system()
+    >>> a = auxiliary_campbell_fast(s, 300.0, [200.0, 400.0], n_modes=4)
+    >>> bool(np.allclose(a, auxiliary_campbell(s, 300.0, [200.0, 400.0], n_modes=4), rtol=1e-9))
+    True
+
+    Notebook: 05_campbell.ipynb
+    """
+    spin = float(checks.nonnegative("spin", spin, "rad/s"))
+    return campbell_surface(system, [spin], trial_omegas, n_modes=n_modes).frequencies[0]
+
+
+def refined_crossings(system, spin, trial_omegas, aux, xtol=1e-8):
+    """:func:`rotorlib.modal.crossings` refined on the model: [(mode index, frequency [rad/s])].
+
+    The sign changes of omega_i(Omega) - Omega on the trial grid, each refined by Brent's method to
+    ``xtol`` (relative) with omega_i(Omega) from :func:`auxiliary_campbell_fast` at one trial frequency
+    (what :func:`~rotorlib.modal.crossings` does with :func:`~rotorlib.modal.modal_analysis`).
+
+    Parameters
+    ----------
+    system : RotorSystem
+    spin : float
+        Spin speed [rad/s], >= 0.
+    trial_omegas : array_like
+        Increasing trial frequencies [rad/s] of ``aux``.
+    aux : ndarray (n_trial, n_modes)
+        The auxiliary Campbell [rad/s] on ``trial_omegas``.
+    xtol : float
+        Relative tolerance [-] of the refined frequencies.
+
+    Examples
+    --------
+    >>> s = didactic_ve_system()
+    >>> trial = hz_to_rad_s(np.linspace(5.0, 40.0, 8))
+    >>> aux = auxiliary_campbell_fast(s, 0.0, trial, n_modes=2)
+    >>> fast = refined_crossings(s, 0.0, trial, aux)
+    >>> slow = crossings(trial, aux, s, 0.0)
+    >>> [i for i, _ in fast] == [i for i, _ in slow], bool(np.allclose([x for _, x in fast], [x for _, x in slow], rtol=1e-7))
+    (True, True)
+
+    Notebook: 05_campbell.ipynb
+    """
+    trial = checks.grid("trial_omegas", trial_omegas, allow_zero=False, increasing=True)
+    out = []
+    for i, x in crossings(trial, aux):
+        j = int(np.clip(np.searchsorted(trial, x, side="right") - 1, 0, len(trial) - 2))
+        def f(w, i=i):
+            fr = auxiliary_campbell_fast(system, spin, [w], n_modes=i + 1)[0]
+            return fr[i] - w
+        try:
+            x = brentq(f, trial[j], trial[j + 1], xtol=xtol * trial[j + 1])
+        except ValueError:
+            pass
+        out.append((i, x))
+    return out
 
 
 @figure
@@ -144,9 +221,9 @@ def fig05b_auxiliary_campbell(system=None, spin_rpm=FIG5B_SPIN_RPM, trial_hz=Non
     if aux is None or points is None:
         system = didactic_ve_system() if system is None else system
         if aux is None:
-            aux = auxiliary_campbell(system, spin, trial, n_modes=n_modes)
+            aux = auxiliary_campbell_fast(system, spin, trial, n_modes=n_modes)
         if points is None:
-            points = crossings(trial, aux, system, spin)
+            points = refined_crossings(system, spin, trial, aux)
     whirl = None
     if system is not None:
         m = modal_analysis(system, spin, trial_omega=float(np.median(trial)), n_modes=aux.shape[1])
