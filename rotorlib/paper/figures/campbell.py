@@ -6,7 +6,10 @@ frequencies omega_i(Omega) form the auxiliary Campbell diagram (Fig. 5b); a true
 frequency is where omega_i(Omega) = Omega. Those crossings against spin give the Campbell
 diagram (Fig. 5a); the whole surface omega_i(spin, Omega) is the 3D Campbell (Fig. 5c).
 The surface and its crossings are computed by :func:`rotorlib.modal.campbell_surface` and
-:func:`rotorlib.modal.surface_crossings`. Units at the edge: spin in rpm, frequencies in Hz.
+:func:`rotorlib.modal.surface_crossings`; Fig. 5b's auxiliary Campbell and its refined crossings by
+:func:`auxiliary_campbell_fast` and :func:`refined_crossings` (one spin of the same surface: the didactic
+rotor on VE supports is isotropic, so campbell_surface's split solver applies). Units at the edge: spin in
+rpm, frequencies in Hz.
 
 Notebook: 05_campbell.ipynb
 """
