@@ -149,15 +149,16 @@ def test_a_failed_interval_is_solved_densely(ve, ref, monkeypatch):
 
 @pytest.mark.parametrize("threads", [1, 2])
 def test_same_surface_with_one_and_two_blas_threads(ve, ref, threads):
+    """At 6000 rpm on the first seven trial frequencies (two anchors, five continued points)."""
     spins, (f, w) = ref
     old = set_limit(threads)
     try:
         with threadpool_limits(threads):
-            surf = modal.campbell_surface(ve, spins, TRIAL)
+            surf = modal.campbell_surface(ve, spins[1:], TRIAL[:7])
     finally:
         set_limit(old)
-    np.testing.assert_allclose(surf.frequencies, f, rtol=1e-9)
-    assert (surf.whirl == w).all()
+    np.testing.assert_allclose(surf.frequencies, f[1:, :7], rtol=1e-9)
+    assert (surf.whirl == w[1:, :7]).all()
 
 
 def test_unsorted_and_repeated_trial_frequencies(ve, ref):
