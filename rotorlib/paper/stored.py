@@ -4,7 +4,8 @@ The stability maps of notebook 11, its stability-optimised journal-in-VE support
 complex-mode evaluations), the bounds-sensitivity table of notebook 14 (fourteen re-runs of the
 hybrid optimiser), the robust optima and the nominal and sag-limited optima of notebook 12, the
 Pareto fronts of notebook 13 (40 optimisations each) and the Fig. 5 Campbell surface of notebook 05
-(468 modal analyses) take minutes together. They are computed by the model, written to
+(468 modal analyses; about 2 s since :func:`rotorlib.modal.campbell_surface` splits the isotropic
+system into its whirl halves, 13 s before) take minutes together. They are computed by the model, written to
 ``data/stored_results.json`` by :func:`refresh` (``python -m rotorlib.paper.stored``), and read back
 by :func:`get`. Each entry carries a fingerprint of the inputs it depends on (the data tables and
 the settings named in :data:`ENTRIES`); when the fingerprint does not match -- a data table was
