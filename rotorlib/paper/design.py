@@ -318,7 +318,19 @@ class BandObjective:
         X = self._design(X)
         c = np.asarray(ceiling, dtype=float).reshape(X.shape[1])
         lb = self._peaks(X, self.GA[[0, -1]][None], stride=SCREEN_STRIDE).max(axis=1)   # (P,)
-        exact = ~(lb > c)
+        rest = np.flatnonzero(~(lb > c))
+        if rest.size:
+            # second stage: every coarse temperature on the strided grid, then every grid speed around
+            # the peak of the highest of them (each a peak at a coarse temperature: a lower bound)
+            Xr, f = X[:, rest], self.base
+            v, j = f._peak_fast(Xr[0][:, None, None], Xr[1][:, None, None], Xr[2][:, None, None], self.GA[None],
+                                stride=SCREEN_STRIDE, arg=True)                              # (P, nT)
+            k = np.argmax(v, axis=1)
+            i = np.arange(len(rest))
+            with np.errstate(invalid="ignore"):
+                w = f._window_peak(Xr, j[i, k] * SCREEN_STRIDE, SCREEN_STRIDE, GA=self.GA[k])
+                lb[rest] = np.maximum(lb[rest], np.maximum(v[i, k], w))
+        exact = ~(np.isfinite(lb) & (lb > c))
         v = lb.copy()
         if exact.any():
             v[exact] = self.batch(X[:, exact])
@@ -339,7 +351,7 @@ def _keys(case, material_name):
     if material_name is not None and (not isinstance(material_name, str) or material_name not in MATERIALS):
         checks.error(f"material_name must be None or one of the Table 4 materials {list(MATERIALS)}; "
                      f"got {material_name!r}")
-    return case, material_name
+    return case, results.default_material_as_none(case, material_name)
 
 
 def band_objective(case, material_name=None, band_K=None):

@@ -16,6 +16,8 @@ BATCH_CHUNK = 256  #: designs per block in SupportObjective.batch (memory ~ BATC
 SCREEN_STRIDE = 8  #: every SCREEN_STRIDE-th grid speed: the lower bound of :meth:`SupportObjective.screen`
 _DESIGN_LOW = np.array([checks.LIMITS["m"][0], checks.LIMITS["m"][0], checks.LIMITS["kg"][0]])   #: h1, h2, m
 _DESIGN_HIGH = np.array([checks.LIMITS["m"][1], checks.LIMITS["m"][1], checks.LIMITS["kg"][1]])
+_AREA_DESIGN_LOW = np.append(_DESIGN_LOW, checks.LIMITS["m^2"][0])     #: h1, h2, m, A
+_AREA_DESIGN_HIGH = np.append(_DESIGN_HIGH, checks.LIMITS["m^2"][1])
 REFERENCE_STIFFNESS = {"didactic": 1e7 * (1 + 0.2j), "commercial": 5e7 * (1 + 0.2j)}  #: N/m
 
 
@@ -89,7 +91,8 @@ class SupportObjective:
     def _design(self, x, population=None):
         """Cheap check of a design; the full :meth:`check_design` (and its message) only on failure."""
         a = np.asarray(x)
-        if a.dtype.kind in "iuf" and a.ndim == (2 if population else 1) and a.shape[0] == 3 and a.size:
+        ndim_ok = a.ndim in (1, 2) if population is None else a.ndim == (2 if population else 1)
+        if a.dtype.kind in "iuf" and ndim_ok and a.shape[0] == 3 and a.size:
             a = a.astype(float, copy=False)
             lo, hi = (_DESIGN_LOW, _DESIGN_HIGH) if a.ndim == 1 else (_DESIGN_LOW[:, None], _DESIGN_HIGH[:, None])
             if np.isfinite(a).all() and (a >= lo).all() and (a <= hi).all():
@@ -110,20 +113,45 @@ class SupportObjective:
             cache[stride] = tuple(np.ascontiguousarray(a[..., i]) for a in full) + (i,)
         return cache[stride]
 
-    def _peak_fast(self, h1, h2, m, GA=None, stride=None):
+    def _peak_fast(self, h1, h2, m, GA=None, stride=None, arg=False):
         """Peak |q| [m] over grid and outputs; h1, h2, m floats or (P, 1) arrays -> float or (P,).
 
         ``GA`` (default this objective's G(Omega, T) A on the grid, (nf,)) may be any array
         (..., nf) of sheet moduli times area [N] broadcasting against h1, h2, m: e.g. (nT, nf)
         for several temperatures at once (:class:`rotorlib.paper.design.BandObjective`).
         ``stride``: only every ``stride``-th grid speed (a lower bound of the peak, :meth:`screen`).
+        ``arg``: also return the index of the peak's speed on the (strided) grid.
         """
-        # the formulas of _setup_fast, written in place (fewer temporaries: ~1.4x faster than the
-        # plain expression, which the tests keep as the reference) and with one shared division
-        w2, a0, kb2, kbr, Fd, Ft, FB, FA, h0, idx = self._grid_arrays(stride)
+        arrays = self._grid_arrays(stride)
         GA = self.GA if GA is None else GA
         if stride is not None:
-            GA = np.ascontiguousarray(GA[..., idx])      # (fancy indexing may return another memory order)
+            GA = np.ascontiguousarray(GA[..., arrays[-1]])      # (fancy indexing may return another memory order)
+        return self._kernel(arrays[:-1], h1, h2, m, GA, arg)
+
+    def _window_arrays(self, centre, half):
+        """The grid arrays of :meth:`_kernel` at the speeds ``centre - half .. centre + half`` of each
+        design (clipped to the grid): (P, w) and (P, o, w) arrays, and the indices (P, w)."""
+        idx = np.clip(np.asarray(centre)[:, None] + np.arange(-half, half + 1)[None, :], 0, len(self.omega) - 1)
+        full = self._grid_arrays()[:-1]
+        per = tuple(a[idx] for a in full[:6])
+        out = tuple(np.ascontiguousarray(np.moveaxis(a[:, idx], 0, 1)) for a in full[6:])
+        return per + out, idx
+
+    def _window_peak(self, X, centre, half, GA=None):
+        """Peak |q| [m] of designs X (3, P) over the grid speeds within ``half`` steps of the grid
+        index ``centre`` (P,) of each: a lower bound of the peak over the whole grid, (P,).
+        ``GA``: (nf,) or (P, nf) sheet moduli times area [N] (default this objective's)."""
+        arrays, idx = self._window_arrays(centre, half)
+        GA = self.GA if GA is None else GA
+        GA = GA[idx] if GA.ndim == 1 else np.take_along_axis(GA, idx, axis=1)
+        return self._kernel(arrays, X[0][:, None], X[1][:, None], X[2][:, None], GA)
+
+    @staticmethod
+    def _kernel(arrays, h1, h2, m, GA, arg=False):
+        """The closed form of :meth:`_setup_fast` on given grid arrays (see :meth:`_grid_arrays`)."""
+        # the formulas of _setup_fast, written in place (fewer temporaries: ~1.4x faster than the
+        # plain expression, which the tests keep as the reference) and with one shared division
+        w2, a0, kb2, kbr, Fd, Ft, FB, FA, h0 = arrays
         inv1, inv2 = 1.0 / h1, 1.0 / h2
         k1 = GA * inv1
         den = GA * (inv1 + inv2)
@@ -145,7 +173,12 @@ class SupportObjective:
         np.subtract(h0, q, out=q)                                        # q = h0 - s (A + s B) / (1 + s (t + s d))
         q2 = q.view(float)
         q2 *= q2
-        return np.sqrt(np.max(q2[..., 0::2] + q2[..., 1::2], axis=(-2, -1)))
+        a2 = q2[..., 0::2] + q2[..., 1::2]
+        if not arg:
+            return np.sqrt(np.max(a2, axis=(-2, -1)))
+        a = a2.max(axis=-2)                                              # (..., nf): the larger output
+        j = np.argmax(a, axis=-1)
+        return np.sqrt(np.take_along_axis(a, j[..., None], axis=-1)[..., 0]), j
 
     def at(self, temperature_K=None, material=None):
         """The same objective at another sheet temperature [K] and/or material, sharing the
@@ -276,9 +309,14 @@ class SupportObjective:
         c = np.asarray(ceiling, dtype=float).reshape(X.shape[1])
         if self._fast is None:
             return self.batch(X), np.ones(X.shape[1], bool)
-        lb = np.concatenate([self._peak_fast(X[0][a:a + BATCH_CHUNK, None], X[1][a:a + BATCH_CHUNK, None],
-                                             X[2][a:a + BATCH_CHUNK, None], stride=SCREEN_STRIDE)
-                             for a in range(0, X.shape[1], BATCH_CHUNK)])
+        lb, j = (np.concatenate(v) for v in zip(*[
+            self._peak_fast(X[0][a:a + BATCH_CHUNK, None], X[1][a:a + BATCH_CHUNK, None],
+                            X[2][a:a + BATCH_CHUNK, None], stride=SCREEN_STRIDE, arg=True)
+            for a in range(0, X.shape[1], BATCH_CHUNK)]))
+        rest = np.flatnonzero(~(lb > c))
+        if rest.size:          # second stage: every grid speed around the coarse peak of each design
+            with np.errstate(invalid="ignore"):
+                lb[rest] = np.maximum(lb[rest], self._window_peak(X[:, rest], j[rest] * SCREEN_STRIDE, SCREEN_STRIDE))
         exact = ~(np.isfinite(lb) & (lb > c))
         v = lb.copy()
         if exact.any():
@@ -309,7 +347,7 @@ class SupportObjective:
 
         Notebooks: 08_optimization.ipynb, 12_design_for_service.ipynb
         """
-        h1, h2, m = self.check_design(x)
+        h1, h2, m = self._design(x)
         c0, w1, g = self.sag_terms()
         return c0 + (w1 * h1 + (w1 + g * m) * h2) / (self.material.G0 * self.area)
 
@@ -377,6 +415,17 @@ class AreaObjective:
                                              else area_bounds)
         self.bounds = np.vstack([objective.bounds, np.array(self.area_bounds)[None]])
 
+    def _design(self, x):
+        """Cheap check of a design; the full :meth:`check_design` (and its message) only on failure."""
+        a = np.asarray(x)
+        if a.dtype.kind in "iuf" and a.ndim in (1, 2) and a.shape[0] == 4 and a.size:
+            a = a.astype(float, copy=False)
+            lo, hi = (_AREA_DESIGN_LOW, _AREA_DESIGN_HIGH) if a.ndim == 1 else \
+                (_AREA_DESIGN_LOW[:, None], _AREA_DESIGN_HIGH[:, None])
+            if np.isfinite(a).all() and (a >= lo).all() and (a <= hi).all():
+                return a
+        return self.check_design(x)
+
     def check_design(self, x):
         """x as (h1 [m], h2 [m], m [kg], A [m^2]), shape (4,) or (4, P), finite and > 0."""
         try:
@@ -393,7 +442,7 @@ class AreaObjective:
 
     def equivalent(self, x):
         """The 3-variable design (h1 A0/A, h2 A0/A, m) with the same dynamics and sag, (3,) or (3, P)."""
-        x = self.check_design(x)
+        x = self._design(x)
         r = self.base.area / x[3]
         return np.array([x[0] * r, x[1] * r, x[2]])
 

@@ -26,6 +26,23 @@ def _base_objective(case):
     return SupportObjective(case)
 
 
+def default_material_as_none(case, material_name):
+    """None for the case's own sheet material named explicitly (e.g. 'Butylic'), else material_name:
+    one cache entry (one objective, one optimisation) per problem, however the material is named.
+
+    Examples
+    --------
+    >>> default_material_as_none("didactic", "Butylic"), default_material_as_none("didactic", "Neoprene")
+    (None, 'Neoprene')
+
+    Notebook: 12_design_for_service.ipynb
+    """
+    if case in cases.CASES and isinstance(material_name, str) and \
+            material_name == cases.assumption(case, "sheet_material"):
+        return None
+    return material_name
+
+
 @lru_cache(maxsize=512)
 def objective(case, material_name=None, temperature_K=None):
     """The workbook's one cache of :class:`SupportObjective`: a case at a sheet material (Table 4
@@ -36,6 +53,7 @@ def objective(case, material_name=None, temperature_K=None):
     Notebooks: 08_optimization.ipynb, 09_commercial_rotor.ipynb, 10_explorer.ipynb
     """
     base = _base_objective(case)
+    material_name = default_material_as_none(case, material_name)
     if material_name is None and temperature_K is None:
         return base
     from ..viscoelastic import load_table4
@@ -109,7 +127,7 @@ def optimum(case, material_name=None, temperature_K=None, sag_limit=None, seed=S
     """
     if area_bounds is not None:
         area_bounds = tuple(float(v) for v in np.ravel(checks.finite("area_bounds", area_bounds, "m^2")))
-    return _optimum(case, material_name, temperature_K, sag_limit, seed, area_bounds)
+    return _optimum(case, default_material_as_none(case, material_name), temperature_K, sag_limit, seed, area_bounds)
 
 
 @lru_cache(maxsize=None)
