@@ -33,7 +33,8 @@ r = 2 x (support nodes) rotor DOFs, so every contour point costs an r x r proble
    Meirovitch's state form gives the real skew matrix S = [[0, -X^T], [X, spin L_M^-1 G L_M^-T]],
    X = L_M^-1 L_K, whose eigenvalues +-i nu_k (the 2n modes of P) have orthonormal vectors. An
    orthogonal Hessenberg reduction (LAPACK dgehrd) makes S skew-tridiagonal, diag(i^k) makes that
-   a real symmetric tridiagonal matrix (LAPACK sbevd), and Q is applied to the 2 r support
+   a real symmetric tridiagonal matrix with a zero diagonal, whose positive eigenpairs are the
+   singular triplets of an n x n bidiagonal matrix (Golub-Kahan; LAPACK gesdd), and Q is applied to the 2 r support
    columns only; the exact modal sum H(s) = U^T P(s)^-1 U = sum_k (2 s Re R_k - 2 nu_k Im R_k) /
    (s^2 + nu_k^2) (r x r residues R_k) then costs O(n r^2) per point.
 2. *Count (argument principle) on the DOF-added system.* With D_j(s) the internal-DOF block of
@@ -420,13 +421,18 @@ class _Reduced:
         Ct[:n, :self.r] = sla.solve_triangular(LK, U, lower=True)         # a = (L_K^-1 U)^T W_top
         Ct[n:, self.r:] = sla.solve_triangular(LM, U, lower=True)         # b^H = (L_M^-1 U)^T W_bot
         Ct[1:] = dormqr("L", "T", ht[1:, :-1], tau, Ct[1:], lwork=64 * 2 * self.r)[0]     # Q^T C^T
-        band = np.zeros((2, n2))
-        band[0, 1:] = e                                                    # J in upper band storage
-        nu, V = sla.eig_banded(band, lower=False, check_finite=False)
-        keep = nu > 0
-        nu = nu[keep]
+        # J has a zero diagonal: with x = v[0::2], y = v[1::2], J v = nu v reads L y = nu x, L^T x = nu y
+        # for the n x n lower bidiagonal L (diagonal e[0::2], sub-diagonal e[1::2]), so the positive
+        # eigenpairs of J are the singular triplets of L, v = (u, w) / sqrt 2 interleaved (Golub-Kahan):
+        # an n x n SVD instead of the 2n x 2n tridiagonal eigenproblem.
+        L = np.diag(e[0::2]) + np.diag(e[1::2], -1)
+        Uu, sv, Vt = sla.svd(L, lapack_driver="gesdd", check_finite=False)
+        order = np.argsort(sv, kind="stable")
+        keep = order[sv[order] > 0]
+        nu = sv[keep]
         d = np.array([1.0, 1j, -1.0, -1j])[np.arange(n2) % 4]                 # D = diag(i^k)
-        P = (Ct.T * d[None, :]) @ V[:, keep]                               # C W, (2 r, n)
+        CD = Ct.T * d[None, :]
+        P = (CD[:, 0::2] @ Uu[:, keep] + CD[:, 1::2] @ Vt[keep].T) * np.sqrt(0.5)   # C W, (2 r, n)
         self.nu = nu
         self.lam = 1j * nu                                                 # eigenvalues of P(s), Im > 0
         a, b = P[:self.r], P[self.r:].conj().T                             # (r, n), (n, r)

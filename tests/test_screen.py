@@ -1,7 +1,8 @@
 """The screened global stage (``hybrid_minimize(..., screen=...)``) changes the cost, never the result.
 
 ``screen`` lets the differential evolution reject a trial from a cheap lower bound of its objective
-(the peak over a subset of the speeds, or over the band's edge temperatures) instead of its exact
+(the peak over a subset of the speeds, or over the band's edge temperatures, then over every speed
+around that peak) instead of its exact
 value. Since DE only keeps exact values, the optimum, its value and the evaluation counts must be the
 same bit for bit as without ``screen`` -- checked here against the unscreened run on the paper's
 objectives (nominal, sag-penalised, four-variable and band), and the lower bounds checked against the
@@ -59,6 +60,25 @@ def test_screen_bounds_are_lower_bounds(band):
     assert np.array_equal(v[ok], exact[ok])                 # exact where flagged
     assert np.all(v[~ok] > ceiling[~ok]) and np.all(v[~ok] <= exact[~ok])   # else a lower bound above the ceiling
     assert (~ok).sum() > 20                                  # ... and the screen does reject cheaply
+
+
+@pytest.mark.parametrize("band", [False, True])
+def test_second_stage_proves_rejections_a_hair_above_the_ceiling(band):
+    """The screens' second stage (every grid speed around the coarse peak, at the band's highest coarse
+    temperature) finds the exact peak of almost every design: a trial 1e-9 above its ceiling -- a late
+    generation of the differential evolution -- is rejected without its exact value, by a bound that is
+    that value bit for bit and never above it."""
+    f = design.band_objective("commercial") if band else results.objective("commercial")
+    rng = np.random.default_rng(1)
+    b = f.bounds
+    X = b[:, :1] + (b[:, 1:] - b[:, :1]) * rng.random((3, 200))
+    exact = f.batch(X)
+    ceiling = exact * (1.0 - 1e-9)
+    v, ok = f.screen(X, ceiling)
+    assert np.array_equal(v[ok], exact[ok])
+    assert np.all(v[~ok] > ceiling[~ok]) and np.all(v[~ok] <= exact[~ok])
+    assert (~ok).mean() > 0.9                # the strided first stage alone mostly lies below such a ceiling
+    assert np.mean(v[~ok] == exact[~ok]) > 0.9
 
 
 def test_a_screen_that_cannot_prove_a_rejection_is_overruled():

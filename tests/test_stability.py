@@ -244,7 +244,10 @@ def test_undamped_limit_equals_auxiliary_campbell_crossings(rpm):
     m = complex_modes(system, rpm * RPM, f_max)
     assert m.complete and len(m) >= 6
     assert np.max(np.abs(m.damping_ratio)) <= 1e-10
-    ref = natural_frequencies_fd(system, rpm * RPM, 2 * np.pi * 1.05 * f_max, n_modes=14, n_trial=120)
+    # the auxiliary-Campbell scan on 40 trial frequencies (each crossing is then refined, so the grid sets
+    # only which crossings are seen: a missed one fails the count below; 120 trials found the same 8 / 7
+    # frequencies to 1e-11 and cost three times as much)
+    ref = natural_frequencies_fd(system, rpm * RPM, 2 * np.pi * 1.05 * f_max, n_modes=14, n_trial=40)
     ref = ref[ref <= 2 * np.pi * f_max]
     assert len(ref) == len(m)
     assert rel(m.eigenvalues.imag, ref) <= 1e-7

@@ -300,8 +300,11 @@ class BandObjective:
         """(values, exact) for a population X (3, P) against ceilings [m] (P,), for
         :func:`rotorlib.optimize.hybrid_minimize`: the worst peak over the band is at least the peak at
         either band edge (both are coarse-grid temperatures) over every
-        ``rotorlib.paper.objective.SCREEN_STRIDE``-th grid speed; a design whose bound exceeds its
-        ceiling keeps that bound (``exact`` False), the others get :meth:`batch`'s exact worst peak.
+        ``rotorlib.paper.objective.SCREEN_STRIDE``-th grid speed; where that does not exceed the ceiling,
+        the peak at each coarse-grid temperature over those speeds, and at the highest of them over
+        every grid speed around its peak, is a second (the coarse grid is part of the worst case). A
+        design whose bound exceeds its ceiling keeps that bound (``exact`` False), the others get
+        :meth:`batch`'s exact worst peak.
 
         Examples
         --------

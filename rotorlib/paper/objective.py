@@ -292,8 +292,11 @@ class SupportObjective:
     def screen(self, X, ceiling):
         """(values, exact) for a population X (3, P) against ceilings [m] (P,), for
         :func:`rotorlib.optimize.hybrid_minimize`: the peak over every ``SCREEN_STRIDE``-th grid speed
-        is a lower bound of the peak; a design whose bound exceeds its ceiling keeps that bound
-        (``exact`` False), the others get :meth:`batch`'s exact peak.
+        is a lower bound of the peak; where it does not exceed the ceiling, the peak over every grid
+        speed within ``SCREEN_STRIDE`` steps of that coarse peak is a second, usually exact, one (a late
+        generation's trial a hair above its ceiling is rejected from 2 x SCREEN_STRIDE + 1 speeds).
+        A design whose bound exceeds its ceiling keeps that bound (``exact`` False), the others get
+        :meth:`batch`'s exact peak.
 
         Examples
         --------

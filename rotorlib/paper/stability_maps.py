@@ -186,14 +186,17 @@ def _cached_map(case, kind, n_speeds, max_rpm, f_max_hz, design_override=None):
     onset = f_on = w_on = None
     for a, b, fa, fb in zip(speeds[:-1], speeds[1:], lds[:-1], lds[1:]):
         if fa > 0 >= fb:
-            calls = [0]
+            seen = {}          # brentq returns a speed it has evaluated: its modes are not solved again
 
             def g(v):
-                calls[0] += 1
-                return _least(_modes(s, v, f_max_hz))[0]
+                seen[float(v)] = lo = _least(_modes(s, v, f_max_hz))
+                return lo[0]
             onset = float(brentq(g, a, b, xtol=ONSET_XTOL_RPM))
-            ld_on, f_on, w_on = _least(_modes(s, onset, f_max_hz))
-            n_eval += calls[0] + 1
+            n_eval += len(seen)
+            if onset not in seen:
+                seen[onset] = _least(_modes(s, onset, f_max_hz))
+                n_eval += 1
+            ld_on, f_on, w_on = seen[onset]
             min_ld = min(min_ld, ld_on)
             break
     if onset is None and lds[0] <= 0:
