@@ -408,9 +408,11 @@ def band_validation(case, material_name=None, band_K=None, n_designs=128, n_dens
     if len(extra):
         X = np.concatenate([X, np.asarray(extra, dtype=float).reshape(-1, 3).T], axis=1)
     Td = np.linspace(*F.band, n_dense)
+    GA = F.GA_at(Td)                                               # (n_dense, nf)
     dense = np.empty((X.shape[1], n_dense))
-    for k, T in enumerate(Td):
-        dense[:, k] = F._peaks(X, F.GA_at(T).repeat(X.shape[1], 0))
+    for a in range(0, X.shape[1], 2):          # blocks of designs x temperatures that stay in cache
+        for k in range(0, n_dense, 16):
+            dense[a:a + 2, k:k + 16] = F._peaks(X[:, a:a + 2], GA[None, k:k + 16])
     ref = dense.max(axis=1)
     got, _ = F.worst(X)
     coarse = F._coarse(X).max(axis=1)
