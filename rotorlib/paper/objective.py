@@ -16,8 +16,8 @@ BATCH_CHUNK = 256  #: designs per block in SupportObjective.batch (memory ~ BATC
 SCREEN_STRIDE = 8  #: every SCREEN_STRIDE-th grid speed: the lower bound of :meth:`SupportObjective.screen`
 _DESIGN_LOW = np.array([checks.LIMITS["m"][0], checks.LIMITS["m"][0], checks.LIMITS["kg"][0]])   #: h1, h2, m
 _DESIGN_HIGH = np.array([checks.LIMITS["m"][1], checks.LIMITS["m"][1], checks.LIMITS["kg"][1]])
-_AREA_DESIGN_LOW = np.append(_DESIGN_LOW, checks.LIMITS["m^2"][0])     #: h1, h2, m, A
-_AREA_DESIGN_HIGH = np.append(_DESIGN_HIGH, checks.LIMITS["m^2"][1])
+_AREA_DESIGN_LOW = np.array([*_DESIGN_LOW, checks.LIMITS["m^2"][0]], dtype=float)     #: h1, h2, m, A
+_AREA_DESIGN_HIGH = np.array([*_DESIGN_HIGH, checks.LIMITS["m^2"][1]], dtype=float)
 REFERENCE_STIFFNESS = {"didactic": 1e7 * (1 + 0.2j), "commercial": 5e7 * (1 + 0.2j)}  #: N/m
 
 
