@@ -300,8 +300,11 @@ class BandObjective:
         """(values, exact) for a population X (3, P) against ceilings [m] (P,), for
         :func:`rotorlib.optimize.hybrid_minimize`: the worst peak over the band is at least the peak at
         either band edge (both are coarse-grid temperatures) over every
-        ``rotorlib.paper.objective.SCREEN_STRIDE``-th grid speed; a design whose bound exceeds its
-        ceiling keeps that bound (``exact`` False), the others get :meth:`batch`'s exact worst peak.
+        ``rotorlib.paper.objective.SCREEN_STRIDE``-th grid speed; where that does not exceed the ceiling,
+        the peak at each coarse-grid temperature over those speeds, and at the highest of them over
+        every grid speed around its peak, is a second (the coarse grid is part of the worst case). A
+        design whose bound exceeds its ceiling keeps that bound (``exact`` False), the others get
+        :meth:`batch`'s exact worst peak.
 
         Examples
         --------
@@ -318,7 +321,19 @@ class BandObjective:
         X = self._design(X)
         c = np.asarray(ceiling, dtype=float).reshape(X.shape[1])
         lb = self._peaks(X, self.GA[[0, -1]][None], stride=SCREEN_STRIDE).max(axis=1)   # (P,)
-        exact = ~(lb > c)
+        rest = np.flatnonzero(~(lb > c))
+        if rest.size:
+            # second stage: every coarse temperature on the strided grid, then every grid speed around
+            # the peak of the highest of them (each a peak at a coarse temperature: a lower bound)
+            Xr, f = X[:, rest], self.base
+            v, j = f._peak_fast(Xr[0][:, None, None], Xr[1][:, None, None], Xr[2][:, None, None], self.GA[None],
+                                stride=SCREEN_STRIDE, arg=True)                              # (P, nT)
+            k = np.argmax(v, axis=1)
+            i = np.arange(len(rest))
+            with np.errstate(invalid="ignore"):
+                w = f._window_peak(Xr, j[i, k] * SCREEN_STRIDE, SCREEN_STRIDE, GA=self.GA[k])
+                lb[rest] = np.maximum(lb[rest], np.maximum(v[i, k], w))
+        exact = ~(np.isfinite(lb) & (lb > c))
         v = lb.copy()
         if exact.any():
             v[exact] = self.batch(X[:, exact])
@@ -339,7 +354,7 @@ def _keys(case, material_name):
     if material_name is not None and (not isinstance(material_name, str) or material_name not in MATERIALS):
         checks.error(f"material_name must be None or one of the Table 4 materials {list(MATERIALS)}; "
                      f"got {material_name!r}")
-    return case, material_name
+    return case, results.default_material_as_none(case, material_name)
 
 
 def band_objective(case, material_name=None, band_K=None):
@@ -393,9 +408,11 @@ def band_validation(case, material_name=None, band_K=None, n_designs=128, n_dens
     if len(extra):
         X = np.concatenate([X, np.asarray(extra, dtype=float).reshape(-1, 3).T], axis=1)
     Td = np.linspace(*F.band, n_dense)
+    GA = F.GA_at(Td)                                               # (n_dense, nf)
     dense = np.empty((X.shape[1], n_dense))
-    for k, T in enumerate(Td):
-        dense[:, k] = F._peaks(X, F.GA_at(T).repeat(X.shape[1], 0))
+    for a in range(0, X.shape[1], 2):          # blocks of designs x temperatures that stay in cache
+        for k in range(0, n_dense, 16):
+            dense[a:a + 2, k:k + 16] = F._peaks(X[:, a:a + 2], GA[None, k:k + 16])
     ref = dense.max(axis=1)
     got, _ = F.worst(X)
     coarse = F._coarse(X).max(axis=1)
