@@ -4,6 +4,11 @@ out), and notebooks/conftest.py's timeout guard still fails a notebook that outl
 
 The guard's case is a notebook whose cells each finish inside the per-cell timeout but whose total
 does not (what a stalled cell looks like to nbclient: it passes after waiting out the timeout).
+
+Each pytest subprocess costs an interpreter with pytest's plugins (nbmake's nbformat alone takes ~2 CPU-s to
+import here), so each check runs as few as give its evidence: the markers are read from one ``--collect-only``
+run by a small plugin (``_PROBE``) that records the items pytest selected and the ones it deselected, with
+their markers.
 """
 import json
 import os
@@ -25,11 +30,54 @@ def _notebook(path, sleeps):
                     "display_name": "Python 3", "language": "python"}}, "nbformat": 4, "nbformat_minor": 5}))
 
 
+# a plugin for the pytest subprocesses: one JSON line per item -- selected (after every hook) or deselected
+# (pytest's -m, or tests/conftest.py's book hook) -- with its markers, into $ROTORLIB_PROBE_OUT
+_PROBE = """import json, os
+def _write(kind, items):
+    with open(os.environ["ROTORLIB_PROBE_OUT"], "a") as f:
+        for i in items:
+            f.write(json.dumps([kind, i.nodeid, sorted({m.name for m in i.iter_markers()})]) + "\\n")
+def pytest_deselected(items):
+    _write("deselected", items)
+def pytest_collection_finish(session):
+    _write("selected", session.items)
+"""
+
+
+def _probe(tmp_path, cmd, cwd, env):
+    """Run `cmd` (a pytest command line) with the _PROBE plugin: (completed process, {"selected": {nodeid:
+    markers}, "deselected": {nodeid: markers}})."""
+    (tmp_path / "probe").mkdir(exist_ok=True)
+    (tmp_path / "probe" / "rotorlib_probe.py").write_text(_PROBE)
+    out = tmp_path / "probe" / "items.jsonl"
+    out.unlink(missing_ok=True)
+    env = {**env, "ROTORLIB_PROBE_OUT": str(out),
+           "PYTHONPATH": os.pathsep.join([str(tmp_path / "probe"), env.get("PYTHONPATH", "")])}
+    r = subprocess.run([*cmd, "-p", "rotorlib_probe"], cwd=cwd, env=env, capture_output=True, text=True, timeout=240)
+    seen = {"selected": {}, "deselected": {}}
+    for line in (out.read_text().splitlines() if out.exists() else []):
+        kind, nodeid, marks = json.loads(line)
+        seen[kind][nodeid] = set(marks)
+    return r, seen
+
+
+def _pytest_cmd(tmp_path, *args):
+    """pytest on tmp_path/notebooks with notebooks/conftest.py and only the plugins the tiers need (nbmake, xdist):
+    the other installed plugins (hypothesis, pytest-benchmark, anyio, ...) would cost each process and its
+    xdist workers seconds of imports and play no part here (see _env)."""
+    return [sys.executable, "-m", "pytest", "-p", "nbmake.pytest_plugin", "-p", "xdist.plugin", "-p", "no:cacheprovider",
+            "--import-mode=importlib", "--nbmake", "-q", "-c", os.devnull, "--rootdir", str(tmp_path), *args,
+            str(tmp_path / "notebooks")]
+
+
+def _env():
+    # no entry-point plugins but those named with -p (the xdist workers inherit the variable and the -p options)
+    return {**os.environ, "PYTHONPATH": str(ROOT), "PYTEST_DISABLE_PLUGIN_AUTOLOAD": "1"}
+
+
 def _pytest(tmp_path, *args):
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    cmd = [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "--import-mode=importlib",
-           "--nbmake", "-q", "-c", os.devnull, "--rootdir", str(tmp_path), *args, str(tmp_path / "notebooks")]
-    return subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=240)
+    return subprocess.run(_pytest_cmd(tmp_path, *args), cwd=tmp_path, env=_env(), capture_output=True, text=True,
+                          timeout=240)
 
 
 @pytest.fixture
@@ -37,35 +85,43 @@ def nbdir(tmp_path):
     (tmp_path / "notebooks").mkdir()
     shutil.copy(ROOT / "notebooks" / "conftest.py", tmp_path / "notebooks" / "conftest.py")
     _notebook(tmp_path / "notebooks" / "quick.ipynb", [0])
-    _notebook(tmp_path / "notebooks" / "stalls.ipynb", [12, 12, 12])   # each cell < 30 s, total > 30 s
+    _notebook(tmp_path / "notebooks" / "stalls.ipynb", [4, 4, 4])   # each cell < 10 s, total > 10 s
     return tmp_path
 
 
 def test_timeout_guard_fails_a_slow_notebook_under_xdist(nbdir):
     pytest.importorskip("xdist")
-    # a generous limit: the quick notebook (kernel start included) must pass even on a loaded machine
-    r = _pytest(nbdir, "-n", "2", "--nbmake-timeout=30")
+    # the quick notebook (a kernel start and one empty cell, ~1.5 s idle) must pass even on a loaded machine:
+    # 10 s leaves room for a kernel start several times slower than idle; the slow one's cells (4 s each) are
+    # each well inside it, their total (12 s, plus its kernel start) is not
+    r = _pytest(nbdir, "-n", "2", "--nbmake-timeout=10")
     out = r.stdout + r.stderr
     assert r.returncode == 1, out
     assert "1 failed, 1 passed" in out, out
     assert "stalls.ipynb took" in out and "longer than the per-cell timeout" in out, out
+    assert "quick.ipynb took" not in out, out
 
 
 def test_not_slow_leaves_the_notebooks_out(nbdir):
-    r = _pytest(nbdir, "-n", "0", "-m", "not slow", "--collect-only")
+    """`-m "not slow"` deselects both notebooks, and they carry the ``notebook`` marker (what `-m notebook`
+    selects by): one collection, its items' markers read by the probe plugin."""
+    r, seen = _probe(nbdir, _pytest_cmd(nbdir, "-n", "0", "-m", "not slow", "--collect-only"), nbdir, _env())
     out = r.stdout + r.stderr
     assert "2 deselected" in out, out
-    r = _pytest(nbdir, "-n", "0", "-m", "notebook", "--collect-only")
-    assert "2 tests collected" in r.stdout + r.stderr, r.stdout + r.stderr
+    assert not seen["selected"], seen
+    assert sorted(n.rsplit("/", 1)[-1].split("::")[0] for n in seen["deselected"]) == ["quick.ipynb", "stalls.ipynb"], seen
+    assert all({"slow", "notebook"} <= marks for marks in seen["deselected"].values()), seen
 
 
-def _collected(*args):
-    """The node ids `pytest --collect-only` picks from tests/test_book.py with the repository's configuration."""
+def _collected(tmp_path, *args):
+    """(selected, deselected): the names of tests/test_book.py's tests that `pytest --collect-only` with the
+    repository's configuration selects and deselects (node ids without the file), and each one's markers."""
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     cmd = [sys.executable, "-m", "pytest", "--collect-only", "-q", "-n", "0", *args]
-    r = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=240)
+    r, seen = _probe(tmp_path, cmd, ROOT, env)
     assert r.returncode in (0, 5), r.stdout + r.stderr            # 5: nothing collected
-    return {line.split("::", 1)[1] for line in r.stdout.splitlines() if line.startswith("tests/test_book.py::")}
+    return tuple({n.split("::", 1)[1]: m for n, m in seen[k].items() if n.startswith("tests/test_book.py::")}
+                 for k in ("selected", "deselected"))
 
 
 class _Item:
@@ -100,15 +156,22 @@ def test_book_hook_keeps_the_book_only_when_asked():
 
 
 @pytest.mark.slow
-def test_the_book_runs_only_when_asked():
-    """With the repository's configuration: the book's tests are out of the default `pytest`, `-m book` runs them."""
+def test_the_book_runs_only_when_asked(tmp_path):
+    """With the repository's configuration: the book's tests are out of the default `pytest` -- deselected by
+    tests/conftest.py's hook, after collection, with the ``book`` marker on each -- and `-m book` selects exactly
+    them. One collection of the default run: the probe plugin sees what the hook deselects and the markers of
+    every item; `-m book` then selects by that marker (pytest's own -m, with the hook standing aside,
+    test_book_hook_keeps_the_book_only_when_asked)."""
     from tests import test_book as tb
     book_tests = {name for name in dir(tb) if name.startswith("test_")
                   and any(m.name == "book" for m in getattr(getattr(tb, name), "pytestmark", []))}
     assert len(book_tests) >= 4, book_tests          # the four build-reading tests of tests/test_book.py
-    default = _collected("tests/test_book.py")
-    assert default and not default & book_tests, default                 # the fast checks stay
-    assert _collected("-m", "book", "tests/test_book.py") == book_tests
+    selected, deselected = _collected(tmp_path, "tests/test_book.py")
+    assert selected and not set(selected) & book_tests, selected           # the fast checks stay
+    assert set(deselected) == book_tests, deselected                       # ... the book's are left out
+    assert all("book" in m for m in deselected.values()) and not any("book" in m for m in selected.values())
+    # what `-m book` selects: the items marked book, i.e. exactly the deselected ones
+    assert {n for n, m in {**selected, **deselected}.items() if "book" in m} == book_tests
 
 
 def test_every_slow_test_entry_names_a_test_function():
