@@ -2,7 +2,11 @@
 
 Expensive objects -- the paper systems, the direct (DOF-addition) responses on the 1000-speed
 grid and the didactic optimum -- are built once per session (per xdist worker) and shared by
-test_response, test_optimize and test_paper_cases.
+test_response, test_optimize and test_paper_cases. So are the two computations of the workbook's
+summary: ``report.summary()`` in this process (``model_summary_json``: test_readme's table,
+test_reproducibility) and the main job run by an installed wheel in a fresh process from another folder
+(``wheel``, ``installed_wheel``, ``wheel_main_job``: test_wheel, test_reproducibility); the tests that use them
+share one xdist group, so one worker computes each once.
 
 One hook, ``pytest_collection_modifyitems``, sorts the tests into tiers without editing the test
 files: every test of ``tests/test_browser.py`` (already marked ``browser``) and every test listed
@@ -11,10 +15,17 @@ in ``SLOW_TESTS`` is also marked ``slow``; notebooks/conftest.py marks the noteb
 tiers*). The book's tests (marked ``book``: they build the whole book) are left out of every run whose
 ``-m`` does not name ``book`` -- ``pytest -m book`` runs them.
 """
+import importlib.util
+import os
 import re
+import shutil
+import subprocess
 import sys
+import sysconfig
+import venv
 import warnings
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -79,12 +90,90 @@ def didactic_direct(didactic_systems, didactic_grid):
     return _DirectCache(didactic_systems, didactic_grid)
 
 
+# ------------------------------------------------------------------ the summary, computed in two processes
+@pytest.fixture(scope="session")
+def model_summary_json():
+    """``report.summary()`` computed in this test process, as the main job writes it (``report.summary_json``:
+    sorted keys, floats to the last bit). JSON text, immutable: ``json.loads`` it for the values."""
+    from rotorlib.paper import report
+    return report.summary_json(report.summary())
+
+
+_WHEEL_SKIP_TOP = {".git", ".venv", "venv", "build", "dist", "figures", "notebooks", ".hypothesis", ".pytest_cache"}
+_WHEEL_SKIP_ANY = {"__pycache__", ".ipynb_checkpoints"}
+
+
+def _wheel_ignore(directory, names):
+    top = Path(directory).resolve() == ROOT
+    return [n for n in names if n in _WHEEL_SKIP_ANY or n.endswith(".egg-info") or (top and n in _WHEEL_SKIP_TOP)]
+
+
+def run_checked(cmd, cwd, env=None, timeout=900):
+    """subprocess.run(cmd) that asserts a zero exit status and shows the command's output otherwise."""
+    res = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
+    assert res.returncode == 0, f"{' '.join(map(str, cmd))} failed ({res.returncode}):\n{res.stdout}\n{res.stderr}"
+    return res
+
+
+@pytest.fixture(scope="session")
+def wheel(tmp_path_factory):
+    """A wheel built from a clean copy of the sources (no stale build/ or egg-info)."""
+    tmp = tmp_path_factory.mktemp("wheel")
+    src = tmp / "src"
+    shutil.copytree(ROOT, src, ignore=_wheel_ignore)
+    cmd = [sys.executable, "-m", "pip", "wheel", "--no-deps", ".", "-w", str(tmp / "dist"), "-q"]
+    if all(importlib.util.find_spec(m) is not None for m in ("setuptools", "wheel")):
+        cmd[4:4] = ["--no-build-isolation", "--no-index"]    # offline: this environment's setuptools and wheel
+    run_checked(cmd, cwd=src)
+    wheels = sorted((tmp / "dist").glob("rotorlib-*.whl"))
+    assert len(wheels) == 1, wheels
+    return wheels[0]
+
+
+@pytest.fixture(scope="session")
+def installed_wheel(wheel, tmp_path_factory):
+    """The wheel installed (non-editable) into a fresh venv: ``python`` (the venv's), ``site`` (its
+    site-packages), ``work`` (an unrelated empty folder to run from), ``env`` (no PYTHONPATH, no user site) and
+    ``run(*args)`` (the venv's python with ``args`` in ``work`` with ``env``; asserts success).
+
+    The venv sees this environment's packages (numpy, scipy, pandas, matplotlib) through a plain path entry,
+    so nothing is downloaded; this environment's .pth files -- among them the editable install of this
+    checkout -- are not executed, so ``import rotorlib`` finds the wheel."""
+    tmp = tmp_path_factory.mktemp("installed")
+    env_dir = tmp / "venv"
+    venv.EnvBuilder(system_site_packages=True, with_pip=False).create(env_dir)
+    py = env_dir / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
+    site = Path(run_checked([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                            cwd=tmp).stdout.strip())
+    (site / "zz_parent_env.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    run_checked([sys.executable, "-m", "pip", "install", "--no-deps", "--no-index", "--target", str(site), str(wheel),
+                 "-q"], cwd=tmp)
+    work = tmp / "elsewhere"
+    work.mkdir()
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
+    env.update(MPLBACKEND="Agg", OPENBLAS_NUM_THREADS="1", PYTHONNOUSERSITE="1")
+    return SimpleNamespace(python=py, site=site, work=work, env=env,
+                           run=lambda *args: run_checked([str(py), *args], cwd=work, env=env))
+
+
+@pytest.fixture(scope="session")
+def wheel_main_job(installed_wheel):
+    """The folder that ``python -m rotorlib.paper --no-figures --no-timings --out X`` wrote (summary.json,
+    claims.md), run by the installed wheel's python from ``installed_wheel.work``: a fresh process."""
+    out = installed_wheel.work / "X"
+    installed_wheel.run("-m", "rotorlib.paper", "--no-figures", "--no-timings", "--out", str(out))
+    return out
+
+
+_SUMMARY_FIXTURES = {"model_summary_json", "wheel"}
+
+
 # tests (file::name, without parameters) that take several seconds each on the reference machine;
 # `pytest -m "not slow"` leaves them out. Chosen from two runs of `pytest -m "not slow" --durations=60`.
 # (Each took >= ~10 s there on a loaded machine, i.e. several seconds on a quiet one.) The full `pytest`
 # still runs them.
 SLOW_TESTS = frozenset({
-    "test_reproducibility.py::test_two_runs_of_main_job_give_identical_summary",
+    "test_reproducibility.py::test_two_processes_give_identical_summary",
     "test_wheel.py::test_installed_wheel_runs_the_main_job_from_elsewhere",
     "test_wheel.py::test_wheel_ships_the_data_and_every_package",
     "test_readme.py::test_readme_results_match_model",
@@ -128,9 +217,9 @@ SLOW_TESTS = frozenset({
 
 def pytest_collection_modifyitems(config, items):
     """Mark the browser tests, the book's tests and the tests in ``SLOW_TESTS`` as ``slow`` (the browser tests
-    share one xdist group, the book's another); leave the book's tests out unless asked
-    (:func:`_leave_out_the_book`); warn about a ``SLOW_TESTS`` entry that names no collected test
-    (renamed or removed)."""
+    share one xdist group, the book's another, the tests of the two summary computations a third); leave the
+    book's tests out unless asked (:func:`_leave_out_the_book`); warn about a ``SLOW_TESTS`` entry that names no
+    collected test (renamed or removed)."""
     seen, files = set(), set()
     for item in items:
         path = Path(str(item.fspath))
@@ -142,6 +231,9 @@ def pytest_collection_modifyitems(config, items):
         if item.get_closest_marker("browser"):
             # one xdist worker runs both browser tests (`--dist loadgroup`): one JupyterLab/voila at a time
             item.add_marker(pytest.mark.xdist_group("browser"))
+        if _SUMMARY_FIXTURES & set(getattr(item, "fixturenames", ())):
+            # one worker computes the in-process summary, builds and installs the wheel and runs its main job once
+            item.add_marker(pytest.mark.xdist_group("summary"))
         if item.get_closest_marker("book"):
             # one xdist worker builds the book once (a session fixture) and runs every test that reads it
             item.add_marker(pytest.mark.xdist_group("book"))

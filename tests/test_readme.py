@@ -1,4 +1,5 @@
 """The README's API example runs, and the README's results table matches the model."""
+import json
 import re
 from pathlib import Path
 
@@ -39,11 +40,10 @@ def _table_rows():
     return rows
 
 
-def test_readme_results_match_model():
-    from rotorlib.paper.report import summary
+def test_readme_results_match_model(model_summary_json):
     rows = _table_rows()
     assert len(rows) >= 8
-    s = summary()
+    s = json.loads(model_summary_json)          # report.summary() in this process (tests/conftest.py), every bit kept
     for key, shown in rows.items():
         val = s
         for part in key.split("."):

@@ -1,7 +1,14 @@
-"""Reproducibility: a seeded optimisation is bit-identical; two runs of the main job give
-byte-identical summary.json (the main job, ``python -m rotorlib.paper``)."""
-import subprocess
-import sys
+"""Reproducibility: a seeded optimisation is bit-identical; two independent processes give byte-identical
+summary.json.
+
+The two processes: this test process computes ``report.summary()`` from the source tree (tests/conftest.py's
+``model_summary_json``, which test_readme.py also reads), and the main job (``python -m rotorlib.paper``) runs in
+a fresh interpreter from the wheel installed in a fresh venv, started from an unrelated folder
+(``wheel_main_job``, which test_wheel.py also checks). Nothing is shared between them but the code: different
+interpreters, install locations, working directories, and what ran before in each (this process has run other
+tests first).
+"""
+import json
 
 import numpy as np
 
@@ -17,16 +24,10 @@ def test_seeded_optimisation_is_bit_identical():
     assert r1.nfev_global == r2.nfev_global and r1.nfev_local == r2.nfev_local
 
 
-def test_two_runs_of_main_job_give_identical_summary(tmp_path):
-    outs = []
-    for k in range(2):
-        d = tmp_path / f"run{k}"
-        subprocess.run([sys.executable, "-m", "rotorlib.paper", "--out", str(d), "--no-figures", "--no-timings"],
-                       check=True, capture_output=True, timeout=600)
-        outs.append((d / "summary.json").read_bytes())
-    assert outs[0] == outs[1]
-    import json
-    s = json.loads(outs[0])
+def test_two_processes_give_identical_summary(wheel_main_job, model_summary_json):
+    written = (wheel_main_job / "summary.json").read_bytes()
+    assert written == model_summary_json.encode()
+    s = json.loads(written)
     for key in ("roller", "roller_sheet"):
         assert set(s["didactic"][key]) >= {"peak_m", "peak_rpm"}
     assert set(s["didactic"]["ve"]["design"]) == {"h1_m", "h2_m", "m_kg"}
