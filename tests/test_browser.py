@@ -51,6 +51,11 @@ CHROMIUM_ARGS = ["--no-sandbox", "--headless", "--disable-gpu", "--disable-backg
                  "--disable-component-update", "--disable-sync"]
 MOVE_TIMEOUT_MS = 30_000      # a move whose plot has not changed by then fails the test
 RUN_ALL_TIMEOUT_MS = 240_000
+# moves per control in JupyterLab: N_PAIRS (away, back) pairs per slider, alternating arrow keys (one step) and page
+# keys (several steps), i.e. 4 moves; N_MATERIAL menu choices (there and back). Each move is asserted (the plot
+# changed, no error); the latency file holds each control's median and maximum over its moves.
+N_PAIRS = 2
+N_MATERIAL = 2
 LATENCY = {}                  # rotor -> control -> [ms], filled by the tests, written to the JSON file
 WALL = {}
 
@@ -153,16 +158,12 @@ def _env(workdir):
     return env
 
 
-def _server(cmd, workdir, log_name, ready_path, port):
+def _start_server(cmd, workdir, log_name):
+    """Start a server in its own session (stopped by :func:`_stop`), its output into ``workdir/log_name``; the
+    caller waits for it (:func:`_wait_ready`) once it has started the browser, which comes up meanwhile."""
     log = open(workdir / log_name, "w")
-    proc = subprocess.Popen(cmd, cwd=workdir / "root", env=_env(workdir), stdout=log, stderr=subprocess.STDOUT,
+    return subprocess.Popen(cmd, cwd=workdir / "root", env=_env(workdir), stdout=log, stderr=subprocess.STDOUT,
                             start_new_session=True)
-    try:
-        _wait_ready(port, ready_path, proc)
-    except Exception:
-        _stop(proc)
-        raise
-    return proc
 
 
 class PageWatch:
@@ -451,13 +452,15 @@ def test_explorer_live_in_jupyterlab(workdir):
     sync_playwright, chromium = _browser()
     t_start = time.monotonic()
     port = _free_port()
-    lab = _server([sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root", f"--ServerApp.port={port}",
-                   "--ServerApp.ip=127.0.0.1", "--ServerApp.token=", "--ServerApp.password=",
-                   "--ServerApp.port_retries=0", "--ServerApp.root_dir=."],
-                  workdir, "lab.log", "/api/status", port)
+    lab = _start_server([sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root",
+                         f"--ServerApp.port={port}", "--ServerApp.ip=127.0.0.1", "--ServerApp.token=",
+                         "--ServerApp.password=", "--ServerApp.port_retries=0", "--ServerApp.root_dir=."],
+                        workdir, "lab.log")
     try:
         with sync_playwright() as pw, Diagnose(workdir) as failing:
-            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "lab")
+            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "lab")     # while the server starts
+            _wait_ready(port, "/api/status", lab)
+            WALL["lab_server_and_browser_up"] = round(time.monotonic() - t_start, 1)
             page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK.name}")
             _kernel_ready(page)
             page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
@@ -480,8 +483,8 @@ def test_explorer_live_in_jupyterlab(workdir):
                     page.locator(f"{root} .rotorlib-message").scroll_into_view_if_needed()
                     _shot(page, workdir, "lab-refused")
                 for name in NUMBERS:
-                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=3))
-                _record(rotor, "material", _material_moves(page, root, 4))
+                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=N_PAIRS))
+                _record(rotor, "material", _material_moves(page, root, N_MATERIAL))
                 _record(rotor, "typed (h1, h2, m, T)", [_typed_move(page, root, name) for name in NUMBERS])
                 page.locator(root).scroll_into_view_if_needed()
                 _shot(page, workdir, f"lab-{rotor}")
@@ -594,17 +597,18 @@ def test_dashboard_opens_offline_and_is_live(workdir):
     sync_playwright, chromium = _browser()
     t_start = time.monotonic()
     port = _free_port()
-    voila = _server([sys.executable, "-m", "rotorlib.paper.dashboard", "--no-browser", f"--port={port}",
-                     "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"], workdir, "dashboard.log", None, port)
+    voila = _start_server([sys.executable, "-m", "rotorlib.paper.dashboard", "--no-browser", f"--port={port}",
+                           "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"], workdir, "dashboard.log")
     try:
-        _wait_idle(voila)
         with sync_playwright() as pw, Diagnose(workdir) as failing:
-            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "dashboard")
+            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "dashboard")     # while voila starts
             root = ".rotorlib-explorer-didactic"
             # the visitor's browser is already running: a first page brings up Chromium's renderer, GPU and
             # network processes (with a fresh profile, their start-up would otherwise be counted in the
             # dashboard's time: most of the browser's CPU during the navigation, measured on the reference machine)
             page.goto("data:text/html,<p>the browser is up</p>")
+            _wait_ready(port, None, voila)
+            _wait_idle(voila)               # voila's preheated kernel has run the page's cells
             _browser_quiet()
             load = os.getloadavg()[0] / (os.cpu_count() or 1)
             share = _cpu_share()

@@ -85,15 +85,15 @@ def nbdir(tmp_path):
     (tmp_path / "notebooks").mkdir()
     shutil.copy(ROOT / "notebooks" / "conftest.py", tmp_path / "notebooks" / "conftest.py")
     _notebook(tmp_path / "notebooks" / "quick.ipynb", [0])
-    _notebook(tmp_path / "notebooks" / "stalls.ipynb", [4, 4, 4])   # each cell < 10 s, total > 10 s
+    _notebook(tmp_path / "notebooks" / "stalls.ipynb", [3.5, 3.5, 3.5])   # each cell < 10 s, total > 10 s
     return tmp_path
 
 
 def test_timeout_guard_fails_a_slow_notebook_under_xdist(nbdir):
     pytest.importorskip("xdist")
     # the quick notebook (a kernel start and one empty cell, ~1.5 s idle) must pass even on a loaded machine:
-    # 10 s leaves room for a kernel start several times slower than idle; the slow one's cells (4 s each) are
-    # each well inside it, their total (12 s, plus its kernel start) is not
+    # 10 s leaves room for a kernel start several times slower than idle; the slow one's cells (3.5 s each) are
+    # each well inside it, their total (10.5 s, plus its kernel start) is not
     r = _pytest(nbdir, "-n", "2", "--nbmake-timeout=10")
     out = r.stdout + r.stderr
     assert r.returncode == 1, out
