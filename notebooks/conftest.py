@@ -19,10 +19,15 @@ from pathlib import Path
 import pytest
 
 
-# The slowest notebooks (README, *Run times*: measured alone), slowest first. pytest-xdist hands the items out in
-# collection order, so a 30 s notebook collected last would run alone on one core at the end of `pytest`.
-SLOW_FIRST = ("13_pareto_and_area", "12_design_for_service", "05_campbell", "15_run_up", "11_stability",
-              "09_commercial_rotor")
+# The slowest notebooks, slowest first: their durations in a full `pytest` (2 xdist workers, 2026-12-21:
+# 11 24.6 s, 09 23.0, 15 20.7, 07 17.2, 05 16.2, 02 15.7, 01 15.3, 16 14.3, 10 13.5, 12 13.3; the others <= 11 s
+# keep their file order). pytest-xdist (`--dist loadgroup`) hands out first the xdist groups of several tests
+# (tests/conftest.py: the browser tests, the summary's tests), then the single items in collection order, so a
+# 25 s notebook collected last would run alone on one core at the end of `pytest`; placed first, the ~1800
+# short items that follow fill both workers' tails. Re-sort from `pytest --durations=40` when a notebook changes.
+SLOW_FIRST = ("11_stability", "09_commercial_rotor", "15_run_up", "07_gep_response", "05_campbell",
+              "02_timoshenko_element", "01_viscoelastic_material", "16_oil_whip", "10_explorer",
+              "12_design_for_service")
 
 
 def _is_notebook(item):
