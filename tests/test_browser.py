@@ -463,9 +463,11 @@ def test_explorer_live_in_jupyterlab(workdir):
             WALL["lab_server_and_browser_up"] = round(time.monotonic() - t_start, 1)
             page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK.name}")
             _kernel_ready(page)
+            WALL["lab_page_and_kernel_up"] = round(time.monotonic() - t_start, 1)
             page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
             page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
             page.wait_for_selector(".jp-OutputArea-output:has-text('all checks passed')", timeout=RUN_ALL_TIMEOUT_MS)
+            WALL["lab_cells_run"] = round(time.monotonic() - t_start, 1)
             assert page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.error']").count() == 0
             for bad in ("Error displaying widget", "Model not found"):
                 assert page.get_by_text(bad).count() == 0, bad
