@@ -245,10 +245,13 @@ def _measure(page, root, ev, key, action, what):
     return page.evaluate("() => window.__rl.t1 - window.__rl.t0")
 
 
-def _unchanged(page, root, action, ms=1500):
-    """True if the canvas pixels stay unchanged for `ms` after `action`."""
+def _unchanged(page, root, action, answered, ms=750):
+    """True if the canvas pixels stay unchanged from `action` until `ms` after `answered()` returns (it waits for
+    the kernel's answer to the action). ExplorerUI.update sends a redraw before it resets the boxes, so a redraw
+    would be in the page when the answer is; `ms` gives the browser the frames to paint it."""
     page.evaluate(ARM_JS, [root, "keydown", "Enter"])
     action()
+    answered()
     page.wait_for_timeout(ms)
     changed = page.evaluate("() => { window.__rl.cancelled = true; return window.__rl.changed; }")
     return not changed
@@ -344,9 +347,11 @@ def _rejections(page, root):
         def act():
             box.fill(text)
             box.press("Enter")
-        assert _unchanged(page, root, act), f"{root}: typing {text!r} into {name} redrew the plot"
-        page.wait_for_function("([sel, v]) => document.querySelector(sel).value === v",
-                               arg=[f"{root} .rotorlib-{name}-box input", before], timeout=10_000)
+
+        def box_back():            # the kernel put the box back at the value in use
+            page.wait_for_function("([sel, v]) => document.querySelector(sel).value === v",
+                                   arg=[f"{root} .rotorlib-{name}-box input", before], timeout=10_000)
+        assert _unchanged(page, root, act, box_back), f"{root}: typing {text!r} into {name} redrew the plot"
         refused.append((name, expect))
         for n, e in refused:
             line = page.locator(f"{root} .rotorlib-message-{n}")
