@@ -1,6 +1,6 @@
 """python -m rotorlib.paper's task partition (rotorlib/paper/jobs.py): every figure is drawn exactly once,
-by one task, and the options are checked. (The full main job runs in tests/test_reproducibility.py and
-tests/test_wheel.py.)"""
+by one task, and the options are checked. (The main job itself runs once, from the installed wheel, in the
+``wheel_main_job`` fixture of tests/conftest.py that tests/test_reproducibility.py and tests/test_wheel.py share.)"""
 from concurrent.futures import Future
 
 import pytest
