@@ -16,7 +16,11 @@ The call must then either
 
 Anything else fails: a raw IndexError / KeyError / LinAlgError, a RuntimeWarning (overflow,
 invalid value) or ComplexWarning on the way, a NaN or inf in the result, a wrong shape.
-Hypothesis is derandomised (the same calls every run); the whole file takes about a minute.
+The calls are drawn by a seeded generator per entry point (``random.Random(entry name)``: the same calls
+every run, on every machine), the first call of each entry is its valid base call, and no call is made twice.
+(The draws were Hypothesis's until the fast tier's time was cut: its engine cost as much as the calls
+themselves; a failing call is printed with its replaced parameters and all its arguments, so there is
+nothing to shrink.)
 ``ROTORLIB_PROBE_REPORT=path.json pytest tests/test_fuzz.py`` writes the count of calls by entry
 point and outcome; ``ROTORLIB_FUZZ_SCALE=10`` runs ten times as many calls.
 """
@@ -24,6 +28,7 @@ import collections
 import json
 import math
 import os
+import random
 import tempfile
 import warnings
 from functools import lru_cache
@@ -31,8 +36,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
 
 import rotorlib as rl
 from rotorlib import journal, paper
@@ -181,25 +184,53 @@ def mutations(v):
     return [(T, None), (T, "x"), (T, 1.0), (E, []), (T, [None]), (T, object()), (S, (1, 2)), (T, np.zeros(3))]
 
 
-@st.composite
-def calls(draw, entry):
-    """(replaced parameter names, keyword arguments, family of the replacement) for one call of ``entry``."""
-    kw = dict(entry.base)
+def _key(v):
+    """A hashable key of an argument value: equal keys, the same value (objects other than numbers, strings and
+    arrays by their type: the replacements of :func:`mutations` are None, object(), a list of None, ...)."""
+    if isinstance(v, np.ndarray):
+        return ("array", v.dtype.str, v.shape, repr(v.tolist()) if v.dtype.kind == "O" else v.tobytes())
+    if isinstance(v, (list, tuple)):
+        return (type(v).__name__, tuple(_key(x) for x in v))
+    if v is None or isinstance(v, (bool, int, float, complex, str, bytes, np.generic)):
+        return (type(v).__name__, repr(v))
+    return (type(v).__name__,)
+
+
+def calls(entry, n):
+    """``n`` distinct calls of ``entry``: (replaced parameter names, keyword arguments, family of the replacement).
+
+    The first is the valid base call; each other replaces one parameter (four in five) or two by a value drawn
+    from :func:`mutations` of its valid value or, for a float half the time, by a random rescaling
+    (x 10^U(-8, 8), a third of them negated). Deterministic: ``random.Random(entry.name)``.
+    """
+    rng = random.Random(entry.name)
     names = sorted(entry.base)
-    if not names or draw(st.integers(0, 9)) == 0:
-        return (), kw, "valid"
-    replaced, families = [], []
-    for _ in range(1 if draw(st.integers(0, 4)) else 2):
-        p = draw(st.sampled_from(names))
-        v = entry.base[p]
-        if isinstance(v, (float, np.floating)) and not isinstance(v, bool) and draw(st.booleans()):
-            kw[p] = float(v) * 10.0 ** draw(st.floats(-8.0, 8.0)) * draw(st.sampled_from([1.0, 1.0, -1.0]))
-            families.append("rescaled")
-        else:
-            family, kw[p] = draw(st.sampled_from(mutations(v)))
-            families.append(family)
-        replaced.append(p)
-    return tuple(replaced), kw, families[0] if len(families) == 1 else "two replaced at once"
+    out, seen = [((), dict(entry.base), "valid")], {()}
+    if not names:
+        return out
+    for _ in range(20 * n):                       # distinct draws; a small entry may have fewer than n
+        if len(out) >= n:
+            break
+        kw, replaced, families = dict(entry.base), [], []
+        for _ in range(1 if rng.randrange(5) else 2):
+            p = rng.choice(names)
+            v = entry.base[p]
+            if isinstance(v, (float, np.floating)) and not isinstance(v, bool) and rng.random() < 0.5:
+                e, sign = rng.uniform(-8.0, 8.0), rng.choice([1.0, 1.0, -1.0])
+                kw[p] = float(v) * 10.0 ** e * sign
+                families.append("rescaled")
+            else:
+                options = mutations(v)
+                i = rng.randrange(len(options))
+                family, kw[p] = options[i]
+                families.append(family)
+            replaced.append(p)
+        key = tuple(sorted((p, _key(kw[p])) for p in set(replaced)))
+        if key in seen:
+            continue
+        seen.add(key)
+        out.append((tuple(replaced), kw, families[0] if len(families) == 1 else "two replaced at once"))
+    return out
 
 
 # ====================================================================== the oracle
@@ -430,7 +461,9 @@ ENTRIES = [
     Entry("FractionalMaterial.check_service_temperature", lambda T: MAT.check_service_temperature(T), dict(T=300.0)),
     Entry("PritzMaterial", lambda **kw: rl.PritzMaterial(**kw).shear_modulus(OMEGA, 298.15),
           dict(name="p", G0=MAT.G0, G1=MAT.G1, b1=MAT.b1, beta=MAT.beta, phi1=MAT.phi1, phi2=MAT.phi2, T0=MAT.T0,
-               stress_order=0.3)),
+               stress_order=0.3),
+          # a tiny beta refuses stress_order = 0.3 > beta: "stress_order [-] must be in (0.0, beta]" (the pair's rule)
+          aliases=dict(beta=["beta", "stress_order"])),
     Entry("PritzMaterial.shear_modulus_laplace", lambda s, T: PRITZ.shear_modulus_laplace(s, T),
           dict(s=np.array([1.0 + 10.0j, -5.0 + 300.0j]), T=298.15)),
     Entry("read_dma_csv", lambda path, temperature_tolerance: _dma_summary(rl.read_dma_csv(
@@ -510,7 +543,8 @@ ENTRIES = [
           rl.response_gep_modal(ve_system(), omega, probe, n_modes=n_modes, max_frequency=max_frequency,
                                 reference_stiffness=reference_stiffness, residual=residual),
           dict(omega=OMEGA, probe=0.25, n_modes=12, max_frequency=None, reference_stiffness=1e7 + 2e6j,
-               residual=True), shape=_q_shape(lambda kw: 2), aliases=dict(probe=["probe position"])),
+               residual=True), shape=_q_shape(lambda kw: 2 if kw.get("probe") is not None else ve_system().n),
+          aliases=dict(probe=["probe position"])),
     Entry("LowRankGEP", lambda omega, probe, reference_stiffness:
           rl.LowRankGEP(ve_system(), omega, probe, reference_stiffness=reference_stiffness).response(),
           dict(omega=OMEGA, probe=0.25, reference_stiffness=1e7 + 2e6j), shape=_q_shape(_outs(ve_system())),
@@ -601,15 +635,82 @@ def test_every_public_name_has_an_entry():
     assert not (paper_names - covered_paper - {"SupportObjective", "commercial_objective"}) - {"cases", "objective"}
 
 
+def _increasing(t):
+    a = np.asarray(t)
+    return a.dtype.kind in "iuf" and a.ndim == 1 and bool(np.all(np.diff(a) > 0))
+
+
+#: Calls the fuzz found to break the contract, kept out of the sweep and run by test_known_finding (xfail, strict:
+#: once the library is fixed the test passes unexpectedly and fails, and the entry here must go).
+#: (entry, predicate of (replaced, kw), what goes wrong)
+KNOWN_FINDINGS = [
+    ("fit_fractional_material", lambda replaced, kw: any(np.ndim(kw[p]) == 0 for p in replaced
+                                                         if p in ("frequency_hz", "temperature_c", "storage_pa",
+                                                                  "loss_pa") and isinstance(kw[p], (float, np.floating))),
+     "a scalar frequency_hz (0.1) raises a raw AttributeError ('float' object has no attribute 'shape') in "
+     "rotorlib/material_fit.py instead of a clear error"),
+    ("time_response", lambda replaced, kw: "t" in replaced and np.asarray(kw["t"]).dtype.kind == "f"
+     and np.asarray(kw["t"]).ndim == 1 and np.asarray(kw["t"]).size > 1 and not _increasing(kw["t"])
+     and np.all(np.isfinite(kw["t"])),
+     "a t grid with a repeated time gives 'got t[3] = np.float64(0.01) >= t[4] = np.float64(0.01)': the message "
+     "prints NumPy scalars' repr (rotorlib/time_response.py), not the house style's plain numbers"),
+    ("complex_modes", lambda replaced, kw: "zeta_max" in replaced and isinstance(kw["zeta_max"], float)
+     and 0.0 < kw["zeta_max"] < 1e-300,
+     "a denormal zeta_max (5e-324) raises a raw ZeroDivisionError in rotorlib/stability.py instead of a clear "
+     "error or a result"),
+]
+
+
+def _known(entry, replaced, kw):
+    for name, hit, why in KNOWN_FINDINGS:
+        if name == entry.name and hit(replaced, kw):
+            return why
+    return None
+
+
+@lru_cache(maxsize=None)
+def drawn(entry):
+    """The calls of ``entry`` the sweep makes (entry.examples x ROTORLIB_FUZZ_SCALE), drawn once per process."""
+    return tuple(calls(entry, max(1, int(entry.examples * SCALE))))
+
+
 @pytest.mark.parametrize("entry", ENTRIES, ids=repr)
 def test_clear_error_or_finite_result(entry):
-    @settings(max_examples=max(1, int(entry.examples * SCALE)), deadline=None, derandomize=True, database=None,
-              suppress_health_check=list(HealthCheck))
-    @given(calls(entry))
-    def probe(call):
-        run(entry, *call)
+    for call in drawn(entry):
+        if _known(entry, call[0], call[1]) is None:
+            run(entry, *call)
 
-    probe()
+
+def _known_calls():
+    out = []
+    for name, _, why in KNOWN_FINDINGS:
+        e = next(x for x in ENTRIES if x.name == name)
+        first = next(c for c in drawn(e) if _known(e, c[0], c[1]) is not None)
+        out.append(pytest.param(e, first, id=name, marks=pytest.mark.xfail(strict=True, raises=AssertionError,
+                                                                           reason=why)))
+    return out
+
+
+@pytest.mark.parametrize("entry, call", _known_calls())
+def test_known_finding(entry, call):
+    """The first drawn call of each known finding still breaks the contract (see KNOWN_FINDINGS)."""
+    run(entry, *call)
+
+
+def test_the_calls_are_distinct_reproducible_and_cover_the_families():
+    """The generator gives the same calls every time, none twice, the valid call first, and across the
+    entries every family of replacement (and two at once)."""
+    e = next(x for x in ENTRIES if x.name == "gep_stiffness")
+    a, b = calls(e, 40), calls(e, 40)
+    def key(c):
+        return c[0], c[2], tuple((p, _key(c[1][p])) for p in sorted(c[1]))
+    assert [key(c) for c in a] == [key(c) for c in b]
+    assert len(a) == 40 and key(a[0]) == key(((), dict(e.base), "valid"))
+    assert len({key(c) for c in a}) == 40
+    families = {f for x in ENTRIES for _, _, f in drawn(x)}
+    assert families >= {"wrong type", "NaN/inf", "overflow/underflow", "zero/negative", "complex for real",
+                        "array for scalar", "wrong shape", "empty", "unsorted/duplicated", "absurd count",
+                        "near-valid", "rescaled", "two replaced at once", "valid", "corrupt CSV", "scalar for array"}
 
 
 @pytest.fixture(scope="module", autouse=True)

@@ -14,6 +14,10 @@ from rotorlib.pritz import PritzMaterial
 
 N_SEEDS = 10   # per material here (20 trials a parameter); the 200-seed figure is measured by rotorlib.bench.fit.coverage
 
+# one xdist worker runs the whole module, so its module fixtures (the four fits of the real data set: several
+# seconds) are built once, not once per worker that happens to receive one of their tests
+pytestmark = pytest.mark.xdist_group("material_fit")
+
 
 @pytest.fixture(scope="module")
 def trips():
@@ -124,8 +128,8 @@ def test_model_free_shifts_agree_with_wlf_above_tg(real_fits):
     assert np.all(np.diff(data) < 0) and data[0] - data[-1] > 4.0
 
 
-def test_same_answer_from_any_seed(real):
-    a = fit_fractional_material(real, model="five", temperature_range_c=(20.0, 100.0), seed=0)
+def test_same_answer_from_any_seed(real, real_fits):
+    a = real_fits[("five", (20.0, 100.0))]          # the default seed, 0
     b = fit_fractional_material(real, model="five", temperature_range_c=(20.0, 100.0), seed=7)
     for k in a.parameters:
         assert b.parameters[k] == pytest.approx(a.parameters[k], rel=1e-5)
@@ -212,14 +216,25 @@ def test_complex_modes_with_a_five_parameter_sheet():
     assert np.all(c.damping_ratio > 0)
 
 
-def test_bench_fit_section():
+def test_bench_fit_section(real_fits, monkeypatch):
+    """The bench's fit section is registered, times both models on the whole real data set and reports them.
+    The fits themselves are this module's (the same calls: the whole file, default seed); run_fit's own
+    docstring example runs the real fits inside run_fit."""
     from rotorlib import bench
-    from rotorlib.bench.fit import format_fit, run_fit
+    from rotorlib.bench import fit as bench_fit
     assert "fit" in bench.section_names()
-    r = run_fit(runs=1)
+    calls = []
+
+    def fit_again(df, model="four", **kw):
+        calls.append((len(df), model, kw))
+        return real_fits[(model, None)]
+    monkeypatch.setattr(bench_fit, "fit_fractional_material", fit_again)
+    r = bench_fit.run_fit(runs=1)
+    assert calls == [(210, "four", {}), (210, "five", {})]
     assert r["n_points"] == 210 and r["four_s"] > 0 and r["five_s"] > 0
-    assert r["five_rms_log10"] < r["four_rms_log10"]
-    assert "five-parameter" in format_fit(r)
+    assert r["four_rms_log10"] == real_fits[("four", None)].rms_log10
+    assert r["five_rms_log10"] == real_fits[("five", None)].rms_log10 < r["four_rms_log10"]
+    assert "five-parameter" in bench_fit.format_fit(r)
 
 
 def test_explorer_takes_a_fitted_material(real_fits):

@@ -243,7 +243,9 @@ def test_stored_area_for_sag_is_the_models():
 
 
 def test_stored_campbell_surface_is_the_models():
-    """Fig. 5's surface: its grids are the figure's, and two rows (0 and 3000 rpm) recomputed equal the stored ones."""
+    """Fig. 5's surface: its grids are the figure's, and two rows (0 and 3000 rpm) recomputed at every third trial
+    frequency (12 of 36, both ends of the grid among them) equal the stored ones. Each point is an independent
+    modal analysis at its (spin, trial frequency), so a subset of columns is recomputed exactly as in the full row."""
     from rotorlib.modal import campbell_surface
     from rotorlib.paper import cases
     from rotorlib.paper.figures.campbell import FIG5_SPINS_RPM, FIG5_TRIAL_HZ
@@ -252,11 +254,12 @@ def test_stored_campbell_surface_is_the_models():
     np.testing.assert_allclose(surf.spins, rpm_to_rad_s(FIG5_SPINS_RPM), rtol=1e-12)
     np.testing.assert_allclose(surf.trial_omegas, hz_to_rad_s(FIG5_TRIAL_HZ), rtol=1e-12)
     s_ve = cases.system("didactic", "ve", design=tuple(_value("optimum.didactic.Butylic").x))
+    cols = np.unique(np.r_[np.arange(0, len(surf.trial_omegas), 3), len(surf.trial_omegas) - 1])
     for rpm in (0.0, 3000.0):
         i = int(np.argmin(np.abs(FIG5_SPINS_RPM - rpm)))
-        row = campbell_surface(s_ve, surf.spins[i:i + 1], surf.trial_omegas)
-        np.testing.assert_allclose(row.frequencies[0], surf.frequencies[i], rtol=1e-9)
-        assert list(row.whirl[0].ravel()) == list(np.asarray(surf.whirl[i]).ravel())
+        row = campbell_surface(s_ve, surf.spins[i:i + 1], surf.trial_omegas[cols])
+        np.testing.assert_allclose(row.frequencies[0], surf.frequencies[i][cols], rtol=1e-9)
+        assert list(row.whirl[0].ravel()) == list(np.asarray(surf.whirl[i])[cols].ravel())
 
 
 @pytest.mark.parametrize("case", ["didactic", "commercial"])

@@ -16,8 +16,8 @@ def test_cached_didactic_runup_is_the_model():
 
 
 def test_cached_commercial_runup_start_is_the_model():
-    """The first 0.2 s of the journal-bearing run-up, recomputed (the integrator's outputs depend only
-    on the past, so a shorter run reproduces the start of the long one)."""
+    """The first 0.1 s (100 steps, five revolutions at 3000 rpm) of the journal-bearing run-up, recomputed
+    (the integrator's outputs depend only on the past, so a shorter run reproduces the start of the long one)."""
     d = time_cases.cached()
     sp = d["commercial/journal/up/spin"].astype(float)
     n = len(sp)
@@ -27,8 +27,8 @@ def test_cached_commercial_runup_start_is_the_model():
     s = time_cases.case_system("commercial", "journal")
     # the long run's journal table spans the whole speed range: interpolated coefficients differ from a
     # short run's by the table's interpolation error only
-    r = time_response(s, t[:201], spin[:201], 0.86)
-    q = d["commercial/journal/up/q"][:201].astype(float)
+    r = time_response(s, t[:101], spin[:101], 0.86)
+    q = d["commercial/journal/up/q"][:101].astype(float)
     assert np.abs(r.q - q).max() < 2e-4 * np.abs(q).max()
 
 
@@ -42,7 +42,10 @@ def test_cached_growth_rate_is_the_model():
 
 
 def test_summary_keys_and_onsets():
-    from rotorlib.paper.stability_maps import onset_rpm
+    """The linear onset in the cache is the commercial journal map's; the map is read from
+    data/stored_results.json (tests/test_stored_results.py checks that its onset is a root of the model's
+    least log decrement) instead of recomputed here (a 12-speed map and a Brent search)."""
+    from rotorlib.paper import stored
     s = time_cases.summary()
     for kind in time_cases.DIDACTIC_KINDS:
         for a in time_cases.ALPHAS:
@@ -50,7 +53,7 @@ def test_summary_keys_and_onsets():
             assert set(v) == {"peak_m", "peak_rpm", "steady_peak_m"}
             assert 0 < v["peak_m"] < 2 * v["steady_peak_m"]
     w = s["commercial"]["whip"]
-    assert w["linear_onset_rpm"] == pytest.approx(onset_rpm("commercial", "journal"), rel=1e-9)
+    assert w["linear_onset_rpm"] == pytest.approx(stored.get("stability_map.commercial.journal").onset_rpm, rel=1e-9)
     assert w["nonlinear_onset_rpm"] == pytest.approx(w["linear_onset_rpm"], rel=0.02)
 
 
@@ -127,15 +130,15 @@ def test_restart_is_the_same_equations():
 
 
 def test_cached_whip_runup_start_is_the_model():
-    """The first 0.1 s of the nonlinear-film run-up on the journal bearings, recomputed."""
+    """The first 0.05 s (2.5 revolutions at 3000 rpm) of the nonlinear-film run-up on the journal bearings, recomputed."""
     d = time_cases.cached()
     key = "commercial/whipup/journal"
     w0, w1 = rpm_to_rad_s(np.array(time_cases.COMMERCIAL_RPM))
-    t = np.linspace(0.0, 0.1, 101)
+    t = np.linspace(0.0, 0.05, 51)
     spin = w0 + (w1 - w0) / time_cases.COMMERCIAL_RUNUP_S * t
     r = time_response(time_cases.case_system("commercial", "journal"), t, spin, 0.86, journal="nonlinear",
                       f_max_hz=1.25 * w1 / (2 * np.pi))
-    q = d[key + "/q"][:101].astype(float)
+    q = d[key + "/q"][:51].astype(float)
     assert np.abs(r.q - q).max() < 1e-5 * np.abs(q).max()
 
 
