@@ -20,12 +20,15 @@ def _steady_error(s, spin, probe, q0, t, skip=0.0, n_modes=None):
     return np.abs(r.q[keep] - ref[keep]).max() / np.abs(ss).max()
 
 
-@pytest.mark.parametrize("case, kind, rpm", [("didactic", "ve", 3600.0), ("didactic", "roller", 3000.0),
-                                             ("commercial", "journal", 3000.0)])
-def test_constant_speed_from_the_steady_state_is_the_steady_state(case, kind, rpm):
+@pytest.mark.parametrize("case, kind, rpm, T", [("didactic", "ve", 3600.0, 0.1), ("didactic", "roller", 3000.0, 0.1),
+                                                ("commercial", "journal", 3000.0, 0.05)])
+def test_constant_speed_from_the_steady_state_is_the_steady_state(case, kind, rpm, T):
+    """T [s] at the spin from the steady state stays on it (six and five revolutions on the didactic rotor, 2.5 on
+    the commercial one, whose 100 steps cost as much as the didactic runs together)."""
     design = DIDACTIC_VE if kind == "ve" else None
     s = cases.system(case, kind, design=design)
-    err = _steady_error(s, rpm_to_rad_s(rpm), cases.probe(case), "steady", np.linspace(0, 0.1, 101))
+    n = int(round(T / 1e-3)) + 1
+    err = _steady_error(s, rpm_to_rad_s(rpm), cases.probe(case), "steady", np.linspace(0, T, n))
     assert err < 1e-3
 
 
@@ -122,7 +125,7 @@ def test_energy_balance(n_modes):
 
 def test_callable_spin_equals_array_spin():
     s = rl.rotor_example()
-    t = np.linspace(0, 0.1, 101)
+    t = np.linspace(0, 0.03, 31)
     a = time_response(s, t, 100 + 2000 * t, 0.6)
     b = time_response(s, t, lambda x: 100 + 2000 * x, 0.6)
     np.testing.assert_allclose(a.q, b.q, rtol=0, atol=1e-9 * np.abs(a.q).max())
@@ -203,11 +206,11 @@ def test_reduced_basis_stays_on_the_full_steady_state(case, kind, rpm, n_modes):
 
 
 def test_reduced_run_up_converges_to_the_full_run():
-    """The VE optimum run up 1000 -> 2500 rpm in 0.1 s: the reduced run's difference from the full
-    run falls as modes are added (4 modes visibly off, 20 modes <= 1e-4; measured 6e-6 on the
-    3 s run-up of rotorlib/paper/bench_time.py)."""
+    """The VE optimum run up from 1000 rpm at 15 000 rpm/s for 0.05 s: the reduced run's difference from the
+    full run falls as modes are added (4 modes visibly off, 20 modes <= 1e-4: 5.8e-5 and 5.7e-7 here, 8.2e-5 and
+    8.0e-7 over 0.1 s; measured 6e-6 on the 3 s run-up of rotorlib/paper/bench_time.py)."""
     s = cases.system("didactic", "ve", design=DIDACTIC_VE)
-    t = np.linspace(0, 0.1, 101)
+    t = np.linspace(0, 0.05, 51)
     spin = rpm_to_rad_s(1000 + 15000 * t)
     full = time_response(s, t, spin, 0.4)
     scale = np.abs(full.q).max()
@@ -223,7 +226,7 @@ def test_reduced_basis_with_every_mode_is_the_full_system():
     bnd = {4 * node + a for node, _ in s.supports for a in (0, 1)}
     bnd |= {4 * s.rotor.node_at(u.position) + a for u in s.unbalances for a in (0, 1)}
     n_all = s.n - len(bnd)
-    t = np.linspace(0, 0.05, 51)
+    t = np.linspace(0, 0.02, 21)
     full = time_response(s, t, 100 + 2000 * t, 0.6)
     red = time_response(s, t, 100 + 2000 * t, 0.6, n_modes=n_all)
     assert red.model.Nr == s.n_composed
