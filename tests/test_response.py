@@ -87,8 +87,10 @@ def test_truncated_gep_accuracy(kind, didactic_systems, didactic_direct, didacti
     assert np.all(np.diff(errs) < 0), errs          # more modes, smaller error
     assert errs[0] > 1e-2                            # truncation genuinely costs accuracy ...
     assert errs[-1] < 1e-2                           # ... and 48 of 68 modes bring it under 1 %
-    full = response_gep_modal(s, didactic_grid, probe=PROBE, primary=prim)
-    assert relerr(full.q, ref.q) < 1e-8             # all modes: exact
+    # all modes: exact (on every 10th speed: each speed is solved on its own, and test_gep_all_modes_equals_dof_addition
+    # checks the whole grid with the default reference stiffness; all 68 modes cost as much as the rows above)
+    full = response_gep_modal(s, didactic_grid[::10], probe=PROBE, primary=prim)
+    assert relerr(full.q, ref.q[::10]) < 1e-8
 
 
 # -------------------------------------------------------------------------- forward whirl

@@ -79,8 +79,9 @@ def _small(supports):
                                            ("LinearBearing(1e-300)", [(0.05, rl.LinearBearing(1e-300)),
                                                                       (0.45, rl.LinearBearing(1e-300))])])
 def test_unrestrained_rotor_response_is_right_or_refused(name, supports):
-    """Above the stated least speed the response equals a 40-digit solve of the same equations; below
-    it the call is refused with a message that names omega, the least speed and why (no noise returned)."""
+    """Above the stated least speed the response equals a 40-digit solve of the same equations (at 3 x the least
+    speed, the worst conditioned, and at 300 rad/s); below it the call is refused with a message that names
+    omega, the least speed and why (no noise returned)."""
     system = _small(supports)
     with pytest.raises(ValueError, match=r"omega \[rad/s\] must be >= .* rigid-body motions unrestrained"):
         rl.response_direct(system, np.array([1e-3, 10.0]), probe=0.45)
@@ -90,7 +91,7 @@ def test_unrestrained_rotor_response_is_right_or_refused(name, supports):
     except ValueError as e:
         msg = str(e)
     least = float(msg.split(">= ")[1].split(" rad/s")[0])
-    for w in (3 * least, 10.0, 300.0):
+    for w in (3 * least, 300.0):
         got = rl.response_direct(system, np.array([w]), probe=0.45).q[0]
         Mc, Gc, Kc = system.composed_matrices(np.array([w]))
         Z = Kc[0] - w ** 2 * (Mc - 1j * Gc)

@@ -140,17 +140,26 @@ def test_shift_invert_equals_dense_general(general, spin, k):
     assert_same_modes(a, b, shapes=spin > 0)     # at zero spin planar modes have no whirl sense
 
 
-def test_auto_uses_shift_invert_on_the_general_rotor(general):
-    modal_analysis(general, 100.0, n_modes=6)
+def test_auto_uses_shift_invert_on_the_general_rotor(small_general):
+    """method='auto': shift-invert when n_modes is given and the state space is larger than AUTO_SHIFT_INVERT
+    (the general rotor on 16 elements, 2 N = 264; the 324-DOF one takes the same branch), dense for every mode
+    or below the threshold."""
+    assert 2 * small_general.n > modal.AUTO_SHIFT_INVERT
+    modal_analysis(small_general, 100.0, n_modes=6)
     assert modal._LAST["method"] == "shift-invert"
-    modal_analysis(general, 100.0)               # every mode: dense
+    modal_analysis(small_general, 100.0)         # every mode: dense
+    assert modal._LAST["method"] == "dense"
+    tiny = bench_general.general_system(n_elements=5)
+    assert 2 * tiny.n <= modal.AUTO_SHIFT_INVERT
+    modal_analysis(tiny, 100.0, n_modes=6)       # a small state space: dense
     assert modal._LAST["method"] == "dense"
 
 
-def test_degenerate_pairs_are_both_found(general):
+def test_degenerate_pairs_are_both_found(small_general):
     """Isotropic bearings at zero spin: every frequency is double (x and z planes). The block
-    Krylov space finds both copies; the shapes span the same planes as dense's."""
-    r = general.rotor
+    Krylov space finds both copies; the shapes span the same planes as dense's. (The general rotor on
+    16 elements: 132 DOFs, the same lowest pairs as on 40 elements; dense eig of the 324-DOF one costs 15 times more.)"""
+    r = small_general.rotor
     iso = RotorSystem(r, [(0.05, LinearBearing(2e7)), (0.95, LinearBearing(2e7))])
     a = modal_analysis(iso, 0.0, n_modes=6, method="shift-invert")
     assert modal._LAST["method"] == "shift-invert"
@@ -180,9 +189,10 @@ def test_free_free_rotor(general, spin):
         assert a.whirl[0] == "forward" and a.frequency_hz[0] < 0.2 * a.frequency_hz[1]
 
 
-def test_min_frequency_filter(general):
-    a = modal_analysis(general, 300.0, n_modes=6, min_frequency=2000.0, method="shift-invert")
-    b = modal_analysis(general, 300.0, n_modes=6, min_frequency=2000.0, method="dense")
+def test_min_frequency_filter(small_general):
+    a = modal_analysis(small_general, 300.0, n_modes=6, min_frequency=2000.0, method="shift-invert")
+    assert modal._LAST["method"] == "shift-invert"
+    b = modal_analysis(small_general, 300.0, n_modes=6, min_frequency=2000.0, method="dense")
     assert a.damped_frequency.min() > 2000.0
     assert_same_modes(a, b)
 

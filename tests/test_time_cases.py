@@ -81,9 +81,12 @@ def test_cached_limit_cycle_piece_is_the_model(start):
     r = time_response(time_cases.whip_system(), t, w, 0.86, q0=d[key + "/check_state"], journal="nonlinear", rtol=1e-5,
                       f_max_hz=time_cases.CYCLE_F_MAX_HZ)
     assert np.abs(r.q - q).max() < 1e-6 * np.abs(q).max()
-    # the runs' step (resolving CYCLE_F_MAX_HZ) against time_response's default step (1.25 x the spin frequency)
-    r = time_response(time_cases.whip_system(), t, w, 0.86, q0=d[key + "/check_state"], journal="nonlinear", rtol=1e-5)
-    assert r.step < 0.3 * (t[1] - t[0]) and np.abs(r.q - q).max() < 1e-3 * np.abs(q).max()
+    # the runs' step (resolving CYCLE_F_MAX_HZ) against time_response's default step (1.25 x the spin frequency),
+    # on the first piece (both pieces lie on the same cycle at the same speed: the second would repeat it)
+    if start == 0:
+        r = time_response(time_cases.whip_system(), t, w, 0.86, q0=d[key + "/check_state"], journal="nonlinear",
+                          rtol=1e-5)
+        assert r.step < 0.3 * (t[1] - t[0]) and np.abs(r.q - q).max() < 1e-3 * np.abs(q).max()
     # and the cached long run passes through the same points
     i = int(round(time_cases.CHECK_AT_S / time_cases.DT_OUT))
     np.testing.assert_allclose(d[key + "/q"][i:i + len(t)], q, rtol=0, atol=1e-6 * np.abs(q).max())

@@ -24,6 +24,10 @@ from rotorlib.units import celsius_to_kelvin, kelvin_to_celsius
 
 CASES = ("didactic", "commercial")
 
+# one xdist worker runs the whole module: the two explorers of the module fixture ``ui`` are built once each,
+# not once in every worker that receives one of their tests
+pytestmark = pytest.mark.xdist_group("widgets")
+
 
 # ------------------------------------------------------------------------ the pure state
 def test_state_shapes_and_physics():
