@@ -168,9 +168,10 @@ def _didactic_on(bearing):
 
 def test_auxiliary_campbell_crossings_equal_modes_for_undamped_supports():
     """Frequency-independent, undamped supports: every auxiliary-Campbell curve is flat, so the
-    crossings found by natural_frequencies_fd are exactly the state-space natural frequencies."""
+    crossings found by natural_frequencies_fd are exactly the state-space natural frequencies (10 trial
+    frequencies bracket them as 20 did: the crossings are refined by root finding, equal to 1e-10)."""
     s = _didactic_on(LinearBearing(2e7))
-    fd = natural_frequencies_fd(s, 0.0, max_frequency=2 * np.pi * 300, n_modes=4, n_trial=20)
+    fd = natural_frequencies_fd(s, 0.0, max_frequency=2 * np.pi * 300, n_modes=4, n_trial=10)
     ref = modal_analysis(s, 0.0, n_modes=4).damped_frequency
     np.testing.assert_allclose(fd, ref, rtol=1e-7)
 
@@ -180,7 +181,7 @@ def test_auxiliary_campbell_with_viscous_damping_is_an_approximation():
     c s by i W c: the lightly damped first pair still agrees to 1e-4, the second (support loss
     factor W c / k ~ 0.17) is shifted up by a few tenths of a percent. Measured bound, not a pin."""
     s = paper.system("didactic", "roller")
-    fd = natural_frequencies_fd(s, 0.0, max_frequency=2 * np.pi * 300, n_modes=4, n_trial=20)
+    fd = natural_frequencies_fd(s, 0.0, max_frequency=2 * np.pi * 300, n_modes=4, n_trial=10)
     ref = modal_analysis(s, 0.0, n_modes=4).damped_frequency
     err = fd / ref - 1
     assert np.all(np.abs(err[:2]) < 1e-4), err

@@ -309,6 +309,13 @@ def test_extreme_bearing_stiffness_agrees_across_routes(k):
     assert np.all(np.isfinite(modal_analysis(sys_, spin=1e-6).eigenvalues))
 
 
+@lru_cache(maxsize=None)
+def _paper_objective(case):
+    """The paper's objective of ``case``, built once per process (its construction costs more than the
+    evaluations below; evaluating it leaves it unchanged)."""
+    return paper.didactic_objective() if case == "didactic" else paper.commercial_objective()
+
+
 @pytest.mark.parametrize("case", ["didactic", "commercial"])
 @pytest.mark.parametrize("x", [
     (1e-9, 1e-9, 1e-6),       # 1 nm sheets, 1 ug tuning mass
@@ -317,7 +324,7 @@ def test_extreme_bearing_stiffness_agrees_across_routes(k):
     (1e-3, 1e-3, 1e-9),
 ])
 def test_extreme_designs_give_finite_objectives(case, x):
-    f = paper.didactic_objective() if case == "didactic" else paper.commercial_objective()
+    f = _paper_objective(case)
     v = f(x)
     assert math.isfinite(v) and v > 0
     vb = f.batch(np.array(x)[:, None])
