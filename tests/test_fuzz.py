@@ -18,9 +18,10 @@ Anything else fails: a raw IndexError / KeyError / LinAlgError, a RuntimeWarning
 invalid value) or ComplexWarning on the way, a NaN or inf in the result, a wrong shape.
 The calls are drawn by a seeded generator per entry point (``random.Random(entry name)``: the same calls
 every run, on every machine), the first call of each entry is its valid base call, and no call is made twice.
-(The draws were Hypothesis's until the fast tier's time was cut: its engine cost as much as the calls
-themselves; a failing call is printed with its replaced parameters and all its arguments, so there is
-nothing to shrink.)
+(The draws were Hypothesis's until the fast tier's time was cut: its engine took about two thirds of the
+file's time; a failing call is printed with its replaced parameters and all its arguments, so there is
+nothing to shrink.) Calls that break the contract and are known are listed in KNOWN_FINDINGS: left out of
+the sweep, each is run by test_known_finding as a strict xfail until the library is fixed.
 ``ROTORLIB_PROBE_REPORT=path.json pytest tests/test_fuzz.py`` writes the count of calls by entry
 point and outcome; ``ROTORLIB_FUZZ_SCALE=10`` runs ten times as many calls.
 """
