@@ -300,7 +300,7 @@ def test_display_offers_the_widget_and_a_still_for_static_renderings():
 
 def test_timings_are_measured():
     t = widgets.time_update(n=3)
-    r = widgets.time_redraw(n=2)
+    r = widgets.time_redraw(n=1)          # one redraw of each kind: measured, not a benchmark (python -m rotorlib.bench)
     assert 0 < t < 5.0 and 0 < r["blit"] < 5.0
 
 
