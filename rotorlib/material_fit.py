@@ -177,13 +177,16 @@ def _inputs(frequency_hz, temperature_c, storage_pa, loss_pa, modulus, isotherm)
         iso = df["isotherm"].to_numpy() if "isotherm" in df.columns and isotherm is None else isotherm
         return (df["frequency_hz"].to_numpy(float), df["temperature_k"].to_numpy(float),
                 df["storage_pa"].to_numpy(float), df["loss_pa"].to_numpy(float), modulus, iso)
-    f = checks.positive("frequency_hz", frequency_hz, "Hz")
-    t = checks.finite("temperature_c", temperature_c, "degC") + ZERO_CELSIUS
-    gs = checks.positive("storage_pa", storage_pa, "Pa")
-    gl = checks.positive("loss_pa", loss_pa, "Pa")
-    for n, v in (("temperature_c", t), ("storage_pa", gs), ("loss_pa", gl)):
-        if v.shape != f.shape or f.ndim != 1:
-            checks.fail(n, None, f"be a 1-D array of the shape of frequency_hz {f.shape}", checks.describe(v))
+    f = np.asarray(checks.positive("frequency_hz", frequency_hz, "Hz"), dtype=float)
+    if f.ndim != 1:
+        checks.fail("frequency_hz", "Hz", "be a 1-D array of the measured frequencies (or a DataFrame from "
+                    "read_dma_csv)", checks.describe(frequency_hz))
+    t = np.asarray(checks.finite("temperature_c", temperature_c, "degC"), dtype=float) + ZERO_CELSIUS
+    gs = np.asarray(checks.positive("storage_pa", storage_pa, "Pa"), dtype=float)
+    gl = np.asarray(checks.positive("loss_pa", loss_pa, "Pa"), dtype=float)
+    for n, v, given in (("temperature_c", t, temperature_c), ("storage_pa", gs, storage_pa), ("loss_pa", gl, loss_pa)):
+        if v.shape != f.shape:
+            checks.fail(n, None, f"be a 1-D array of the shape of frequency_hz {f.shape}", checks.describe(given))
     if np.any(t <= 0):
         checks.fail("temperature_c", "degC", "be > -273.15 (above absolute zero)", float(t.min() - ZERO_CELSIUS))
     return f, t, gs, gl, "shear" if modulus is None else modulus, isotherm

@@ -897,12 +897,16 @@ def count_points_estimate(f_min_hz: float, f_max_hz: float, zeta_max: float) -> 
     472
     >>> count_points_estimate(1.0, 500.0, 1e-5) > MAX_COUNT_POINTS      # refused by complex_modes
     True
+    >>> count_points_estimate(1.0, 500.0, 5e-324)                       # 1 + zeta_max / N_COUNT == 1
+    inf
 
     Notebook: 11_stability.ipynb
     """
     y_lo, y_hi = f_min_hz * (1 - MARGIN_F), f_max_hz * (1 + MARGIN_F)
-    per_edge = math.log(y_hi / y_lo) / math.log1p(zeta_max / N_COUNT)
-    return 2.0 * per_edge + 4.0 * N_COUNT
+    step = math.log1p(zeta_max / N_COUNT)
+    if step <= 0.0:           # zeta_max so small (a denormal) that 1 + zeta_max / N_COUNT rounds to 1
+        return math.inf
+    return 2.0 * math.log(y_hi / y_lo) / step + 4.0 * N_COUNT
 
 
 def complex_modes(system: RotorSystem, spin: float, f_max_hz: float, zeta_max: float = 0.5,

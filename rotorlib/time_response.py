@@ -607,7 +607,7 @@ def _check_times(t):
         checks.error(f"t [s] must be a 1-D array of at least 2 output times; got shape {t.shape}")
     if not np.all(np.diff(t) > 0):
         i = int(np.flatnonzero(np.diff(t) <= 0)[0])
-        checks.error(f"t [s] must be strictly increasing; got t[{i}] = {t[i]!r} >= t[{i + 1}] = {t[i + 1]!r}")
+        checks.error(f"t [s] must be strictly increasing; got t[{i}] = {float(t[i])!r} >= t[{i + 1}] = {float(t[i + 1])!r}")
     return t
 
 

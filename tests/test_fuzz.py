@@ -644,22 +644,7 @@ def _increasing(t):
 #: Calls the fuzz found to break the contract, kept out of the sweep and run by test_known_finding (xfail, strict:
 #: once the library is fixed the test passes unexpectedly and fails, and the entry here must go).
 #: (entry, predicate of (replaced, kw), what goes wrong)
-KNOWN_FINDINGS = [
-    ("fit_fractional_material", lambda replaced, kw: any(np.ndim(kw[p]) == 0 for p in replaced
-                                                         if p in ("frequency_hz", "temperature_c", "storage_pa",
-                                                                  "loss_pa") and isinstance(kw[p], (float, np.floating))),
-     "a scalar frequency_hz (0.1) raises a raw AttributeError ('float' object has no attribute 'shape') in "
-     "rotorlib/material_fit.py instead of a clear error"),
-    ("time_response", lambda replaced, kw: "t" in replaced and np.asarray(kw["t"]).dtype.kind == "f"
-     and np.asarray(kw["t"]).ndim == 1 and np.asarray(kw["t"]).size > 1 and not _increasing(kw["t"])
-     and np.all(np.isfinite(kw["t"])),
-     "a t grid with a repeated time gives 'got t[3] = np.float64(0.01) >= t[4] = np.float64(0.01)': the message "
-     "prints NumPy scalars' repr (rotorlib/time_response.py), not the house style's plain numbers"),
-    ("complex_modes", lambda replaced, kw: "zeta_max" in replaced and isinstance(kw["zeta_max"], float)
-     and 0.0 < kw["zeta_max"] < 1e-300,
-     "a denormal zeta_max (5e-324) raises a raw ZeroDivisionError in rotorlib/stability.py instead of a clear "
-     "error or a result"),
-]
+KNOWN_FINDINGS: list = []   # none open (the last three, found when the fuzz left Hypothesis, were fixed)
 
 
 def _known(entry, replaced, kw):
