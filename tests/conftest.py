@@ -211,6 +211,7 @@ SLOW_TESTS = frozenset({
     "test_bad_input.py::test_batch_memory_is_bounded_by_chunking",
     "test_time_response.py::test_sdof_reference_reproduces_lewis_asymptote",
     "test_time_response.py::test_energy_balance",
+    "test_typing.py::test_mypy_is_clean",             # 15 CPU-s with a cold cache (a fresh clone), 1 s warm
     "test_speed_paths.py::test_free_free_rotor",      # 4 s per spin at load 3 (2026-12-21, after the moves above)
 })
 
