@@ -174,6 +174,7 @@ _SUMMARY_FIXTURES = {"model_summary_json", "wheel"}
 # still runs them.
 SLOW_TESTS = frozenset({
     "test_reproducibility.py::test_two_processes_give_identical_summary",
+    "test_paper_main.py::test_the_stability_part_merged_in_is_the_whole_summary",   # shares the summary fixture
     "test_wheel.py::test_installed_wheel_runs_the_main_job_from_elsewhere",
     "test_wheel.py::test_wheel_ships_the_data_and_every_package",
     "test_readme.py::test_readme_results_match_model",

@@ -12,7 +12,8 @@ from rotorlib.paper.report import FIGURES
 
 
 def test_every_figure_is_drawn_by_exactly_one_task():
-    groups = list(jobs.SUMMARY_FIGURES) + list(jobs.CAMPBELL_FIGURES) + ["service_pareto"] + jobs.other_figures()
+    groups = (list(jobs.SUMMARY_FIGURES) + list(jobs.STABILITY_FIGURES) + list(jobs.CAMPBELL_FIGURES) + ["service_pareto"]
+              + jobs.other_figures())
     assert sorted(groups) == sorted(set(FIGURES) | set(SERVICE_FIGURES))
     assert len(groups) == len(set(groups))
     import rotorlib.paper.figures as figures
@@ -45,3 +46,15 @@ def test_jobs_must_be_positive(bad, capsys):
     with pytest.raises(SystemExit):
         main_job.main(["--jobs", bad, "--no-figures"])
     assert "--jobs must be >= 1" in capsys.readouterr().err
+
+
+def test_the_stability_part_merged_in_is_the_whole_summary(model_summary_json):
+    """The main job computes the summary's stability entries in another task and merges them in: the result must be
+    summary() itself (the same nested keys and values), and the part must hold only stability entries."""
+    from rotorlib.paper import report
+    part = report.stability_part()
+    rest = report.summary(stability=False)
+    assert "stability" not in rest["didactic"] and "instability_onset_rpm" not in rest["commercial"]["journal"]
+    assert report.summary_json(report.merge(rest, part)) == model_summary_json
+    assert set(part) == {"didactic", "commercial"} and set(part["didactic"]) == {"stability"}
+    assert set(part["commercial"]["journal"]) == {"instability_onset_rpm", "instability_mode_hz"}

@@ -2,8 +2,8 @@
 
 Writes the paper's figures fig01...fig12, the stability figures fig13-fig14 and the design-for-service
 figures service_*.png, claims.md and summary.json (SI; speeds in rpm) into DIR
-(default: ./figures, git-ignored), showing progress. The independent parts (summary, Campbell
-surface, the three Pareto fronts, the other figures: :mod:`rotorlib.paper.jobs`) run in ``--jobs``
+(default: ./figures, git-ignored), showing progress. The independent parts (summary, stability
+maps, Campbell surface, the three Pareto fronts, the other figures: :mod:`rotorlib.paper.jobs`) run in ``--jobs``
 processes (default: one per core, at most 4); the timing rows of claims.md are one more task,
 submitted last, so that it fills a worker that would otherwise wait for the others (it times
 single-threaded code inside one process; the other worker holds the other core).
@@ -51,12 +51,14 @@ def run(out, figures=True, n_jobs=1, step=print, timings=False):
     """Run the summary, (optionally) every figure and (optionally) the timing rows with ``n_jobs``
     processes; return ``(summary dict, timings dict or None)``.
 
-    The tasks are submitted longest first (summary, Campbell surface, Pareto fronts, other figures,
-    the timings); ``service_pareto`` is drawn as soon as the three fronts are back.
+    The tasks are submitted longest first (summary, stability maps, Campbell surface, Pareto fronts, other
+    figures, the timings); ``service_pareto`` is drawn as soon as the three fronts are back, and the
+    stability entries are put into the summary when both are back.
     """
     ex = _executor(n_jobs)
     try:
-        pending = {ex.submit(jobs.summary_task, str(out), figures): "summary"}
+        pending = {ex.submit(jobs.summary_task, str(out), figures): "summary",
+                   ex.submit(jobs.stability_task, str(out), figures): "stability"}
         if figures:
             pending[ex.submit(jobs.figures_task, str(out), list(jobs.CAMPBELL_FIGURES))] = "campbell"
             for case, area in sorted(jobs.FRONTS, key=lambda k: not k[1]):   # the 4-variable front (longest) first
@@ -65,7 +67,7 @@ def run(out, figures=True, n_jobs=1, step=print, timings=False):
                 pending[ex.submit(jobs.figures_task, str(out), chunk)] = "figures"
         if timings:
             pending[ex.submit(jobs.timings_task)] = "timings"
-        fronts, s, t = {}, None, None
+        fronts, s, t, part = {}, None, None, None
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for fut in done:
@@ -73,7 +75,10 @@ def run(out, figures=True, n_jobs=1, step=print, timings=False):
                 res = fut.result()
                 if kind == "summary":
                     s, drawn, t_sum = res
-                    step(f"summary (responses, optima, robust optima, stability maps) ({t_sum:.1f} s)")
+                    step(f"summary (responses, optima, robust optima) ({t_sum:.1f} s)")
+                elif kind == "stability":
+                    part, drawn, t_part = res
+                    step(f"stability maps ({t_part:.1f} s)")
                 elif kind == "front":
                     key, front, t_front = res
                     fronts[key] = front
@@ -92,7 +97,8 @@ def run(out, figures=True, n_jobs=1, step=print, timings=False):
                     drawn = res
                 for name, sec in drawn:
                     step(f"{name}.png ({sec:.1f} s)")
-        return s, t
+        from .report import merge
+        return merge(s, part), t
     finally:
         ex.shutdown(wait=True, cancel_futures=True)
 

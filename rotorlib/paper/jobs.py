@@ -5,8 +5,11 @@ Each task is a function of plain arguments that returns plain data (picklable), 
 cached per process (``functools.lru_cache`` in :mod:`rotorlib.paper.results`, ``design``,
 ``stability_maps``), so a figure goes into the task that already computed what it needs:
 
-* ``summary`` -- :func:`rotorlib.paper.report.summary` (the optima, the robust optima, the
-  stability maps), then the figures drawn from those caches (``SUMMARY_FIGURES``);
+* ``summary`` -- :func:`rotorlib.paper.report.summary` without its stability entries (the responses,
+  the optima, the robust optima), then the figures drawn from those caches (``SUMMARY_FIGURES``);
+* ``stability`` -- the stability maps and the summary's entries from them
+  (:func:`rotorlib.paper.report.stability_part`, put in with :func:`rotorlib.paper.report.merge`), then the
+  figures drawn from those maps (``STABILITY_FIGURES``);
 * ``campbell`` -- Fig. 5a-c, which share one Campbell surface;
 * ``front`` -- one Pareto front each (the three are independent), then ``service_pareto`` is
   drawn from the fronts the tasks returned;
@@ -25,9 +28,10 @@ from pathlib import Path
 
 from ..threads import single_threaded
 
-SUMMARY_FIGURES = ("fig13a_stability_didactic", "fig13b_stability_commercial", "fig13c_campbell_commercial",
-                   "fig14a_campbell_damping", "fig14b_root_locus_commercial", "service_band_sweep",
-                   "service_price_of_robustness", "service_strain")  #: figures drawn after the summary
+SUMMARY_FIGURES = ("service_band_sweep", "service_price_of_robustness",
+                   "service_strain")  #: figures drawn after the summary (from its robust optima)
+STABILITY_FIGURES = ("fig13a_stability_didactic", "fig13b_stability_commercial", "fig13c_campbell_commercial",
+                     "fig14a_campbell_damping", "fig14b_root_locus_commercial")  #: drawn after the stability maps
 CAMPBELL_FIGURES = ("fig05a_campbell", "fig05b_auxiliary_campbell", "fig05c_campbell_3d")  #: one surface
 FRONTS = (("didactic", False), ("commercial", False), ("commercial", True))  #: (case, area) of service_pareto
 DPI = 110  #: resolution of the PNG files [dots per inch]
@@ -99,10 +103,27 @@ def summary_task(out, with_figures=True):
     """
     from . import report
     t0 = time.perf_counter()
-    s = report.summary()
+    s = report.summary(stability=False)
     t_summary = time.perf_counter() - t0
     done = [draw(n, out) for n in SUMMARY_FIGURES] if with_figures else []
     return s, done, t_summary
+
+
+@single_threaded
+def stability_task(out, with_figures=True):
+    """The summary's stability entries (:func:`rotorlib.paper.report.stability_part`), then
+    ``STABILITY_FIGURES`` drawn from the stability maps it cached.
+
+    Returns
+    -------
+    (part, [(name, seconds), ...], seconds) : tuple
+    """
+    from . import report
+    t0 = time.perf_counter()
+    part = report.stability_part()
+    t_part = time.perf_counter() - t0
+    done = [draw(n, out) for n in STABILITY_FIGURES] if with_figures else []
+    return part, done, t_part
 
 
 @single_threaded
@@ -133,7 +154,7 @@ def other_figures():
     >>> "fig07_dof_vs_gep" in rest, "fig05a_campbell" in rest, "service_pareto" in rest
     (True, False, False)
     """
-    named = set(SUMMARY_FIGURES) | set(CAMPBELL_FIGURES) | {"service_pareto"}
+    named = set(SUMMARY_FIGURES) | set(STABILITY_FIGURES) | set(CAMPBELL_FIGURES) | {"service_pareto"}
     return [n for n in all_figures() if n not in named]
 
 

@@ -52,11 +52,53 @@ def _design(x):
 
 
 @single_threaded
-def summary():
+def summary(stability=True):
     """All headline numbers of the workbook as a nested dict (SI units; speeds in rpm).
 
     Deterministic: a second call (or run) gives the same JSON bytes.
+
+    Parameters
+    ----------
+    stability : bool
+        False: leave out the stability entries (:func:`stability_part`), which the main job computes
+        in another process and puts in with :func:`merge`; ``merge(summary(False), stability_part())``
+        is ``summary()``.
     """
+    out = _summary_without_stability()
+    return merge(out, stability_part()) if stability else out
+
+
+@single_threaded
+def stability_part():
+    """The entries of :func:`summary` that come from the stability maps (notebook 11): ``<case>.stability``
+    and the commercial journal bearings' onset of instability, as a nested dict in summary's layout."""
+    mj = stability_maps.stability_map("commercial", "journal")
+    ms = stability_maps.stability_map("commercial", "journal_sensitivity")
+    return _round({"didactic": {"stability": stability_maps.summary("didactic")},
+                   "commercial": {"stability": stability_maps.summary("commercial"),
+                                  "journal": {"instability_onset_rpm": mj.onset_rpm,
+                                              "instability_mode_hz": mj.onset_frequency_hz},
+                                  "journal_sensitivity": {"instability_onset_rpm": ms.onset_rpm,
+                                                          "instability_mode_hz": ms.onset_frequency_hz}}})
+
+
+def merge(out, part):
+    """``part``'s entries put into the nested dict ``out`` (in place, dicts merged key by key); returns ``out``.
+
+    Examples
+    --------
+    >>> merge({"a": {"x": 1}, "b": 2}, {"a": {"y": 3}})
+    {'a': {'x': 1, 'y': 3}, 'b': 2}
+    """
+    for k, v in part.items():
+        if isinstance(v, dict) and isinstance(out.get(k), dict):
+            merge(out[k], v)
+        else:
+            out[k] = v
+    return out
+
+
+def _summary_without_stability():
     out = {"units": "SI (m, kg, s, Hz for natural frequencies); speeds in rpm", "didactic": {}, "commercial": {}}
     d = out["didactic"]
     for kind in ("roller", "roller_sheet"):
@@ -87,14 +129,9 @@ def summary():
     sj = cases.system("commercial", "journal")
     c["journal"] = {"peak_x_m": px, "peak_x_rpm": rx, "peak_z_m": pz, "peak_z_rpm": rz,
                     "load_per_bearing_N": [float(v) for v in sj.weight_shares()]}
-    mj = stability_maps.stability_map("commercial", "journal")
-    c["journal"]["instability_onset_rpm"] = mj.onset_rpm
-    c["journal"]["instability_mode_hz"] = mj.onset_frequency_hz
     c["journal"]["bearing"] = {k: float(v) for k, v in cases.journal_data("commercial", "calibrated").items()}
     rs = results.probe_response("commercial", "journal_sensitivity")
-    ms = stability_maps.stability_map("commercial", "journal_sensitivity")
     c["journal_sensitivity"] = {"peak_x_m": results.peak(rs, 0)[0], "peak_z_m": results.peak(rs, 1)[0],
-                                "instability_onset_rpm": ms.onset_rpm, "instability_mode_hz": ms.onset_frequency_hz,
                                 "bearing": {k: float(v) for k, v in
                                             cases.journal_data("commercial", "sensitivity").items()}}
     optc = results.optimum("commercial")
@@ -118,8 +155,6 @@ def summary():
     c["journal_ve"] = {"design": _design(optc.x), "peak_m": results.peak(rjv)[0], "peak_rpm": results.peak(rjv)[1],
                        "peak_x_m": results.peak(rjv, 0)[0], "peak_z_m": results.peak(rjv, 1)[0]}
     c["reduction_journal_ve_vs_journal_pct"] = 100.0 * (1.0 - c["journal_ve"]["peak_m"] / jpk)
-    d["stability"] = stability_maps.summary("didactic")
-    c["stability"] = stability_maps.summary("commercial")
     c["rotor_mass_kg"] = float(cases.rotor("commercial").mass)
     d["rotor_mass_kg"] = float(cases.rotor("didactic").mass)
     _service_summary(out)
@@ -176,7 +211,7 @@ def summary_json(s=None):
 
 TIMING_RUNS = 5          #: timed runs per route in :func:`timings` (the median is reported)
 SETUP_RUNS = 3           #: timed runs of each one-off set-up
-DOF_STRIDE = 10          #: the DOF-addition modal route is timed on every DOF_STRIDE-th speed, x DOF_STRIDE
+DOF_STRIDE = 20          #: the DOF-addition modal route is timed on every DOF_STRIDE-th speed, x DOF_STRIDE
 
 
 def _median_time(fun, runs):
