@@ -872,7 +872,6 @@ def _levels(y_lo, y_hi, t, avoid):
 
 
 # ====================================================================== public API
-@single_threaded
 def count_points_estimate(f_min_hz: float, f_max_hz: float, zeta_max: float) -> float:
     """Phase samples [-] the argument-principle count of :func:`complex_modes` needs, before bisection.
 
@@ -909,6 +908,7 @@ def count_points_estimate(f_min_hz: float, f_max_hz: float, zeta_max: float) -> 
     return 2.0 * math.log(y_hi / y_lo) / step + 4.0 * N_COUNT
 
 
+@single_threaded
 def complex_modes(system: RotorSystem, spin: float, f_max_hz: float, zeta_max: float = 0.5,
                   f_min_hz: float = 1.0) -> "ComplexModes":
     """Every eigenvalue of the free vibration with f_min <= Im s / 2 pi <= f_max and |zeta| <= zeta_max.

@@ -20,6 +20,7 @@ import rotorlib.modal as modal  # noqa: E402
 import rotorlib.optimize as optimize  # noqa: E402
 import rotorlib.paper as paper  # noqa: E402
 import rotorlib.response as response  # noqa: E402
+import rotorlib.stability as stability  # noqa: E402
 from rotorlib import threads  # noqa: E402
 from rotorlib.rotor import Rotor, ShaftSection  # noqa: E402
 from rotorlib.supports import LinearBearing  # noqa: E402
@@ -88,6 +89,8 @@ def _entry_points(big_system, didactic):
          (response, "_normalised_modes")),
         ("LowRankGEP", lambda: response.LowRankGEP(didactic, w, probe=0.4).response(),
          (response.PrimarySystem, "solve")),
+        ("complex_modes", lambda: stability.complex_modes(didactic, 300.0, f_max_hz=150.0),
+         (stability._Reduced, "evaluate")),
     ]
 
 
