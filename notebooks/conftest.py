@@ -19,15 +19,14 @@ from pathlib import Path
 import pytest
 
 
-# The slowest notebooks, slowest first: their durations in a full `pytest` (2 xdist workers, 2026-12-21:
-# 11 24.6 s, 09 23.0, 15 20.7, 07 17.2, 05 16.2, 02 15.7, 01 15.3, 16 14.3, 10 13.5, 12 13.3; the others <= 11 s
-# keep their file order). pytest-xdist (`--dist loadgroup`) hands out first the xdist groups of several tests
+# The slowest notebooks, slowest first: their durations in a full `pytest` (2 xdist workers, quiet machine,
+# 2026-12-21: 11 14.5 s, 15 13.9, 07 11.0, 02 10.8, 01 10.6, 05 10.4, 10 10.3, 17 8.6, 12 8.3, 08 7.3; the others
+# <= 6.6 s keep their file order). pytest-xdist (`--dist loadgroup`) hands out first the xdist groups of several tests
 # (tests/conftest.py: the browser tests, the summary's tests), then the single items in collection order, so a
 # 25 s notebook collected last would run alone on one core at the end of `pytest`; placed first, the ~1800
 # short items that follow fill both workers' tails. Re-sort from `pytest --durations=40` when a notebook changes.
-SLOW_FIRST = ("11_stability", "09_commercial_rotor", "15_run_up", "07_gep_response", "05_campbell",
-              "02_timoshenko_element", "01_viscoelastic_material", "16_oil_whip", "10_explorer",
-              "12_design_for_service")
+SLOW_FIRST = ("11_stability", "15_run_up", "07_gep_response", "02_timoshenko_element", "01_viscoelastic_material",
+              "05_campbell", "10_explorer", "17_your_material", "12_design_for_service", "08_optimization")
 
 
 def _is_notebook(item):

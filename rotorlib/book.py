@@ -518,7 +518,7 @@ def build(out: str | Path = DEFAULT_OUT, cache: str | Path = DEFAULT_CACHE, root
     with docutils_namespace():
         app = Sphinx(str(src), str(root / "docs"), str(out), str(cache / "doctrees"), "html",
                      confoverrides=overrides, status=None if quiet else sys.stdout,
-                     warning=warnings,  # type: ignore[arg-type]  # a write()-only counter stands in for a stream
+                     warning=warnings,  # a write()-only counter stands in for a stream
                      freshenv=False, keep_going=True, parallel=workers if workers > 1 else 0)
         app.build()
     if app.statuscode:
