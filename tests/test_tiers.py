@@ -65,7 +65,8 @@ def _pytest_cmd(tmp_path, *args):
     """pytest on tmp_path/notebooks with notebooks/conftest.py and only the plugins the tiers need (nbmake, xdist):
     the other installed plugins (hypothesis, pytest-benchmark, anyio, ...) would cost each process and its
     xdist workers seconds of imports and play no part here (see _env)."""
-    return [sys.executable, "-m", "pytest", "-p", "nbmake.pytest_plugin", "-p", "xdist.plugin", "-p", "no:cacheprovider",
+    return [sys.executable, "-m", "pytest", "-p", "rotorlib._pytest_startup", "-p", "nbmake.pytest_plugin",
+            "-p", "xdist.plugin", "-p", "no:cacheprovider",
             "--import-mode=importlib", "--nbmake", "-q", "-c", os.devnull, "--rootdir", str(tmp_path), *args,
             str(tmp_path / "notebooks")]
 
@@ -190,3 +191,32 @@ def test_every_slow_test_entry_names_a_test_function():
         defs = {n.name for n in ast.walk(ast.parse(path.read_text(encoding="utf-8")))
                 if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef))}
         assert name in defs and name.startswith("test_"), entry
+
+
+def test_the_startup_plugin_defers_the_iri_grammar():
+    """pyproject's addopts load rotorlib/_pytest_startup.py first: in this pytest process rfc3987_syntax is the
+    stand-in and its grammar module was never imported, although nbmake imported nbformat and jsonschema."""
+    pytest.importorskip("rfc3987_syntax")
+    assert "jsonschema" in sys.modules and "nbformat" in sys.modules
+    assert "stand-in" in (sys.modules["rfc3987_syntax"].__doc__ or "")
+    assert "rfc3987_syntax.syntax_helpers" not in sys.modules
+
+
+@pytest.mark.slow
+def test_the_deferred_iri_formats_check_as_before():
+    """With the stand-in, jsonschema's "iri" and "iri-reference" formats give the answers of the real module (the
+    grammar is compiled on the first check), in a fresh interpreter."""
+    pytest.importorskip("rfc3987_syntax")
+    code = (
+        "import sys, rotorlib._pytest_startup, jsonschema\n"
+        "assert 'rfc3987_syntax.syntax_helpers' not in sys.modules\n"
+        "fc = jsonschema.Draft7Validator.FORMAT_CHECKER\n"
+        "got = [fc.conforms(v, f) for v, f in [('http://example.com/\u00e4', 'iri'), ('not an iri ::', 'iri'),\n"
+        "       ('../a?b#c', 'iri-reference'), ('http://exa mple.com', 'iri')]]\n"
+        "import rfc3987_syntax.syntax_helpers as h\n"
+        "want = [h.is_valid_syntax('iri', 'http://example.com/\u00e4'), h.is_valid_syntax('iri', 'not an iri ::'),\n"
+        "        h.is_valid_syntax('iri_reference', '../a?b#c'), h.is_valid_syntax('iri', 'http://exa mple.com')]\n"
+        "assert got == want == [True, False, True, False], (got, want)\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                       env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert r.returncode == 0, r.stdout + r.stderr
