@@ -195,11 +195,12 @@ def test_every_slow_test_entry_names_a_test_function():
 
 def test_the_startup_plugin_defers_the_iri_grammar():
     """pyproject's addopts load rotorlib/_pytest_startup.py first: in this pytest process rfc3987_syntax is the
-    stand-in and its grammar module was never imported, although nbmake imported nbformat and jsonschema."""
+    stand-in, although nbmake imported nbformat and jsonschema before any conftest. (Whether its grammar has been
+    compiled since depends on the tests this worker ran: a Jupyter server's schemas check formats; the fresh
+    interpreter of the next test shows that the imports themselves do not compile it.)"""
     pytest.importorskip("rfc3987_syntax")
     assert "jsonschema" in sys.modules and "nbformat" in sys.modules
     assert "stand-in" in (sys.modules["rfc3987_syntax"].__doc__ or "")
-    assert "rfc3987_syntax.syntax_helpers" not in sys.modules
 
 
 @pytest.mark.slow
@@ -208,7 +209,7 @@ def test_the_deferred_iri_formats_check_as_before():
     grammar is compiled on the first check), in a fresh interpreter."""
     pytest.importorskip("rfc3987_syntax")
     code = (
-        "import sys, rotorlib._pytest_startup, jsonschema\n"
+        "import sys, rotorlib._pytest_startup, nbformat, jsonschema\n"
         "assert 'rfc3987_syntax.syntax_helpers' not in sys.modules\n"
         "fc = jsonschema.Draft7Validator.FORMAT_CHECKER\n"
         "got = [fc.conforms(v, f) for v, f in [('http://example.com/\u00e4', 'iri'), ('not an iri ::', 'iri'),\n"
