@@ -45,6 +45,7 @@ from threadpoolctl import threadpool_limits  # noqa: E402
 # are about thread counts (test_threads.py, test_degenerate.py) set their own inside a context.
 _ONE_BLAS_THREAD = threadpool_limits(limits=1, user_api="blas")
 from rotorlib.paper import results  # noqa: E402
+import rotorlib.modal as modal  # noqa: E402
 from rotorlib.response import response_direct  # noqa: E402
 
 
@@ -263,6 +264,20 @@ def _leave_out_the_book(config, items):
         config.hook.pytest_deselected(items=out)
         gone = {id(i) for i in out}
         items[:] = [i for i in items if id(i) not in gone]
+
+
+def scramble_degenerate(lam, vec, rng):
+    """A random non-orthogonal basis of every cluster of equal eigenvalues (columns sorted by Im): what another
+    LAPACK build or BLAS thread count may return inside a degenerate eigenspace (tests/test_degenerate.py,
+    tests/test_campbell_surface.py)."""
+    vec = np.array(vec, dtype=complex)
+    for r in modal.clusters(lam):
+        d = len(r)
+        if d > 1:
+            T = rng.standard_normal((d, d)) + 1j * rng.standard_normal((d, d))
+            T[:, 1] = T[:, 0] + 0.05 * T[:, 1]                 # nearly parallel: the reported failure
+            vec[:, r.start:r.stop] = vec[:, r.start:r.stop] @ T
+    return vec
 
 
 def rel_err(a, b):

@@ -19,6 +19,7 @@ from rotorlib.paper import cases, stored
 from rotorlib.paper.figures.campbell import FIG5_TRIAL_HZ
 from rotorlib.threads import set_limit
 from rotorlib.units import hz_to_rad_s, rpm_to_rad_s
+from tests.conftest import scramble_degenerate as _mix
 
 TRIAL = hz_to_rad_s(FIG5_TRIAL_HZ[:13])   #: Fig. 5's spacing, 2-42 Hz: anchors at points 0, 6, 12, two continued intervals
 
@@ -27,18 +28,6 @@ TRIAL = hz_to_rad_s(FIG5_TRIAL_HZ[:13])   #: Fig. 5's spacing, 2-42 Hz: anchors 
 def ve():
     """The didactic rotor on the Fig. 5 VE supports (the paper-style optimum)."""
     return cases.system("didactic", "ve", design=tuple(stored.get("optimum.didactic.Butylic").x))
-
-
-def _mix(lam, vec, rng):
-    """A random non-orthogonal basis of every cluster of equal eigenvalues (as tests/test_degenerate.py scrambles)."""
-    vec = np.array(vec, dtype=complex)
-    for r in modal.clusters(lam):
-        d = len(r)
-        if d > 1:
-            T = rng.standard_normal((d, d)) + 1j * rng.standard_normal((d, d))
-            T[:, 1] = T[:, 0] + 0.05 * T[:, 1]                 # nearly parallel
-            vec[:, r.start:r.stop] = vec[:, r.start:r.stop] @ T
-    return vec
 
 
 def reference(system, spins, trial, n_modes=8):

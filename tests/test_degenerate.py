@@ -23,21 +23,10 @@ from rotorlib import rotor_example
 from rotorlib.threads import set_limit
 from rotorlib.paper import cases
 from rotorlib.units import rpm_to_rad_s
+from tests.conftest import scramble_degenerate as _mix
 
 SPINS = rpm_to_rad_s(np.linspace(0.0, 15000.0, 31))     # notebook 05's grid
 COARSE = SPINS[::3]          # the property tests' grid, every 1500 rpm (0 rpm, where pairs are double, first)
-
-
-def _mix(lam, vec, rng):
-    """A random non-orthogonal basis of every cluster of equal eigenvalues (columns sorted by Im)."""
-    vec = np.array(vec, dtype=complex)
-    for r in modal.clusters(lam):
-        d = len(r)
-        if d > 1:
-            T = rng.standard_normal((d, d)) + 1j * rng.standard_normal((d, d))
-            T[:, 1] = T[:, 0] + 0.05 * T[:, 1]                 # nearly parallel: the reported failure
-            vec[:, r.start:r.stop] = vec[:, r.start:r.stop] @ T
-    return vec
 
 
 @pytest.fixture
