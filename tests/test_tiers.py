@@ -10,6 +10,7 @@ import here), so each check runs as few as give its evidence: the markers are re
 run by a small plugin (``_PROBE``) that records the items pytest selected and the ones it deselected, with
 their markers.
 """
+import importlib.util
 import json
 import os
 import shutil
@@ -21,6 +22,7 @@ from types import SimpleNamespace
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+pytestmark = pytest.mark.xdist_group("tiers")   # one worker, in file order: see guard_run
 
 
 def _notebook(path, sleeps):
@@ -81,26 +83,39 @@ def _pytest(tmp_path, *args):
                           timeout=240)
 
 
+def _make_nbdir(path):
+    (path / "notebooks").mkdir()
+    shutil.copy(ROOT / "notebooks" / "conftest.py", path / "notebooks" / "conftest.py")
+    _notebook(path / "notebooks" / "quick.ipynb", [0])
+    _notebook(path / "notebooks" / "stalls.ipynb", [3.5, 3.5, 3.5])   # each cell < 10 s, total > 10 s
+    return path
+
+
 @pytest.fixture
 def nbdir(tmp_path):
-    (tmp_path / "notebooks").mkdir()
-    shutil.copy(ROOT / "notebooks" / "conftest.py", tmp_path / "notebooks" / "conftest.py")
-    _notebook(tmp_path / "notebooks" / "quick.ipynb", [0])
-    _notebook(tmp_path / "notebooks" / "stalls.ipynb", [3.5, 3.5, 3.5])   # each cell < 10 s, total > 10 s
-    return tmp_path
+    return _make_nbdir(tmp_path)
 
 
-def test_timeout_guard_fails_a_slow_notebook_under_xdist(nbdir):
-    pytest.importorskip("xdist")
-    # the quick notebook (a kernel start and one empty cell, ~1.5 s idle) must pass even on a loaded machine:
-    # 10 s leaves room for a kernel start several times slower than idle; the slow one's cells (3.5 s each) are
-    # each well inside it, their total (10.5 s, plus its kernel start) is not
-    r = _pytest(nbdir, "-n", "2", "--nbmake-timeout=10")
-    out = r.stdout + r.stderr
-    assert r.returncode == 1, out
-    assert "1 failed, 1 passed" in out, out
-    assert "stalls.ipynb took" in out and "longer than the per-cell timeout" in out, out
-    assert "quick.ipynb took" not in out, out
+GUARD = "test_timeout_guard_fails_a_slow_notebook_under_xdist"
+
+
+@pytest.fixture(scope="module", autouse=True)
+def guard_run(request, tmp_path_factory):
+    """The timeout guard's pytest run, started when this module's first test starts (this module is one xdist
+    group, so its tests run in file order on one worker) and read by the guard's test, the module's last: the
+    subprocess spends most of its ~15 s in the stalling notebook's sleeps, which the other tests here overlap
+    instead of leaving a core idle. Not started when the guard's test is not selected (e.g. `-m "not slow"`)."""
+    if importlib.util.find_spec("xdist") is None or not any(
+            i.name == GUARD for i in request.session.items):
+        yield None
+        return
+    d = _make_nbdir(tmp_path_factory.mktemp("guard"))
+    p = subprocess.Popen(_pytest_cmd(d, "-n", "2", "--nbmake-timeout=10"), cwd=d, env=_env(),
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    yield p
+    if p.poll() is None:
+        p.kill()
+        p.communicate()
 
 
 def test_not_slow_leaves_the_notebooks_out(nbdir):
@@ -221,3 +236,17 @@ def test_the_deferred_iri_formats_check_as_before():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
                        env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+# last in the file: the other tests of this module run while its subprocess (started by guard_run) sleeps
+def test_timeout_guard_fails_a_slow_notebook_under_xdist(guard_run):
+    pytest.importorskip("xdist")
+    # the quick notebook (a kernel start and one empty cell, ~1.5 s idle) must pass even on a loaded machine:
+    # 10 s leaves room for a kernel start several times slower than idle; the slow one's cells (3.5 s each) are
+    # each well inside it, their total (10.5 s, plus its kernel start) is not
+    assert guard_run is not None
+    out, _ = guard_run.communicate(timeout=240)
+    assert guard_run.returncode == 1, out
+    assert "1 failed, 1 passed" in out, out
+    assert "stalls.ipynb took" in out and "longer than the per-cell timeout" in out, out
+    assert "quick.ipynb took" not in out, out
