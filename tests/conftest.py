@@ -188,6 +188,7 @@ SLOW_TESTS = frozenset({
     "test_speed_paths.py::test_banded_response_equals_dense",
     "test_speed_paths.py::test_sorted_campbell_swaps_branches_at_the_crossing",
     "test_speed_paths.py::test_shift_invert_equals_dense_general",
+    "test_speed_paths.py::test_first_k_dense_modes_are_the_dense_k_modes",
     "test_stability.py::test_shapes_solve_the_dense_composed_system_and_the_condensed_one",
     "test_stability.py::test_bench_structure",
     "test_stability.py::test_undamped_limit_equals_auxiliary_campbell_crossings",

@@ -131,12 +131,42 @@ def assert_same_modes(a, b, rtol=FREQ_RTOL, shapes=True):
         np.testing.assert_allclose(np.diag(mac(a.shapes, b.shapes)), 1.0, atol=1e-6)
 
 
+def _first(m, k):
+    """The first k modes of a Modes result."""
+    return modal.Modes(m.spin, m.eigenvalues[:k], m.shapes[:, :k], m.whirl[:k], n_rigid=m.n_rigid)
+
+
+@pytest.fixture(scope="module")
+def dense_general(general):
+    """dense_general(spin): the 12 lowest dense modes of the general rotor, computed once per spin (a 648-state
+    dense eig is ~1-2 s; the parametrisations below differ only in how many of them they compare)."""
+    cache = {}
+
+    def get(spin):
+        if spin not in cache:
+            cache[spin] = modal_analysis(general, spin, n_modes=12, method="dense")
+        return cache[spin]
+    return get
+
+
+def test_first_k_dense_modes_are_the_dense_k_modes(general, dense_general):
+    """What the cache above relies on: the first k of the 12 dense modes are modal_analysis(n_modes=k) (the basis of a
+    degenerate pair cut by k is completed before the cut, so truncating later gives the same modes); at rest, where
+    the pairs are double, and spinning."""
+    for spin, k in ((0.0, 1), (300.0, 6)):
+        b = modal_analysis(general, spin, n_modes=k, method="dense")
+        c = _first(dense_general(spin), k)
+        np.testing.assert_array_equal(b.eigenvalues, c.eigenvalues)
+        assert b.whirl == c.whirl
+        np.testing.assert_allclose(np.abs(np.diag(mac(b.shapes, c.shapes))), 1.0, atol=1e-9)
+
+
 @pytest.mark.parametrize("spin", [0.0, 300.0, 1500.0])
 @pytest.mark.parametrize("k", [1, 6, 12])
-def test_shift_invert_equals_dense_general(general, spin, k):
+def test_shift_invert_equals_dense_general(general, dense_general, spin, k):
     a = modal_analysis(general, spin, n_modes=k, method="shift-invert")
     assert modal._LAST["method"] == "shift-invert"
-    b = modal_analysis(general, spin, n_modes=k, method="dense")
+    b = _first(dense_general(spin), k)
     assert_same_modes(a, b, shapes=spin > 0)     # at zero spin planar modes have no whirl sense
 
 
