@@ -281,6 +281,19 @@ def scramble_degenerate(lam, vec, rng):
     return vec
 
 
+def scrambling(solver, rng):
+    """``solver`` (a modal solver returning (eigenvalues, vectors, n_rigid) or None, e.g. ``modal._modes_dense``)
+    wrapped to return its modes sorted by Im with :func:`scramble_degenerate` applied to every degenerate
+    eigenspace: monkeypatch it in to play another LAPACK's basis."""
+    def mixed(*a, **k):
+        got = solver(*a, **k)
+        if got is None:
+            return None
+        lam, vec, n_rigid = got
+        o = np.argsort(lam.imag)
+        return lam[o], scramble_degenerate(lam[o], vec[:, o], rng), n_rigid
+    return mixed
+
 def rel_err(a, b):
     """max |a - b| / max |b| (both complex arrays)."""
     a, b = np.asarray(a), np.asarray(b)

@@ -19,7 +19,7 @@ from rotorlib.paper import cases, stored
 from rotorlib.paper.figures.campbell import FIG5_TRIAL_HZ
 from rotorlib.threads import set_limit
 from rotorlib.units import hz_to_rad_s, rpm_to_rad_s
-from tests.conftest import scramble_degenerate as _mix
+from tests.conftest import scrambling
 
 TRIAL = hz_to_rad_s(FIG5_TRIAL_HZ[:13])   #: Fig. 5's spacing, 2-42 Hz: anchors at points 0, 6, 12, two continued intervals
 
@@ -62,14 +62,7 @@ def test_fast_surface_equals_dense_modal_analysis(ve, ref):
 def test_labels_do_not_depend_on_the_reference_basis(ve, ref, monkeypatch):
     """The dense reference with a scrambled (random, nearly parallel) basis in every degenerate eigenspace
     still gives the fast surface's labels at rest: both are fixed by the eigenspace, not by LAPACK's basis."""
-    rng = np.random.default_rng(5)
-    dense = modal._modes_dense
-
-    def mixed(*a, **k):
-        lam, vec, n_rigid = dense(*a, **k)
-        o = np.argsort(lam.imag)
-        return lam[o], _mix(lam[o], vec[:, o], rng), n_rigid
-    monkeypatch.setattr(modal, "_modes_dense", mixed)
+    monkeypatch.setattr(modal, "_modes_dense", scrambling(modal._modes_dense, np.random.default_rng(5)))
     f, w = reference(ve, [0.0], TRIAL[::4])
     surf = modal.campbell_surface(ve, [0.0], TRIAL[::4])
     np.testing.assert_allclose(surf.frequencies, f, rtol=1e-9)

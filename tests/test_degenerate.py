@@ -23,7 +23,7 @@ from rotorlib import rotor_example
 from rotorlib.threads import set_limit
 from rotorlib.paper import cases
 from rotorlib.units import rpm_to_rad_s
-from tests.conftest import scramble_degenerate as _mix
+from tests.conftest import scramble_degenerate as _mix, scrambling
 
 SPINS = rpm_to_rad_s(np.linspace(0.0, 15000.0, 31))     # notebook 05's grid
 COARSE = SPINS[::3]          # the property tests' grid, every 1500 rpm (0 rpm, where pairs are double, first)
@@ -33,22 +33,8 @@ COARSE = SPINS[::3]          # the property tests' grid, every 1500 rpm (0 rpm, 
 def scrambled_solver(monkeypatch):
     """The dense and shift-invert solvers return a scrambled basis inside every degenerate eigenspace."""
     rng = np.random.default_rng(7)
-    dense, si = modal._modes_dense, modal._modes_shift_invert
-
-    def dense_mixed(*a, **k):
-        lam, vec, n_rigid = dense(*a, **k)
-        o = np.argsort(lam.imag)
-        return lam[o], _mix(lam[o], vec[:, o], rng), n_rigid
-
-    def si_mixed(*a, **k):
-        got = si(*a, **k)
-        if got is None:
-            return None
-        lam, vec, n_rigid = got
-        o = np.argsort(lam.imag)
-        return lam[o], _mix(lam[o], vec[:, o], rng), n_rigid
-    monkeypatch.setattr(modal, "_modes_dense", dense_mixed)
-    monkeypatch.setattr(modal, "_modes_shift_invert", si_mixed)
+    monkeypatch.setattr(modal, "_modes_dense", scrambling(modal._modes_dense, rng))
+    monkeypatch.setattr(modal, "_modes_shift_invert", scrambling(modal._modes_shift_invert, rng))
 
 
 def scramble_modal_analysis(monkeypatch, seed=11):
@@ -246,14 +232,7 @@ def test_modal_analysis_whirl_at_rest_is_basis_free(seed, monkeypatch):
     """Whirl labels and shapes of a double mode at rest are fixed by the eigenspace, not the basis."""
     s = cases.system("didactic", "roller")
     ref = modal.modal_analysis(s, 0.0, n_modes=6, method="dense")
-    rng = np.random.default_rng(seed)
-    dense = modal._modes_dense
-
-    def mixed(*a, **k):
-        lam, vec, n_rigid = dense(*a, **k)
-        o = np.argsort(lam.imag)
-        return lam[o], _mix(lam[o], vec[:, o], rng), n_rigid
-    monkeypatch.setattr(modal, "_modes_dense", mixed)
+    monkeypatch.setattr(modal, "_modes_dense", scrambling(modal._modes_dense, np.random.default_rng(seed)))
     got = modal.modal_analysis(s, 0.0, n_modes=6, method="dense")
     assert got.whirl == ref.whirl == ["backward", "forward"] * 3
     assert np.all(np.diag(modal.mac(ref.shapes, got.shapes)) > 1 - 1e-8)
