@@ -18,6 +18,21 @@ _DESIGN_LOW = np.array([checks.LIMITS["m"][0], checks.LIMITS["m"][0], checks.LIM
 _DESIGN_HIGH = np.array([checks.LIMITS["m"][1], checks.LIMITS["m"][1], checks.LIMITS["kg"][1]])
 _AREA_DESIGN_LOW = np.array([*_DESIGN_LOW, checks.LIMITS["m^2"][0]], dtype=float)     #: h1, h2, m, A
 _AREA_DESIGN_HIGH = np.array([*_DESIGN_HIGH, checks.LIMITS["m^2"][1]], dtype=float)
+
+
+def _in_box(x, low, high):
+    """x as a float array if it is a finite real (n,) or (n, P) array with low <= x <= high row by row
+    (n = len(low)), else None: the fast path of the objectives' design checks (their full check, with its
+    message, runs only when this returns None)."""
+    a = np.asarray(x)
+    if a.dtype.kind in "iuf" and a.ndim in (1, 2) and a.shape[0] == len(low) and a.size:
+        a = a.astype(float, copy=False)
+        lo, hi = (low, high) if a.ndim == 1 else (low[:, None], high[:, None])
+        if np.isfinite(a).all() and (a >= lo).all() and (a <= hi).all():
+            return a
+    return None
+
+
 REFERENCE_STIFFNESS = {"didactic": 1e7 * (1 + 0.2j), "commercial": 5e7 * (1 + 0.2j)}  #: N/m
 
 
@@ -90,13 +105,9 @@ class SupportObjective:
 
     def _design(self, x, population=None):
         """Cheap check of a design; the full :meth:`check_design` (and its message) only on failure."""
-        a = np.asarray(x)
-        ndim_ok = a.ndim in (1, 2) if population is None else a.ndim == (2 if population else 1)
-        if a.dtype.kind in "iuf" and ndim_ok and a.shape[0] == 3 and a.size:
-            a = a.astype(float, copy=False)
-            lo, hi = (_DESIGN_LOW, _DESIGN_HIGH) if a.ndim == 1 else (_DESIGN_LOW[:, None], _DESIGN_HIGH[:, None])
-            if np.isfinite(a).all() and (a >= lo).all() and (a <= hi).all():
-                return a
+        a = _in_box(x, _DESIGN_LOW, _DESIGN_HIGH)
+        if a is not None and (population is None or a.ndim == (2 if population else 1)):
+            return a
         return self.check_design(x, population)
 
     def _grid_arrays(self, stride=None):
@@ -420,14 +431,8 @@ class AreaObjective:
 
     def _design(self, x):
         """Cheap check of a design; the full :meth:`check_design` (and its message) only on failure."""
-        a = np.asarray(x)
-        if a.dtype.kind in "iuf" and a.ndim in (1, 2) and a.shape[0] == 4 and a.size:
-            a = a.astype(float, copy=False)
-            lo, hi = (_AREA_DESIGN_LOW, _AREA_DESIGN_HIGH) if a.ndim == 1 else \
-                (_AREA_DESIGN_LOW[:, None], _AREA_DESIGN_HIGH[:, None])
-            if np.isfinite(a).all() and (a >= lo).all() and (a <= hi).all():
-                return a
-        return self.check_design(x)
+        a = _in_box(x, _AREA_DESIGN_LOW, _AREA_DESIGN_HIGH)
+        return self.check_design(x) if a is None else a
 
     def check_design(self, x):
         """x as (h1 [m], h2 [m], m [kg], A [m^2]), shape (4,) or (4, P), finite and > 0."""
