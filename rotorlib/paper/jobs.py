@@ -102,11 +102,7 @@ def summary_task(out, with_figures=True):
     (summary, [(name, seconds), ...], seconds) : tuple
     """
     from . import report
-    t0 = time.perf_counter()
-    s = report.summary(stability=False)
-    t_summary = time.perf_counter() - t0
-    done = [draw(n, out) for n in SUMMARY_FIGURES] if with_figures else []
-    return s, done, t_summary
+    return _compute_then_draw(lambda: report.summary(stability=False), SUMMARY_FIGURES, out, with_figures)
 
 
 @single_threaded
@@ -119,11 +115,15 @@ def stability_task(out, with_figures=True):
     (part, [(name, seconds), ...], seconds) : tuple
     """
     from . import report
+    return _compute_then_draw(report.stability_part, STABILITY_FIGURES, out, with_figures)
+
+
+def _compute_then_draw(compute, names, out, with_figures):
+    """compute(), then the figures ``names`` drawn from the caches it filled: (result, [(name, seconds)], seconds)."""
     t0 = time.perf_counter()
-    part = report.stability_part()
-    t_part = time.perf_counter() - t0
-    done = [draw(n, out) for n in STABILITY_FIGURES] if with_figures else []
-    return part, done, t_part
+    result = compute()
+    seconds = time.perf_counter() - t0
+    return result, [draw(n, out) for n in names] if with_figures else [], seconds
 
 
 @single_threaded
