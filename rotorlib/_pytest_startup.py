@@ -26,6 +26,15 @@ def is_valid_syntax(rule_name, value):
     return _real().is_valid_syntax(rule_name, value)
 
 
+def _getattr(name):
+    """Any other public name: the real module's. A dunder the stand-in lacks (``__wrapped__``, ``__loader__``, ...)
+    is an AttributeError, as for a plain module: tools that probe every module in ``sys.modules`` for such
+    attributes (hypothesis scans them when pytest collects) must not pay for the grammar."""
+    if name.startswith("__") and name.endswith("__"):
+        raise AttributeError(name)
+    return getattr(_real(), name)
+
+
 def install():
     """Put the stand-in into ``sys.modules`` unless the real module is loaded already or absent. Returns it or None."""
     if NAME in sys.modules:
@@ -36,7 +45,8 @@ def install():
     stub = types.ModuleType(NAME, "stand-in: the real module is imported on first use (rotorlib._pytest_startup)")
     stub.__path__ = list(spec.submodule_search_locations)       # so that its submodules import from the package
     setattr(stub, "is_valid_syntax", is_valid_syntax)
-    setattr(stub, "__getattr__", lambda name: getattr(_real(), name))   # any other name: the real module's
+    stub.__file__ = spec.origin      # what tools that scan sys.modules read (hypothesis's collection hook), not a trigger
+    setattr(stub, "__getattr__", _getattr)
     sys.modules[NAME] = stub
     return stub
 

@@ -220,12 +220,16 @@ def test_the_startup_plugin_defers_the_iri_grammar():
 
 @pytest.mark.slow
 def test_the_deferred_iri_formats_check_as_before():
-    """With the stand-in, jsonschema's "iri" and "iri-reference" formats give the answers of the real module (the
+    """With the stand-in, a scan of every module's ``__file__`` (hypothesis does one when pytest collects) leaves the
+    grammar uncompiled, and jsonschema's "iri" and "iri-reference" formats give the answers of the real module (the
     grammar is compiled on the first check), in a fresh interpreter."""
     pytest.importorskip("rfc3987_syntax")
     code = (
         "import sys, rotorlib._pytest_startup, nbformat, jsonschema\n"
         "assert 'rfc3987_syntax.syntax_helpers' not in sys.modules\n"
+        "for m in list(sys.modules.values()):   # what hypothesis's collection hook reads of every module\n"
+        "    getattr(m, '__file__', None), getattr(m, '__wrapped__', None)\n"
+        "assert 'rfc3987_syntax.syntax_helpers' not in sys.modules, 'a scan of sys.modules compiled the grammar'\n"
         "fc = jsonschema.Draft7Validator.FORMAT_CHECKER\n"
         "got = [fc.conforms(v, f) for v, f in [('http://example.com/\u00e4', 'iri'), ('not an iri ::', 'iri'),\n"
         "       ('../a?b#c', 'iri-reference'), ('http://exa mple.com', 'iri')]]\n"
