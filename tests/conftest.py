@@ -16,6 +16,7 @@ tiers*). The book's tests (marked ``book``: they build the whole book) are left 
 ``-m`` does not name ``book`` -- ``pytest -m book`` runs them.
 """
 import importlib.util
+import json
 import os
 import re
 import shutil
@@ -26,6 +27,7 @@ import venv
 import warnings
 from pathlib import Path
 from types import SimpleNamespace
+from unittest import mock
 
 import numpy as np
 import pytest
@@ -93,11 +95,38 @@ def didactic_direct(didactic_systems, didactic_grid):
 
 # ------------------------------------------------------------------ the summary, computed in two processes
 @pytest.fixture(scope="session")
-def model_summary_json():
+def _summary_in_process():
+    """``report.summary()`` computed once in this test process, with the two parts it merged recorded on the way:
+    ``json`` (the summary as the main job writes it, ``report.summary_json``), ``rest`` and ``part`` (JSON text of
+    what ``_summary_without_stability()`` and ``stability_part()`` returned inside that call, before the merge)."""
+    from rotorlib.paper import report
+    seen = {}
+
+    def recorded(name, real):
+        def call():
+            out = real()
+            seen[name] = report.summary_json(out)     # a copy: summary() merges into the first part in place
+            return out
+        return call
+
+    with mock.patch.object(report, "_summary_without_stability", recorded("rest", report._summary_without_stability)), \
+            mock.patch.object(report, "stability_part", recorded("part", report.stability_part)):
+        text = report.summary_json(report.summary())
+    return SimpleNamespace(json=text, **seen)
+
+
+@pytest.fixture(scope="session")
+def model_summary_json(_summary_in_process):
     """``report.summary()`` computed in this test process, as the main job writes it (``report.summary_json``:
     sorted keys, floats to the last bit). JSON text, immutable: ``json.loads`` it for the values."""
-    from rotorlib.paper import report
-    return report.summary_json(report.summary())
+    return _summary_in_process.json
+
+
+@pytest.fixture(scope="session")
+def summary_parts(_summary_in_process):
+    """The two parts ``report.summary()`` merged in this process, as fresh dicts: (``summary(stability=False)``,
+    ``stability_part()``) -- the ones the main job computes in two tasks (rotorlib/paper/jobs.py)."""
+    return json.loads(_summary_in_process.rest), json.loads(_summary_in_process.part)
 
 
 _WHEEL_SKIP_TOP = {".git", ".venv", "venv", "build", "dist", "figures", "notebooks", ".hypothesis", ".pytest_cache"}
@@ -166,7 +195,7 @@ def wheel_main_job(installed_wheel):
     return out
 
 
-_SUMMARY_FIXTURES = {"model_summary_json", "wheel"}
+_SUMMARY_FIXTURES = {"_summary_in_process", "wheel"}
 
 
 # tests (file::name, without parameters) that take several seconds each on the reference machine;

@@ -48,13 +48,26 @@ def test_jobs_must_be_positive(bad, capsys):
     assert "--jobs must be >= 1" in capsys.readouterr().err
 
 
-def test_the_stability_part_merged_in_is_the_whole_summary(model_summary_json):
-    """The main job computes the summary's stability entries in another task and merges them in: the result must be
-    summary() itself (the same nested keys and values), and the part must hold only stability entries."""
+def test_the_stability_part_merged_in_is_the_whole_summary(summary_parts, model_summary_json):
+    """The main job computes the summary's stability entries in another task and merges them in: the two parts
+    (the ones ``report.summary()`` merged in this process, tests/conftest.py) merged again must give summary() itself
+    (the same nested keys and values, to the last bit), the rest must hold no stability entry and the part only
+    stability entries. (That the main job's own tasks give these bytes is tests/test_reproducibility.py's check.)"""
     from rotorlib.paper import report
-    part = report.stability_part()
-    rest = report.summary(stability=False)
-    assert "stability" not in rest["didactic"] and "instability_onset_rpm" not in rest["commercial"]["journal"]
+    rest, part = summary_parts
+    assert "stability" not in rest["didactic"] and "stability" not in rest["commercial"]
+    assert "instability_onset_rpm" not in rest["commercial"]["journal"]
     assert report.summary_json(report.merge(rest, part)) == model_summary_json
     assert set(part) == {"didactic", "commercial"} and set(part["didactic"]) == {"stability"}
+    assert set(part["commercial"]) == {"stability", "journal", "journal_sensitivity"}
     assert set(part["commercial"]["journal"]) == {"instability_onset_rpm", "instability_mode_hz"}
+
+
+def test_summary_merges_its_two_parts(monkeypatch):
+    """summary() is the part without stability with the stability part merged in, and summary(stability=False) the
+    first part alone (stand-in parts: the real ones are the test above's)."""
+    from rotorlib.paper import report
+    monkeypatch.setattr(report, "_summary_without_stability", lambda: {"didactic": {"ve": {"peak_m": 1.0}}, "units": "SI"})
+    monkeypatch.setattr(report, "stability_part", lambda: {"didactic": {"stability": {"ve": [0.0, 1.0]}}})
+    assert report.summary() == {"didactic": {"ve": {"peak_m": 1.0}, "stability": {"ve": [0.0, 1.0]}}, "units": "SI"}
+    assert report.summary(stability=False) == {"didactic": {"ve": {"peak_m": 1.0}}, "units": "SI"}
