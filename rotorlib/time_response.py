@@ -843,6 +843,7 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
     h_prev = None
     starts = np.concatenate([[0], np.cumsum(nsub)])
     per_stage = model.MHyst is not None or (bool(model.journals) and model.journal == "linear")
+    B_const = {}                 # (spin, spin rate) -> stage matrices (3, 2 Nr, Nr) of a constant-spin interval
     block_end = 0
     for i in range(len(t) - 1):
         if i >= block_end:
@@ -864,7 +865,17 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
             h_prev = h
         j0 = starts[i] - base
         om_all, dom_all, f_all = OM[j0:j0 + m], DOM[j0:j0 + m], FU[j0:j0 + m]
-        B_all = _stage_matrices(model, om_all, dom_all) if per_stage else None   # (m, 3, 2 Nr, Nr)
+        B_all = B_one = None
+        if per_stage:
+            if np.all(om_all == om_all[0, 0]) and np.all(dom_all == dom_all[0, 0]):
+                # one spin and spin rate at every stage of the interval (a constant-speed run): the stage
+                # matrices of that spin, built once per distinct spin of the run and shared by its steps
+                key = (float(om_all[0, 0]), float(dom_all[0, 0]))
+                B_one = B_const.get(key)
+                if B_one is None:
+                    B_one = B_const[key] = _stage_matrices(model, om_all[:1], dom_all[:1])[0]   # (3, 2 Nr, Nr)
+            else:
+                B_all = _stage_matrices(model, om_all, dom_all)                  # (m, 3, 2 Nr, Nr)
         # Newton-test weights for the interval: q and z by a displacement scale, q' by a velocity scale
         ay = np.abs(y)
         sq = max(float(ay[:Nr].max()), model.q_floor)
@@ -875,7 +886,7 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
         for k in range(m):
             om, dom, forcing = om_all[k], dom_all[k], f_all[k]
             if per_stage:
-                Bst = B_all[k]
+                Bst = B_one if B_all is None else B_all[k]
             else:
                 om_c, dom_c = om[:, None], dom[:, None]
                 ramp = bool(dom.any())
