@@ -797,9 +797,10 @@ def _stage_matrices(model, om, dom):
         nj = len(model.journals)
         Kj, Cj = model.journal_kc(om)                                    # (..., J, 2, 2)
         Pj = model.Pjr.reshape(nj, 2, N)
-        MPj = model.MPj.reshape(N, nj, 2)
-        B[..., :N, :] -= np.einsum("jai,...jba,kjb->...ik", Pj, Kj, MPj)
-        B[..., N:2 * N, :] -= np.einsum("jai,...jba,kjb->...ik", Pj, Cj, MPj)
+        MPjT = model.MPj.T                                                 # (2J, Nr)
+        # (P_j^T K_j^T M^-1 P_j^T summed over the journals, as two stacked products: (K_j P_j)^T, then M^-1 P^T)
+        B[..., :N, :] -= np.swapaxes((Kj @ Pj).reshape(om.shape + (2 * nj, N)), -1, -2) @ MPjT
+        B[..., N:2 * N, :] -= np.swapaxes((Cj @ Pj).reshape(om.shape + (2 * nj, N)), -1, -2) @ MPjT
     return B
 
 
