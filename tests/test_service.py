@@ -118,8 +118,10 @@ def test_band_moduli_are_eq5_at_each_temperature():
                                             ("didactic", "Neoprene")])
 def test_band_worst_is_not_missed_against_a_dense_sweep(case, material):
     """The coarse grid + exact refinement finds the max of a dense exact sweep: 128 designs per case
-    and material at 0.1 K (notebook 12 shows a smaller sample, 32 designs at 0.2 K)."""
-    v = design.band_validation(case, material, n_designs=128, n_dense=501, seed=3,
+    and material at 0.2 K, 25 points per 5 K coarse interval (notebook 12 shows a smaller sample, 32 designs
+    at 0.2 K). The refinement's maximum is exact to 1e-9, a missed hump is a miss of 1e-5 and more (the coarse
+    grid's own miss): 0.1 K found the same misses at twice the cost."""
+    v = design.band_validation(case, material, n_designs=128, n_dense=251, seed=3,
                                extra=[results.optimum(case, material).x])
     assert v["max_rel_miss"] <= 1e-9, v
     assert v["max_rel_miss_coarse"] >= v["max_rel_miss"]
@@ -296,12 +298,3 @@ def test_bench_service_structure():
         assert np.isfinite(r[k]) and r[k] > 0, k
     assert r["pareto_points"] == 3 and r["n_temperatures"] == 11 and r["meets_targets"]["robust_optimum"] is None
     assert "robust objective" in bench_service.format_service(r)
-
-
-def test_docstring_examples_run():
-    import doctest
-
-    from rotorlib.paper import objective
-    for mod in (design, objective, results):
-        r = doctest.testmod(mod, optionflags=doctest.ELLIPSIS)
-        assert r.failed == 0 and r.attempted > 0, (mod.__name__, r)

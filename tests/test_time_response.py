@@ -1,5 +1,7 @@
 """time_response against what it did not compute: response_direct's steady state, the classical
 single-degree-of-freedom run-up (Lewis 1932), the energy balance, and bad input."""
+import math
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -52,14 +54,17 @@ def _jeffcott(k=2e6, c=1e4):
 
 def _sdof_runup(zeta, eta, r0, r1):
     """Classical SDOF run-up, non-dimensional: z'' + 2 zeta z' + z = (W^2 - i eta) e^{i th}, W = r0 + eta tau,
-    from its steady state at W = r0. Returns (peak |z|, W at the peak)."""
+    from its steady state at W = r0. Returns (peak |z|, W at the peak). (Real and imaginary parts written out,
+    (W^2 - i eta) e^{i th} = W^2 cos th + eta sin th + i (W^2 sin th - eta cos th): the same ODE as in complex
+    arithmetic, the same steps, about half the time per evaluation.)"""
+    cos, sin = math.cos, math.sin
+
     def f(tau, y):
-        z = y[0] + 1j * y[1]
-        v = y[2] + 1j * y[3]
-        W = r0 + eta * tau
-        th = r0 * tau + 0.5 * eta * tau ** 2
-        a = (W ** 2 - 1j * eta) * np.exp(1j * th) - 2 * zeta * v - z
-        return [v.real, v.imag, a.real, a.imag]
+        zr, zi, vr, vi = y
+        W2 = (r0 + eta * tau) ** 2
+        th = r0 * tau + 0.5 * eta * tau * tau
+        c, s = cos(th), sin(th)
+        return np.array([vr, vi, W2 * c + eta * s - 2 * zeta * vr - zr, W2 * s - eta * c - 2 * zeta * vi - zi])
     z0 = r0 ** 2 / (1 - r0 ** 2 + 2j * zeta * r0)
     v0 = 1j * r0 * z0
     T = (r1 - r0) / eta
@@ -73,10 +78,12 @@ def _sdof_runup(zeta, eta, r0, r1):
 
 
 def test_sdof_reference_reproduces_lewis_asymptote():
-    """The undamped peak A_max / e -> 1.47 / sqrt(eta) (Lewis 1932) as eta -> 0."""
-    a, _ = _sdof_runup(0.0, 1e-3, 0.5, 1.6)
-    assert a * np.sqrt(1e-3) == pytest.approx(1.47, rel=0.02)
-    a2, _ = _sdof_runup(0.0, 1e-2, 0.5, 2.0)
+    """The undamped peak A_max / e -> 1.47 / sqrt(eta) (Lewis 1932) as eta -> 0. Started on the steady state at
+    0.8 omega_n (as notebook 15's SDOF): the peak at 1.07 omega_n is the run's largest amplitude by 1.3 omega_n, and
+    A_max sqrt(eta) is 1.4893 from 0.8 to 1.3 against 1.4912 from 0.5 to 1.6, at less than half the cost."""
+    a, w = _sdof_runup(0.0, 1e-3, 0.8, 1.3)
+    assert a * np.sqrt(1e-3) == pytest.approx(1.47, rel=0.02) and 1.0 < w < 1.2
+    a2, _ = _sdof_runup(0.0, 1e-2, 0.8, 2.0)
     assert abs(a2 * 0.1 - 1.47) > abs(a * np.sqrt(1e-3) - 1.47)    # the approach is from above
 
 
