@@ -77,10 +77,21 @@ def test_format_table(res):
     assert "didactic" in t and "commercial" in t and "Hybrid optimisation" in t
 
 
-def test_main_writes_json(tmp_path, capsys):
+def test_main_writes_json(res, tmp_path, capsys, monkeypatch):
+    """The command line hands --runs, --quick and --n-speeds to the paper section, prints its table and writes
+    its result as JSON. The section's benchmark is the module's (``res``, run by the same function with the same
+    options but 50 speeds), so the run is not repeated here."""
+    calls = []
+
+    def recorded(**kwargs):
+        calls.append(kwargs)
+        return res
+    monkeypatch.setattr(bench, "run_benchmark", recorded)
     out = tmp_path / "bench.json"
     assert main(["--sections", "paper", "--quick", "--runs", "1", "--n-speeds", "20", "--json", str(out)]) == 0
+    assert calls == [dict(runs=1, quick=True, n_speeds=20)]
     data = json.loads(out.read_text())["paper"]
+    assert data == json.loads(json.dumps(res))
     assert data["settings"]["runs"] == 1 and data["settings"]["quick"] is True
     assert set(data["cases"]) == {"didactic", "commercial"}
     assert np.isfinite(data["cases"]["didactic"]["design"]["lowrank"]["median_s"])
