@@ -1,5 +1,7 @@
 """The sheets' generalised-Maxwell realisation: its error, passivity, beta = 1, the augmented
 eigenvalues against complex_modes, and a run-up against a Gruenwald-Letnikov fractional scheme."""
+import math
+
 import numpy as np
 import pytest
 
@@ -86,22 +88,24 @@ def _gl_runup(m, sheet, me, alpha, T, h):
     wgl = _gl_weights(mat.beta, n)
     c = a * h ** -mat.beta
     kap = (k0 + k1 * c) / (1 + c)
-    x = np.zeros(n)
-    f = np.zeros(n)
-    v = acc = 0.0
+    # the history x_j, f_j kept newest first (column n - 1 - j): both Gruenwald-Letnikov sums of a step are one
+    # product with contiguous columns (the same sums as w[1:i+1] @ x[i-1::-1], to rounding, at half the cost)
+    H = np.zeros((2, n))
+    v = acc = x_prev = 0.0
     for i in range(1, n):
-        Hx = wgl[1:i + 1] @ x[i - 1::-1]
-        Hf = wgl[1:i + 1] @ f[i - 1::-1]
+        Hx, Hf = H[:, n - i:] @ wgl[1:i + 1]
         r = c * (k1 * Hx - Hf) / (1 + c)
-        W, dW, th = alpha * t[i], alpha, 0.5 * alpha * t[i] ** 2
-        F = me * (W ** 2 * np.cos(th) + dW * np.sin(th))
-        xp = x[i - 1] + h * v + h * h / 4 * acc
+        ti = float(t[i])
+        W, dW, th = alpha * ti, alpha, 0.5 * alpha * ti * ti
+        F = me * (W * W * math.cos(th) + dW * math.sin(th))
+        xp = x_prev + h * v + h * h / 4 * acc
         a_new = (F - kap * xp - r) / (m + kap * h * h / 4)
-        x[i] = xp + h * h / 4 * a_new
-        f[i] = kap * x[i] + r
+        x_i = xp + h * h / 4 * a_new
+        H[0, n - 1 - i] = x_i
+        H[1, n - 1 - i] = kap * x_i + r
         v = v + h / 2 * (acc + a_new)
-        acc = a_new
-    return t, x
+        acc, x_prev = a_new, x_i
+    return t, H[0, ::-1].copy()
 
 
 def test_runup_realisation_equals_gruenwald_letnikov():
