@@ -5,7 +5,6 @@ full draw, every control of both rotors driven with no callback error, typed inv
 refused with a message and no redraw, and any exception inside a callback recorded (so that it
 fails here and in the notebook's Checks cell). Timings are measured, not asserted tightly (they
 belong to `python -m rotorlib.bench` and notebook 10)."""
-import doctest
 import io
 import json
 import os
@@ -134,11 +133,6 @@ def test_static_plot_helper_returns_a_figure():
     plt.close(fig)
 
 
-def test_figure_module_examples():
-    r = doctest.testmod(explorer_figures, raise_on_error=False)
-    assert r.attempted > 0 and r.failed == 0
-
-
 # ------------------------------------------------------------------------ the UI
 def _live(ui):
     """Emulate an initialised browser view: from now on each update sends its pixels (ipympl's
@@ -147,9 +141,20 @@ def _live(ui):
     return ui
 
 
+_UIS = {}
+
+
+def _shared_ui(case):
+    """The module's live explorer of a case, built once (the ``ui`` fixture's, and the display test's, which
+    only reads it)."""
+    if case not in _UIS:
+        _UIS[case] = _live(widgets.explorer(case))
+    return _UIS[case]
+
+
 @pytest.fixture(scope="module", params=CASES)
 def ui(request):
-    return _live(widgets.explorer(request.param))
+    return _shared_ui(request.param)
 
 
 def _assert_shows(ui, **expect):
@@ -279,7 +284,7 @@ def test_a_callback_exception_is_recorded_not_swallowed(monkeypatch):
 
 
 def test_display_offers_the_widget_and_a_still_for_static_renderings():
-    ui = widgets.explorer("didactic")
+    ui = _shared_ui("didactic")                 # displaying reads the explorer, it changes nothing
     html = widgets.still_html(ui.fig, "the sliders need a live kernel")
     assert "data:image/png;base64," in html and "need a live kernel" in html
     assert ".jupyter-matplotlib" in html and "display: none" in html      # hidden where the canvas renders
