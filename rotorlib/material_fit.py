@@ -21,6 +21,7 @@ of equal variance (multiplicative measurement noise) and a model that fits: with
 Notebook: 17_your_material.ipynb
 """
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -447,3 +448,41 @@ def fit_fractional_material(frequency_hz: "ArrayLike | pd.DataFrame", temperatur
     return MaterialFit(material=mat, model=model, parameters=params, confidence=conf, confidence_method=method,
                        rms_log10=rms, isotherms=table, shift_factors=shifts, reference_isotherm=ref, tg_k=tg,
                        residuals=res, data=data, warnings=warns, time_s=time.perf_counter() - t_start)
+
+
+def fit_example(name: str = "Butylic", noise: float = 0.02, seed: int = 1) -> MaterialFit:
+    """A fitted material to try things on: the four-parameter fit of synthetic DMA data of a Table 4
+    material (:func:`rotorlib.bench.fit.round_trip`: 10 frequencies 0.1-100 Hz, an isotherm every 10 K
+    across the material's validity range, ``noise`` relative log-normal noise [-], seeded by ``seed``).
+
+    Built once per arguments and shared (the plotting examples of :mod:`rotorlib.plots.fit` draw the same
+    fit): read it, do not modify it.
+
+    Parameters
+    ----------
+    name : str
+        Table 4 material, "Butylic" or "Neoprene".
+    noise : float
+        Relative standard deviation of the noise [-].
+    seed : int
+        Seed of the noise and of the fit.
+
+    Returns
+    -------
+    MaterialFit
+
+    Examples
+    --------
+    >>> fit = fit_example()
+    >>> fit.model, fit.material.name, fit is fit_example("Butylic", 0.02, 1)
+    ('four', 'Butylic (fitted)', True)
+
+    Notebook: 17_your_material.ipynb
+    """
+    return _fit_example(str(name), float(noise), int(seed))
+
+
+@lru_cache(maxsize=8)
+def _fit_example(name, noise, seed):
+    from .bench.fit import round_trip          # (the synthetic data and the round trip live with the fit benchmark)
+    return round_trip(name, noise, seed)["fit"]

@@ -73,8 +73,8 @@ def plot_shift_factors(fit):
 
     Examples
     --------
-    >>> from rotorlib.bench.fit import round_trip
-    >>> fig, ax = plot_shift_factors(round_trip("Butylic", 0.02, 1)["fit"])
+    >>> from rotorlib.material_fit import fit_example
+    >>> fig, ax = plot_shift_factors(fit_example())                   # Butylic, 2 % noise: one fit shared by these examples
     >>> ax.get_ylabel()
     'log10 a_T [-]'
 
@@ -111,8 +111,8 @@ def plot_fit_nomogram(fit, title=None):
 
     Examples
     --------
-    >>> from rotorlib.bench.fit import round_trip
-    >>> fig, ax = plot_fit_nomogram(round_trip("Butylic", 0.02, 1)["fit"])
+    >>> from rotorlib.material_fit import fit_example
+    >>> fig, ax = plot_fit_nomogram(fit_example())                   # Butylic, 2 % noise: one fit shared by these examples
     >>> ax[0].get_xscale()
     'log'
 
@@ -158,8 +158,8 @@ def plot_residuals(fit):
 
     Examples
     --------
-    >>> from rotorlib.bench.fit import round_trip
-    >>> fig, ax = plot_residuals(round_trip("Butylic", 0.02, 1)["fit"])
+    >>> from rotorlib.material_fit import fit_example
+    >>> fig, ax = plot_residuals(fit_example())                   # Butylic, 2 % noise: one fit shared by these examples
     >>> len(ax.lines[0].get_xdata())
     110
 
