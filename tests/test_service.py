@@ -114,14 +114,16 @@ def test_band_moduli_are_eq5_at_each_temperature():
     assert F.sweep(x, [281.7])[0] == pytest.approx(results.objective("didactic", None, 281.7)(x), rel=1e-12)
 
 
-@pytest.mark.parametrize("case, material", [("didactic", "Butylic"), ("commercial", "Butylic"),
-                                            ("didactic", "Neoprene")])
-def test_band_worst_is_not_missed_against_a_dense_sweep(case, material):
-    """The coarse grid + exact refinement finds the max of a dense exact sweep: 128 designs per case
-    and material at 0.2 K, 25 points per 5 K coarse interval (notebook 12 shows a smaller sample, 32 designs
-    at 0.2 K). The refinement's maximum is exact to 1e-9, a missed hump is a miss of 1e-5 and more (the coarse
-    grid's own miss): 0.1 K found the same misses at twice the cost."""
-    v = design.band_validation(case, material, n_designs=128, n_dense=251, seed=3,
+@pytest.mark.parametrize("case, material, n_designs", [("didactic", "Butylic", 128), ("commercial", "Butylic", 128),
+                                                       ("didactic", "Neoprene", 32)])
+def test_band_worst_is_not_missed_against_a_dense_sweep(case, material, n_designs):
+    """The coarse grid + exact refinement finds the max of a dense exact sweep: 128 designs per case at 0.2 K,
+    25 points per 5 K coarse interval (notebook 12 shows a smaller sample, 32 designs at 0.2 K). The refinement's
+    maximum is exact to 1e-9, a missed hump is a miss of 1e-5 and more (the coarse grid's own miss: 7e-5 and
+    3e-3 with Butylic): 0.1 K found the same misses at twice the cost. With Neoprene every one of 128 designs has
+    its worst case at a band edge (the coarse grid's own value, refined or not), the branch of 99 % of the
+    Butylic designs: 32 designs check it for that material."""
+    v = design.band_validation(case, material, n_designs=n_designs, n_dense=251, seed=3,
                                extra=[results.optimum(case, material).x])
     assert v["max_rel_miss"] <= 1e-9, v
     assert v["max_rel_miss_coarse"] >= v["max_rel_miss"]

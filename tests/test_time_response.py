@@ -117,16 +117,19 @@ def test_runup_through_a_critical_matches_the_sdof_theory():
 @pytest.mark.parametrize("n_modes", [None, 20])
 def test_energy_balance(n_modes):
     """Work of the unbalance (+ the drive's work through the angular-acceleration term) equals the
-    dissipated energy plus the change of stored energy, didactic VE optimum, 1000 -> 2500 rpm in 0.1 s,
-    on every DOF and in the reduced basis (whose outputs, mapped back, keep the balance)."""
+    dissipated energy plus the change of stored energy, didactic VE optimum, 1000 -> 1750 rpm in 0.05 s,
+    on every DOF and in the reduced basis (whose outputs, mapped back, keep the balance). The balance holds
+    to 3e-7 of the unbalance work (the trapezoid rule over 0.05 ms outputs; 1.3e-7 over 0.1 s to 2500 rpm),
+    so 1e-5 resolves the drive's work (2.7e-4 of it): a dropped term fails."""
     s = cases.system("didactic", "ve", design=DIDACTIC_VE)
-    t = np.linspace(0, 0.1, 2001)
+    t = np.linspace(0, 0.05, 1001)
     r = time_response(s, t, rpm_to_rad_s(1000 + 15000 * t), 0.4, n_modes=n_modes)
     e = r.energy()
     lhs = e["unbalance"] + e["drive"]
     rhs = e["dissipated"] + e["stored"]
     scale = np.abs(e["unbalance"]).max()
-    assert np.abs(lhs - rhs).max() < 1e-3 * scale
+    assert np.abs(lhs - rhs).max() < 1e-5 * scale
+    assert np.abs(e["drive"]).max() > 10 * 1e-5 * scale        # the drive's work is resolved by the tolerance
     assert e["dissipated"][-1] > 0.5 * scale                   # the sheets do dissipate
 
 
