@@ -43,6 +43,7 @@ error of the truncated modes (tests/test_time_response.py, rotorlib/paper/bench/
 Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
 """
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -138,8 +139,12 @@ def step_for_accuracy(rtol: float, f_max_hz: float) -> float:
     """
     rtol = checks.in_range("rtol", rtol, "-", 1e-12, 1e-2, low_open=False, high_open=False)
     f = checks.positive_scalar("f_max_hz", f_max_hz, "Hz")
-    w = 2 * np.pi * f
+    return float(_step_per_radian(float(rtol)) / (2 * np.pi * f))
 
+
+@lru_cache(maxsize=64)
+def _step_per_radian(rtol):
+    """The largest w h [rad] whose error per period is <= rtol (bisection in log; once per rtol per process)."""
     def err(y):
         return abs(radau_stability(1j * y) - np.exp(1j * y)) * 2 * np.pi / y
 
@@ -147,7 +152,7 @@ def step_for_accuracy(rtol: float, f_max_hz: float) -> float:
     for _ in range(60):
         mid = np.sqrt(lo * hi)
         lo, hi = (mid, hi) if err(mid) <= rtol else (lo, mid)
-    return float(lo / w)
+    return lo
 
 
 # ---------------------------------------------------------------- result
