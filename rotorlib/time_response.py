@@ -33,7 +33,9 @@ when the spin has moved or the iteration slows), started from the last step's co
 extrapolated. The step is the largest that divides the output interval and keeps the method's
 amplitude-and-phase error per period at ``f_max_hz`` below ``rtol`` (by default at the highest spin
 reached so far). The stage system is condensed to the Nr displacement DOFs (the sheet branches are
-diagonal) and its solution is precomputed as one matrix per eigenvalue of the method.
+diagonal) and its solution is precomputed as one matrix per eigenvalue of the method. The spin-dependent
+matrices of the stages (journal coefficients, hysteretic damping) are built per step of a varying spin and
+once per distinct spin where it is constant (a constant-speed run builds them once).
 
 Optionally (``n_modes=``) the run is integrated in a Craig-Bampton basis (:mod:`rotorlib.reduction`):
 the shaft translations at the supports and unbalances and the support masses physical, the rest of
