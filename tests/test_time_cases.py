@@ -18,7 +18,7 @@ def test_cached_didactic_runup_is_the_model():
     assert int(np.argmax(np.hypot(q_c[:, 0], q_c[:, 1]))) < n - 20          # the cached run's peak is in the piece
     w0, w1 = rpm_to_rad_s(np.array(time_cases.DIDACTIC_RPM))
     t = np.linspace(0.0, (w1 - w0) / 1000.0, len(q_c))[:n]                   # the long run's output times
-    r = time_response(time_cases.case_system("didactic", "ve"), t, w0 + 1000.0 * t, 0.4)
+    r = time_response(time_cases.case_system("didactic", "ve"), t, w0 + 1000.0 * t, time_cases.cases.probe("didactic"))
     np.testing.assert_allclose(r.q, q_c[:n], rtol=0, atol=1e-6 * np.abs(r.q).max())
     i = int(np.argmax(r.amplitude))
     assert d["didactic/ve/up/1000/peak"][0] == pytest.approx(r.amplitude[i], rel=1e-9)
