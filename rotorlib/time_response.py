@@ -33,7 +33,9 @@ when the spin has moved or the iteration slows), started from the last step's co
 extrapolated. The step is the largest that divides the output interval and keeps the method's
 amplitude-and-phase error per period at ``f_max_hz`` below ``rtol`` (by default at the highest spin
 reached so far). The stage system is condensed to the Nr displacement DOFs (the sheet branches are
-diagonal) and its solution is precomputed as one matrix per eigenvalue of the method.
+diagonal) and its solution is precomputed as one matrix per eigenvalue of the method. The spin-dependent
+matrices of the stages (journal coefficients, hysteretic damping) are built per step of a varying spin and
+once per distinct spin where it is constant (a constant-speed run builds them once).
 
 Optionally (``n_modes=``) the run is integrated in a Craig-Bampton basis (:mod:`rotorlib.reduction`):
 the shaft translations at the supports and unbalances and the support masses physical, the rest of
@@ -43,6 +45,7 @@ error of the truncated modes (tests/test_time_response.py, rotorlib/paper/bench/
 Notebooks: 15_run_up.ipynb, 16_oil_whip.ipynb
 """
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -138,8 +141,12 @@ def step_for_accuracy(rtol: float, f_max_hz: float) -> float:
     """
     rtol = checks.in_range("rtol", rtol, "-", 1e-12, 1e-2, low_open=False, high_open=False)
     f = checks.positive_scalar("f_max_hz", f_max_hz, "Hz")
-    w = 2 * np.pi * f
+    return float(_step_per_radian(float(rtol)) / (2 * np.pi * f))
 
+
+@lru_cache(maxsize=64)
+def _step_per_radian(rtol):
+    """The largest w h [rad] whose error per period is <= rtol (bisection in log; once per rtol per process)."""
     def err(y):
         return abs(radau_stability(1j * y) - np.exp(1j * y)) * 2 * np.pi / y
 
@@ -147,7 +154,7 @@ def step_for_accuracy(rtol: float, f_max_hz: float) -> float:
     for _ in range(60):
         mid = np.sqrt(lo * hi)
         lo, hi = (mid, hi) if err(mid) <= rtol else (lo, mid)
-    return float(lo / w)
+    return lo
 
 
 # ---------------------------------------------------------------- result
@@ -797,9 +804,10 @@ def _stage_matrices(model, om, dom):
         nj = len(model.journals)
         Kj, Cj = model.journal_kc(om)                                    # (..., J, 2, 2)
         Pj = model.Pjr.reshape(nj, 2, N)
-        MPj = model.MPj.reshape(N, nj, 2)
-        B[..., :N, :] -= np.einsum("jai,...jba,kjb->...ik", Pj, Kj, MPj)
-        B[..., N:2 * N, :] -= np.einsum("jai,...jba,kjb->...ik", Pj, Cj, MPj)
+        MPjT = model.MPj.T                                                 # (2J, Nr)
+        # (P_j^T K_j^T M^-1 P_j^T summed over the journals, as two stacked products: (K_j P_j)^T, then M^-1 P^T)
+        B[..., :N, :] -= np.swapaxes((Kj @ Pj).reshape(om.shape + (2 * nj, N)), -1, -2) @ MPjT
+        B[..., N:2 * N, :] -= np.swapaxes((Cj @ Pj).reshape(om.shape + (2 * nj, N)), -1, -2) @ MPjT
     return B
 
 
@@ -843,6 +851,7 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
     h_prev = None
     starts = np.concatenate([[0], np.cumsum(nsub)])
     per_stage = model.MHyst is not None or (bool(model.journals) and model.journal == "linear")
+    B_const = {}                 # (spin, spin rate) -> stage matrices (3, 2 Nr, Nr) of a constant-spin interval
     block_end = 0
     for i in range(len(t) - 1):
         if i >= block_end:
@@ -864,7 +873,17 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
             h_prev = h
         j0 = starts[i] - base
         om_all, dom_all, f_all = OM[j0:j0 + m], DOM[j0:j0 + m], FU[j0:j0 + m]
-        B_all = _stage_matrices(model, om_all, dom_all) if per_stage else None   # (m, 3, 2 Nr, Nr)
+        B_all = B_one = None
+        if per_stage:
+            if np.all(om_all == om_all[0, 0]) and np.all(dom_all == dom_all[0, 0]):
+                # one spin and spin rate at every stage of the interval (a constant-speed run): the stage
+                # matrices of that spin, built once per distinct spin of the run and shared by its steps
+                key = (float(om_all[0, 0]), float(dom_all[0, 0]))
+                B_one = B_const.get(key)
+                if B_one is None:
+                    B_one = B_const[key] = _stage_matrices(model, om_all[:1], dom_all[:1])[0]   # (3, 2 Nr, Nr)
+            else:
+                B_all = _stage_matrices(model, om_all, dom_all)                  # (m, 3, 2 Nr, Nr)
         # Newton-test weights for the interval: q and z by a displacement scale, q' by a velocity scale
         ay = np.abs(y)
         sq = max(float(ay[:Nr].max()), model.q_floor)
@@ -875,7 +894,7 @@ def _integrate(model, t, nsub, y, sp, dsp, th):
         for k in range(m):
             om, dom, forcing = om_all[k], dom_all[k], f_all[k]
             if per_stage:
-                Bst = B_all[k]
+                Bst = B_one if B_all is None else B_all[k]
             else:
                 om_c, dom_c = om[:, None], dom[:, None]
                 ramp = bool(dom.any())
