@@ -8,18 +8,11 @@ from rotorlib.units import rad_s_to_rpm, rpm_to_rad_s
 
 
 def test_cached_didactic_runup_is_the_model():
-    """The VE optimum's run-up at 1000 rad/s^2 recomputed over its first 0.2 s (300 -> 2210 rpm, a third of the
-    run's steps), through the peak at the first critical (1720 rpm, 0.15 s) that summary.json reports: the
-    integrator's outputs depend only on the past (the default step follows the highest spin so far), so the
-    start of the long run is this run -- to 1e-12 here, the Newton tolerance, against the whole run recomputed."""
+    """The VE optimum's whole run-up at 1000 rad/s^2 (300 -> 6000 rpm) recomputed: every output of the cache, and
+    the peak at the first critical that summary.json reports (amplitude and speed)."""
     d = time_cases.cached()
-    q_c = d["didactic/ve/up/1000/q"].astype(float)
-    n = 201
-    assert int(np.argmax(np.hypot(q_c[:, 0], q_c[:, 1]))) < n - 20          # the cached run's peak is in the piece
-    w0, w1 = rpm_to_rad_s(np.array(time_cases.DIDACTIC_RPM))
-    t = np.linspace(0.0, (w1 - w0) / 1000.0, len(q_c))[:n]                   # the long run's output times
-    r = time_response(time_cases.case_system("didactic", "ve"), t, w0 + 1000.0 * t, time_cases.cases.probe("didactic"))
-    np.testing.assert_allclose(r.q, q_c[:n], rtol=0, atol=1e-6 * np.abs(r.q).max())
+    r = time_cases.runup("didactic", "ve", 1000.0, time_cases.DIDACTIC_RPM)
+    np.testing.assert_allclose(r.q, d["didactic/ve/up/1000/q"], rtol=0, atol=1e-6 * np.abs(r.q).max())
     i = int(np.argmax(r.amplitude))
     assert d["didactic/ve/up/1000/peak"][0] == pytest.approx(r.amplitude[i], rel=1e-9)
     assert d["didactic/ve/up/1000/peak"][1] == pytest.approx(rad_s_to_rpm(r.spin[i]), rel=1e-9)
