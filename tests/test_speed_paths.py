@@ -37,6 +37,34 @@ def relmax(a, b):
     return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
 
 
+MEMO_DOFS = 300   #: systems of this many DOFs or more (the 324-DOF general rotor) share their dense eig
+
+
+def _memo_dense(solver):
+    """``modal._modes_dense`` remembered per (M, C, K, min_frequency): the dense eig of the same matrices is
+    computed once in this module (a 648-state one costs ~1.3 s), so a test that runs the shift-invert path
+    (which may hand over to dense) and then the dense reference pays for one eig, not two. LAPACK gives the
+    same bits for the same matrices, so this changes no answer; copies are returned (callers may not share)."""
+    memo = {}
+
+    def dense(M, C, K, min_frequency):
+        if M.shape[0] < MEMO_DOFS:                    # small systems: an independent eig at every call
+            return solver(M, C, K, min_frequency)
+        key = (M.shape, M.tobytes(), C.tobytes(), K.tobytes(), float(min_frequency))
+        if key not in memo:
+            memo[key] = solver(M, C, K, min_frequency)
+        lam, vec, n_rigid = memo[key]
+        return lam.copy(), vec.copy(), n_rigid
+    return dense
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _dense_once():
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(modal, "_modes_dense", _memo_dense(modal._modes_dense))
+        yield
+
+
 @pytest.fixture(scope="module")
 def general():
     """rotorlib.bench.general's 324-DOF rotor (two discs, one isotropic and one anisotropic bearing)."""
@@ -95,7 +123,9 @@ def test_band_storage_round_trip(two_ve_supports):
 @pytest.mark.parametrize("case", ["general", "two_ve", "didactic_ve", "commercial_journal", "commercial_ve"])
 def test_banded_response_equals_dense(case, request):
     systems = {
-        "general": lambda: (request.getfixturevalue("general"), np.linspace(10.0, 3000.0, 120)),
+        # 40 speeds over the same 10-3000 rad/s (both lowest bending pairs): the dense batched LU of the 324-DOF
+        # rotor is what costs (~17 ms a speed); the banded path is the same code at every speed
+        "general": lambda: (request.getfixturevalue("general"), np.linspace(10.0, 3000.0, 40)),
         "two_ve": lambda: (request.getfixturevalue("two_ve_supports"), np.linspace(10.0, 4000.0, 150)),
         "didactic_ve": lambda: (paper.system("didactic", "ve", design=(5e-3, 5e-3, 5.0)),
                                 paper.speed_grid("didactic")[::5]),
@@ -152,7 +182,8 @@ def dense_general(general):
 def test_first_k_dense_modes_are_the_dense_k_modes(general, dense_general):
     """What the cache above relies on: the first k of the 12 dense modes are modal_analysis(n_modes=k) (the basis of a
     degenerate pair cut by k is completed before the cut, so truncating later gives the same modes); at rest, where
-    the pairs are double, and spinning."""
+    the pairs are double, and spinning. (The eig itself is shared, _dense_once: what is compared is modal_analysis'
+    sorting, cluster completion, whirl basis and truncation of one and the same spectrum.)"""
     for spin, k in ((0.0, 1), (300.0, 6)):
         b = modal_analysis(general, spin, n_modes=k, method="dense")
         c = _first(dense_general(spin), k)
@@ -204,12 +235,14 @@ def test_degenerate_pairs_are_both_found(small_general):
 
 
 @pytest.mark.parametrize("spin", [0.0, 500.0])
-def test_free_free_rotor(general, spin):
+def test_free_free_rotor(small_general, spin):
     """No supports: eight zero eigenvalues (rigid body). The shift stays off them; the flexible
     modes (and, spinning, the gyroscopic conical rigid mode) agree with dense. min_frequency =
     1 rad/s drops the rigid-body eigenvalues, which dense returns with rounding noise of
-    ~1e-2 rad/s in their imaginary part (it would list them as 'modes')."""
-    ff = RotorSystem(general.rotor, [])
+    ~1e-2 rad/s in their imaginary part (it would list them as 'modes'). (The general rotor on
+    16 elements: the same rigid-body count, hand-over to dense and modes as on 40 elements, at a
+    fifteenth of the cost of the 648-state dense eig.)"""
+    ff = RotorSystem(small_general.rotor, [])
     a = modal_analysis(ff, spin, n_modes=6, min_frequency=1.0, method="shift-invert")
     assert modal._LAST["method"] == "dense" and modal._LAST["doubt"] == "rigid-body mode"   # counted by dense
     assert a.n_rigid == (4 if spin == 0 else 3)
@@ -248,12 +281,13 @@ def test_complex_stiffness_at_a_trial_frequency(trial):
     assert_same_modes(a, b)
 
 
-def test_heavily_damped_modes_go_to_dense(general):
+def test_heavily_damped_modes_go_to_dense(small_general):
     """Big bearing dampers make overdamped pairs that gyroscopic coupling gives a tiny genuine
     wd; some sit far from the shift (|Re s| ~ 1e6 1/s) where no Krylov radius reaches. The
     shift-invert run sees heavily damped modes near the shift and hands over to dense, so the
-    answer is dense's exactly (control: the list does contain modes with zeta ~ 1)."""
-    od = RotorSystem(general.rotor, [(0.05, LinearBearing(2e7, cxx=2e5)), (0.95, LinearBearing(2e7, cxx=5e5))])
+    answer is dense's exactly (control: the list does contain modes with zeta ~ 1). (The general
+    rotor on 16 elements, 2 N = 264 > AUTO_SHIFT_INVERT: the same dampers, the same hand-over.)"""
+    od = RotorSystem(small_general.rotor, [(0.05, LinearBearing(2e7, cxx=2e5)), (0.95, LinearBearing(2e7, cxx=5e5))])
     a = modal_analysis(od, 300.0, n_modes=6, method="shift-invert")
     assert modal._LAST["method"] == "dense" and "doubt" in modal._LAST
     b = modal_analysis(od, 300.0, n_modes=6, method="dense")
@@ -283,16 +317,34 @@ def crossing_rotor():
 SPINS = np.linspace(200.0, 4000.0, 20)
 
 
-def test_sorted_campbell_swaps_branches_at_the_crossing(crossing_rotor):
+def _read_only(*arrays):
+    for a in arrays:
+        a.setflags(write=False)
+    return arrays
+
+
+@pytest.fixture(scope="module")
+def sorted_campbell(crossing_rotor):
+    """campbell(crossing_rotor, SPINS, n_modes=6, track=False), computed once (read-only arrays)."""
+    return _read_only(*campbell(crossing_rotor, SPINS, n_modes=6, track=False))
+
+
+@pytest.fixture(scope="module")
+def tracked_campbell(crossing_rotor):
+    """campbell(crossing_rotor, SPINS, n_modes=6, track=True), computed once (read-only arrays)."""
+    return _read_only(*campbell(crossing_rotor, SPINS, n_modes=6, track=True))
+
+
+def test_sorted_campbell_swaps_branches_at_the_crossing(sorted_campbell):
     """Control: with columns sorted by frequency, some column changes whirl direction."""
-    _, wh = campbell(crossing_rotor, SPINS, n_modes=6, track=False)
+    _, wh = sorted_campbell
     changes = [len(set(wh[:, j])) > 1 for j in range(6)]
     assert sum(changes) == 2, wh
 
 
-def test_tracked_campbell_keeps_branches(crossing_rotor):
-    f, wh = campbell(crossing_rotor, SPINS, n_modes=6, track=True)
-    f_sorted, _ = campbell(crossing_rotor, SPINS, n_modes=6, track=False)
+def test_tracked_campbell_keeps_branches(tracked_campbell, sorted_campbell):
+    f, wh = tracked_campbell
+    f_sorted, _ = sorted_campbell
     for j in range(6):
         assert len(set(wh[:, j])) == 1, (j, wh[:, j])                   # one whirl per column
         d = np.diff(f[:, j])
@@ -304,7 +356,7 @@ def test_tracked_campbell_keeps_branches(crossing_rotor):
     assert (f[0, j3] - f[0, j4]) * (f[-1, j3] - f[-1, j4]) < 0
 
 
-def test_tracking_from_rest_orders_double_modes_by_the_next_spin(crossing_rotor):
+def test_tracking_from_rest_orders_double_modes_by_the_next_spin(crossing_rotor, tracked_campbell):
     """Starting at zero spin, each pair is a double mode with an arbitrary basis: the pair's two
     columns are assigned by frequency at the next spin (backward below forward), then tracked."""
     spins = np.concatenate([[0.0], SPINS])
@@ -313,7 +365,7 @@ def test_tracking_from_rest_orders_double_modes_by_the_next_spin(crossing_rotor)
     for j in range(6):
         assert len(set(wh[1:, j])) == 1, (j, wh[:, j])
     assert np.all(f[1, 0::2] < f[1, 1::2])                            # lower column = lower at spin 1
-    np.testing.assert_allclose(f[1:], campbell(crossing_rotor, SPINS, n_modes=6)[0], rtol=1e-9)   # warm-started spins
+    np.testing.assert_allclose(f[1:], tracked_campbell[0], rtol=1e-9)   # warm-started spins
 
 
 def test_campbell_dense_and_shift_invert_agree(general):
