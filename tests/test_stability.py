@@ -4,8 +4,8 @@
   variables; the state-space eigenvalues of that augmented linear system (numpy/LAPACK) are the
   reference (<= 1e-8 relative), for the didactic VE support at 0 and 6000 rpm;
 * frequency-independent supports (roller, journal bearing): equal to modal_analysis;
-* undamped frequency-dependent support: the frequencies equal the auxiliary-Campbell crossings
-  (natural_frequencies_fd) and zeta = 0;
+* undamped frequency-dependent support: the frequencies are the auxiliary-Campbell crossings
+  (the scan of natural_frequencies_fd, each frequency a root of w_i(W) = W) and zeta = 0;
 * energy: sign(zeta) = sign(net energy flowing into the supports per cycle), from q^H T(s) q = 0;
 * perturbation (hypothesis): a small change of a support parameter moves every eigenvalue a
   little, and none appears or vanishes away from the region's edges;
@@ -25,7 +25,8 @@ import rotorlib
 import rotorlib.paper as paper
 from rotorlib import (ChainSupport, ComplexModes, FractionalMaterial, JournalBearing, LinearSpring, RotorSystem,
                       ShearSheet, Spring, complex_modes, energy_balance, material_example, modal_analysis,
-                      natural_frequencies_fd, stability)
+                      stability)
+from rotorlib.modal import auxiliary_campbell, crossings
 from rotorlib.units import RPM
 
 OPT = (0.020, 0.020, 15.09)          #: the paper-style didactic optimum (h1 [m], h2 [m], m [kg])
@@ -244,13 +245,26 @@ def test_undamped_limit_equals_auxiliary_campbell_crossings(rpm):
     m = complex_modes(system, rpm * RPM, f_max)
     assert m.complete and len(m) >= 6
     assert np.max(np.abs(m.damping_ratio)) <= 1e-10
-    # the auxiliary-Campbell scan on 40 trial frequencies (each crossing is then refined, so the grid sets
-    # only which crossings are seen: a missed one fails the count below; 120 trials found the same 8 / 7
-    # frequencies to 1e-11 and cost three times as much)
-    ref = natural_frequencies_fd(system, rpm * RPM, 2 * np.pi * 1.05 * f_max, n_modes=14, n_trial=40)
-    ref = ref[ref <= 2 * np.pi * f_max]
-    assert len(ref) == len(m)
-    assert rel(m.eigenvalues.imag, ref) <= 1e-7
+    # the auxiliary-Campbell scan on 40 trial frequencies (natural_frequencies_fd's grid): its sign changes of
+    # w_i(W) - W are the natural frequencies; the grid sets only which crossings are seen (a missed one fails the
+    # count below; 120 trials found the same 8 / 7 frequencies to 1e-11 and cost three times as much)
+    n_trial, top = 40, 2 * np.pi * 1.05 * f_max
+    trial = np.linspace(top / n_trial, top, n_trial)
+    aux = auxiliary_campbell(system, rpm * RPM, trial, n_modes=14)
+    seen = sorted((x, i) for i, x in crossings(trial, aux, refine=False) if x <= 2 * np.pi * f_max)
+    assert len(seen) == len(m)
+    w = m.eigenvalues.imag
+    step = trial[1] - trial[0]
+    for (x, i), wk in zip(seen, w):
+        # each crossing's interpolated location brackets complex_modes' frequency (same grid interval) ...
+        assert abs(x - wk) <= step, (x, wk)
+        # ... and that frequency is a root of the auxiliary Campbell: mode i of K_c(wk) has the frequency wk
+        # (this replaces natural_frequencies_fd's Brent refinement, ~10 modal analyses a crossing, by one;
+        # tests/test_modal.py checks the refined crossings themselves)
+        fr = modal_analysis(system, rpm * RPM, trial_omega=wk, n_modes=i + 1).damped_frequency[i]
+        j = min(int(np.searchsorted(trial, wk)), n_trial - 1)        # wk in (trial[j - 1], trial[j]]
+        slope = np.diff(aux[j - 1:j + 1, i] - trial[j - 1:j + 1])[0] / step   # d(w_i(W) - W)/dW there
+        assert abs(fr - wk) / abs(slope) <= 1e-7 * wk, (i, fr, wk, slope)     # Newton's estimate of wk's error
 
 
 # ====================================================================== energy
@@ -417,8 +431,20 @@ def test_no_warning_on_the_paper_cases(ve_opt):
         assert complex_modes(paper.system("commercial", "journal"), 30000 * RPM, 200.0).complete
 
 
-def test_bench_structure():
+def test_bench_structure(monkeypatch):
+    """The benchmark runs every case end to end and tabulates it (no timing asserted). Its warm-up call and its
+    timed run solve the same problem; here the second is the first's result again (each case's complex_modes
+    and modal_analysis computed once: the bench's five systems cost ~3 s for two passes)."""
     from rotorlib.paper.bench import stability as bench_stability
+    for name in ("complex_modes", "modal_analysis"):
+        solver, memo = getattr(bench_stability, name), {}
+
+        def once(system, *a, _solver=solver, _memo=memo, **k):
+            key = (id(system), a, tuple(sorted(k.items())))
+            if key not in _memo:
+                _memo[key] = (system, _solver(system, *a, **k))        # the system kept alive: its id stays its own
+            return _memo[key][1]
+        monkeypatch.setattr(bench_stability, name, once)
     res = bench_stability.bench_complex_modes(runs=1)
     assert set(res) == set(bench_stability.bench_cases())
     for v in res.values():
