@@ -25,7 +25,7 @@ matplotlib.use("Agg")
 
 import rotorlib.paper as paper  # noqa: E402
 from rotorlib import complex_modes, energy_balance, modal_analysis  # noqa: E402
-from rotorlib.paper import cases, results  # noqa: E402
+from rotorlib.paper import cases, results, stored  # noqa: E402
 from rotorlib.paper import stability_maps as sm  # noqa: E402
 from rotorlib.response import LowRankGEP, response_direct  # noqa: E402
 from rotorlib.supports import ChainSupport, JournalSpring, LinearSpring  # noqa: E402
@@ -146,8 +146,17 @@ def test_journal_ve_is_stable_where_the_journal_alone_is_not():
 
 
 # ------------------------------------------------------------------------------ summary, figures, bad input
+def _stored_maps(case):
+    """The default maps of ``case`` as stored (data/stored_results.json; tests/test_stored_results.py checks each against
+    the model: every eigenvalue, the recomputed rows, the onset as a root)."""
+    return {k: stored.get(f"stability_map.{case}.{k}") for k in sm.SUMMARY_KINDS[case]}
+
+
 def test_summary_entries():
-    s = sm.summary("commercial")
+    """summary() on the default maps, given as summary's ``maps`` (what the main job does with stored maps): the
+    stored ones, so this checks the entries and their consistency without recomputing four 12-speed maps (the
+    model's journal maps are recomputed by the onset test above)."""
+    s = sm.summary("commercial", maps=_stored_maps("commercial"))
     assert set(s) == {"journal", "ve", "journal_ve", "journal_sensitivity"}
     for k, v in s.items():
         assert set(v) >= {"onset_rpm", "min_log_decrement"}
@@ -157,10 +166,11 @@ def test_summary_entries():
 
 def test_figures_return_fig_and_axes():
     from rotorlib.paper.figures import fig13a_stability_didactic, fig13c_campbell_commercial
-    maps = {k: sm.stability_map("didactic", k, n_speeds=2) for k in sm.MAP_KINDS["didactic"]}
+    # the stored default maps (what notebook 11 draws): the figures' own work, not the maps', is tested here
+    maps = _stored_maps("didactic")
     fig, axes = fig13a_stability_didactic(maps=maps)
     assert axes.shape == (2, 2)
-    cmaps = {k: sm.stability_map("commercial", k, n_speeds=3) for k in sm.MAP_KINDS["commercial"]}
+    cmaps = {k: m for k, m in _stored_maps("commercial").items() if k in sm.MAP_KINDS["commercial"]}
     fig, axes = fig13c_campbell_commercial(maps=cmaps)
     assert axes.size == 3
     # the journal panel marks the onset (a vertical line) and the VE panels do not
