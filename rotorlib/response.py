@@ -517,7 +517,7 @@ def response_gep_modal(system: RotorSystem, omega: ArrayLike, probe: float | Non
         q = hF[:, r:] - (Hcols[:, r:] @ (Sfull @ xU[..., None]))[..., 0]
         return Response(omega, q, out)
     PU, TU = Psi[sd], Theta[sd]                                  # (r, m)
-    D = np.einsum("ra,frs,sb->fab", PU, Sfull, TU)
+    D = PU.T @ (Sfull @ TU)                                      # Psi_U^T S Theta_U (nf, m, m): two batched products
     D[:, np.arange(len(lam)), np.arange(len(lam))] += lam[None, :] - (omega ** 2)[:, None]
     p = np.linalg.solve(D, (F @ Psi)[..., None])[..., 0]
     return Response(omega, p @ Theta[out].T, out)
