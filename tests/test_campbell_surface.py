@@ -21,6 +21,10 @@ from rotorlib.threads import set_limit
 from rotorlib.units import hz_to_rad_s, rpm_to_rad_s
 from tests.conftest import scrambling
 
+# one xdist worker runs this module's tests one after another (`--dist loadgroup`), so that the module's shared
+# fixtures and caches are computed once in the full run rather than once per worker or per interleaving
+pytestmark = pytest.mark.xdist_group("test_campbell_surface")
+
 TRIAL = hz_to_rad_s(FIG5_TRIAL_HZ[:13])   #: Fig. 5's spacing, 2-42 Hz: anchors at points 0, 6, 12, two continued intervals
 
 

@@ -25,6 +25,10 @@ from rotorlib.paper import cases
 from rotorlib.units import rpm_to_rad_s
 from tests.conftest import scramble_degenerate as _mix, scrambling
 
+# one xdist worker runs this module's tests one after another (`--dist loadgroup`), so that the module's shared
+# fixtures and caches are computed once in the full run rather than once per worker or per interleaving
+pytestmark = pytest.mark.xdist_group("test_degenerate")
+
 SPINS = rpm_to_rad_s(np.linspace(0.0, 15000.0, 31))     # notebook 05's grid
 COARSE = SPINS[::3]          # the property tests' grid, every 1500 rpm (0 rpm, where pairs are double, first)
 

@@ -33,6 +33,11 @@ from rotorlib.system import RotorSystem  # noqa: E402
 from rotorlib.units import rpm_to_rad_s  # noqa: E402
 
 
+# one xdist worker runs this module's tests one after another (`--dist loadgroup`), so that the module's shared
+# fixtures and caches are computed once in the full run rather than once per worker or per interleaving
+pytestmark = pytest.mark.xdist_group("test_stability_maps")
+
+
 def _region(m, f_max_hz, zeta_max=sm.ZETA_MAX, f_min_hz=sm.F_MIN_HZ):
     """Eigenvalues of a Modes object inside the map region, sorted by frequency."""
     lam = m.eigenvalues
