@@ -29,6 +29,10 @@ from rotorlib.rotor import Disc, Rotor, ShaftSection
 from rotorlib.supports import LinearBearing, support_example
 from rotorlib.system import RotorSystem, Unbalance
 
+# one xdist worker runs this module's tests one after another (`--dist loadgroup`), so that the module's shared
+# fixtures and caches are computed once in the full run rather than once per worker or per interleaving
+pytestmark = pytest.mark.xdist_group("test_speed_paths")
+
 RESPONSE_RTOL = 1e-9     # of the peak amplitude; banded and dense LU are both backward stable
 FREQ_RTOL = 1e-9         # eigenvalues, relative
 
@@ -129,9 +133,10 @@ def test_banded_response_equals_dense(case, request):
         "two_ve": lambda: (request.getfixturevalue("two_ve_supports"), np.linspace(10.0, 4000.0, 150)),
         "didactic_ve": lambda: (paper.system("didactic", "ve", design=(5e-3, 5e-3, 5.0)),
                                 paper.speed_grid("didactic")[::5]),
-        "commercial_journal": lambda: (paper.system("commercial", "journal"), paper.speed_grid("commercial")[::5]),
+        # every 10th speed of the commercial grid (100 speeds over 10-10000 rpm): the dense LU is what costs
+        "commercial_journal": lambda: (paper.system("commercial", "journal"), paper.speed_grid("commercial")[::10]),
         "commercial_ve": lambda: (paper.system("commercial", "ve", design=(5e-3, 5e-3, 5.0)),
-                                  paper.speed_grid("commercial")[::5]),
+                                  paper.speed_grid("commercial")[::10]),
     }
     s, w = systems[case]()
     dofs = np.arange(s.n_composed)                  # every DOF, internal masses included
