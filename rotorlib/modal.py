@@ -275,12 +275,16 @@ def _modes_dense(M, C, K, min_frequency):
     """Every mode with wd > min_frequency: dense eig of the (2N, 2N) state matrix, and the number
     of rigid-body modes (zero eigenvalue pairs, :func:`rigid_tolerance`), which are left out."""
     n = M.shape[0]
-    Minv = np.linalg.inv(M)
-    Asys = np.zeros((2 * n, 2 * n), dtype=complex)
+    # real M, C, K (viscous supports; stored complex by system_matrices): the real eigensolver, ~3 times
+    # cheaper than the complex one, with the conjugate pairs exactly conjugate; complex K_c: the complex one
+    real = not any(np.iscomplexobj(X) and np.any(X.imag) for X in (M, C, K))
+    Minv = np.linalg.inv(M.real if real else M)
+    Asys = np.zeros((2 * n, 2 * n), dtype=float if real else complex)
     Asys[:n, n:] = np.eye(n)
-    Asys[n:, :n] = -Minv @ K
-    Asys[n:, n:] = -Minv @ C
+    Asys[n:, :n] = -Minv @ (K.real if real else K)
+    Asys[n:, n:] = -Minv @ (C.real if real else C)
     lam, vec = np.linalg.eig(Asys)
+    lam, vec = lam.astype(complex, copy=False), vec.astype(complex, copy=False)
     rigid = np.abs(lam) <= rigid_tolerance(M, K)
     keep = (lam.imag > min_frequency) & ~rigid
     return lam[keep], vec[:n, keep], int(rigid.sum()) // 2
