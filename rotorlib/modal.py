@@ -273,10 +273,12 @@ def rigid_tolerance(M: np.ndarray, K: np.ndarray) -> float:
 
 def _modes_dense(M, C, K, min_frequency):
     """Every mode with wd > min_frequency: dense eig of the (2N, 2N) state matrix, and the number
-    of rigid-body modes (zero eigenvalue pairs, :func:`rigid_tolerance`), which are left out."""
+    of rigid-body modes (zero eigenvalue pairs, :func:`rigid_tolerance`), which are left out.
+
+    When M, C and K have no imaginary part (viscous supports; :func:`system_matrices` stores C and K
+    complex) the state matrix is real and LAPACK's real solver is used (its conjugate pairs are exactly
+    conjugate; about a third of the complex solver's time); a complex K_c takes the complex solver."""
     n = M.shape[0]
-    # real M, C, K (viscous supports; stored complex by system_matrices): the real eigensolver, ~3 times
-    # cheaper than the complex one, with the conjugate pairs exactly conjugate; complex K_c: the complex one
     real = not any(np.iscomplexobj(X) and np.any(X.imag) for X in (M, C, K))
     Minv = np.linalg.inv(M.real if real else M)
     Asys = np.zeros((2 * n, 2 * n), dtype=float if real else complex)
