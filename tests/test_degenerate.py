@@ -66,6 +66,8 @@ def dense_reference(system, spin, n):
 
 def _dense_modes(system, spin, n):
     M, C, K = modal.system_matrices(system, spin)
+    if not (np.any(C.imag) or np.any(K.imag)):      # viscous supports: a real state matrix (LAPACK's real solver)
+        C, K = C.real, K.real
     N = M.shape[0]
     A = np.block([[np.zeros((N, N)), np.eye(N)], [-np.linalg.solve(M, K), -np.linalg.solve(M, C)]])
     lam, V = sla.eig(A)
@@ -82,9 +84,15 @@ N_REF = 10   #: modes of the cached dense reference: n_modes + 4 for the largest
 
 
 @functools.lru_cache(maxsize=None)
+def _reference_system(name):
+    """SYSTEMS[name](), built once per process for the reference (the tests build their own)."""
+    return SYSTEMS[name]()
+
+
+@functools.lru_cache(maxsize=None)
 def _reference(name, spin):
     """The N_REF lowest dense modes of SYSTEMS[name] at ``spin`` [rad/s], computed once per process."""
-    return _dense_modes(SYSTEMS[name](), spin, N_REF)
+    return _dense_modes(_reference_system(name), spin, N_REF)
 
 
 def dense_rows(name, spins, n):
