@@ -72,15 +72,17 @@ def test_journal_map_equals_modal_analysis():
 def test_journal_onsets_are_roots_and_match_the_previous_route():
     """The calibrated onset is within 500 rpm of the paper's 10000 rpm and is a sign change of
     modal_analysis' least log decrement; the sensitivity case reproduces the onset the workbook had
-    from modal_analysis + Brent (4298 rpm)."""
+    from modal_analysis + Brent (4298 rpm). On the default maps as stored (what notebook 11 shows;
+    tests/test_stored_results.py shows each stored map to be the model's, its onset a root of the
+    complex-mode route's least log decrement): here the onset is checked on the other route."""
     for kind, lo, hi in (("journal", 9500.0, 10500.0), ("journal_sensitivity", 4290.0, 4306.0)):
-        m = sm.stability_map("commercial", kind)
+        m = stored.get(f"stability_map.commercial.{kind}")
         assert m.onset_rpm is not None and lo < m.onset_rpm < hi, (kind, m.onset_rpm)
         assert m.onset_whirl == "forward" and 30.0 < m.onset_frequency_hz < 40.0
         s = sm.map_system("commercial", kind)
         assert _least_modal(s, m.onset_rpm - 5.0, m.f_max_hz) > 0 > _least_modal(s, m.onset_rpm + 5.0, m.f_max_hz)
         assert m.min_log_decrement < 0
-    assert sm.stability_map("commercial", "journal_sensitivity").onset_rpm == pytest.approx(4298.4, abs=2.0)
+    assert stored.get("stability_map.commercial.journal_sensitivity").onset_rpm == pytest.approx(4298.4, abs=2.0)
 
 
 def test_isotropic_damped_roller_bearings_are_stable_at_every_speed():
@@ -160,7 +162,7 @@ def _stored_maps(case):
 def test_summary_entries():
     """summary() on the default maps, given as summary's ``maps`` (what the main job does with stored maps): the
     stored ones, so this checks the entries and their consistency without recomputing four 12-speed maps (the
-    model's journal maps are recomputed by the onset test above)."""
+    summary computed from the model is checked against the README by tests/test_readme.py)."""
     s = sm.summary("commercial", maps=_stored_maps("commercial"))
     assert set(s) == {"journal", "ve", "journal_ve", "journal_sensitivity"}
     for k, v in s.items():
