@@ -25,12 +25,17 @@ matplotlib.use("Agg")
 
 import rotorlib.paper as paper  # noqa: E402
 from rotorlib import complex_modes, energy_balance, modal_analysis  # noqa: E402
-from rotorlib.paper import cases, results  # noqa: E402
+from rotorlib.paper import cases, results, stored  # noqa: E402
 from rotorlib.paper import stability_maps as sm  # noqa: E402
 from rotorlib.response import LowRankGEP, response_direct  # noqa: E402
 from rotorlib.supports import ChainSupport, JournalSpring, LinearSpring  # noqa: E402
 from rotorlib.system import RotorSystem  # noqa: E402
 from rotorlib.units import rpm_to_rad_s  # noqa: E402
+
+
+# one xdist worker runs this module's tests one after another (`--dist loadgroup`), so that the module's shared
+# fixtures and caches are computed once in the full run rather than once per worker or per interleaving
+pytestmark = pytest.mark.xdist_group("test_stability_maps")
 
 
 def _region(m, f_max_hz, zeta_max=sm.ZETA_MAX, f_min_hz=sm.F_MIN_HZ):
@@ -67,15 +72,17 @@ def test_journal_map_equals_modal_analysis():
 def test_journal_onsets_are_roots_and_match_the_previous_route():
     """The calibrated onset is within 500 rpm of the paper's 10000 rpm and is a sign change of
     modal_analysis' least log decrement; the sensitivity case reproduces the onset the workbook had
-    from modal_analysis + Brent (4298 rpm)."""
+    from modal_analysis + Brent (4298 rpm). On the default maps as stored (what notebook 11 shows;
+    tests/test_stored_results.py shows each stored map to be the model's, its onset a root of the
+    complex-mode route's least log decrement): here the onset is checked on the other route."""
     for kind, lo, hi in (("journal", 9500.0, 10500.0), ("journal_sensitivity", 4290.0, 4306.0)):
-        m = sm.stability_map("commercial", kind)
+        m = stored.get(f"stability_map.commercial.{kind}")
         assert m.onset_rpm is not None and lo < m.onset_rpm < hi, (kind, m.onset_rpm)
         assert m.onset_whirl == "forward" and 30.0 < m.onset_frequency_hz < 40.0
         s = sm.map_system("commercial", kind)
         assert _least_modal(s, m.onset_rpm - 5.0, m.f_max_hz) > 0 > _least_modal(s, m.onset_rpm + 5.0, m.f_max_hz)
         assert m.min_log_decrement < 0
-    assert sm.stability_map("commercial", "journal_sensitivity").onset_rpm == pytest.approx(4298.4, abs=2.0)
+    assert stored.get("stability_map.commercial.journal_sensitivity").onset_rpm == pytest.approx(4298.4, abs=2.0)
 
 
 def test_isotropic_damped_roller_bearings_are_stable_at_every_speed():
@@ -146,8 +153,17 @@ def test_journal_ve_is_stable_where_the_journal_alone_is_not():
 
 
 # ------------------------------------------------------------------------------ summary, figures, bad input
+def _stored_maps(case):
+    """The default maps of ``case`` as stored (data/stored_results.json; tests/test_stored_results.py checks each against
+    the model: every eigenvalue, the recomputed rows, the onset as a root)."""
+    return {k: stored.get(f"stability_map.{case}.{k}") for k in sm.SUMMARY_KINDS[case]}
+
+
 def test_summary_entries():
-    s = sm.summary("commercial")
+    """summary() on the default maps, given as summary's ``maps`` (what the main job does with stored maps): the
+    stored ones, so this checks the entries and their consistency without recomputing four 12-speed maps (the
+    summary computed from the model is checked against the README by tests/test_readme.py)."""
+    s = sm.summary("commercial", maps=_stored_maps("commercial"))
     assert set(s) == {"journal", "ve", "journal_ve", "journal_sensitivity"}
     for k, v in s.items():
         assert set(v) >= {"onset_rpm", "min_log_decrement"}
@@ -157,10 +173,11 @@ def test_summary_entries():
 
 def test_figures_return_fig_and_axes():
     from rotorlib.paper.figures import fig13a_stability_didactic, fig13c_campbell_commercial
-    maps = {k: sm.stability_map("didactic", k, n_speeds=2) for k in sm.MAP_KINDS["didactic"]}
+    # the stored default maps (what notebook 11 draws): the figures' own work, not the maps', is tested here
+    maps = _stored_maps("didactic")
     fig, axes = fig13a_stability_didactic(maps=maps)
     assert axes.shape == (2, 2)
-    cmaps = {k: sm.stability_map("commercial", k, n_speeds=3) for k in sm.MAP_KINDS["commercial"]}
+    cmaps = {k: m for k, m in _stored_maps("commercial").items() if k in sm.MAP_KINDS["commercial"]}
     fig, axes = fig13c_campbell_commercial(maps=cmaps)
     assert axes.size == 3
     # the journal panel marks the onset (a vertical line) and the VE panels do not
