@@ -99,9 +99,9 @@ def timoshenko_plane_stiffness(shear_points=None, plane="w"):
         Bt[2 * k], Br[2 * k + 1] = N[k], N[k]
         Bt_d[2 * k], Br_d[2 * k + 1] = dN[k], dN[k]
     gam = Bt_d + sign * Br
-    bend = (Br_d.T * Br_d).applyfunc(lambda e: sp.integrate(e * jac, (xi, -1, 1)))
+    bend = (Br_d.T * Br_d).applyfunc(lambda e: integrate_polynomial(e * jac, xi))
     if shear_points is None:
-        shear = (gam.T * gam).applyfunc(lambda e: sp.integrate(e * jac, (xi, -1, 1)))
+        shear = (gam.T * gam).applyfunc(lambda e: integrate_polynomial(e * jac, xi))
     else:
         n = int(shear_points)
         pts, wts = np.polynomial.legendre.leggauss(n)
@@ -111,9 +111,69 @@ def timoshenko_plane_stiffness(shear_points=None, plane="w"):
                      [sp.Rational(5, 9), sp.Rational(8, 9), sp.Rational(5, 9)])}
         pts, wts = exact.get(n, (pts, wts))
         integrand = gam.T * gam * jac
-        shear = sum((integrand.subs(xi, p) * w for p, w in zip(pts, wts)), sp.zeros(6, 6))
-    K = (EI * bend + kGA * shear).applyfunc(sp.simplify)
+        shear = sum((integrand.subs(xi, p) * w for p, w in zip(pts, wts)), sp.zeros(6, 6)).applyfunc(sp.expand)
+    K = (EI * bend + kGA * shear).applyfunc(tidy)
     return K, (L, EI, kGA)
+
+
+def integrate_polynomial(expr, x, a=-1, b=1):
+    """Exact integral of a polynomial in x from a to b, term by term (sympy).
+
+    The element integrands of :func:`timoshenko_plane_stiffness` are polynomials in xi whose
+    coefficients hold the symbols L_e, EI, kappa G A; integrating the expanded polynomial
+    (``sympy.Poly.integrate``) gives the same result as ``sympy.integrate`` at a small part of its cost.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        Polynomial in x (any other symbols are coefficients).
+    x : sympy Symbol
+        Integration variable (dimensionless here: the element coordinate xi).
+    a, b : number or sympy expression
+        Limits (default -1 and 1, the element's xi range).
+
+    Notebook: 02_timoshenko_element.ipynb
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x, c = sp.symbols("x c")
+    >>> integrate_polynomial(c * x ** 2 + x, x)
+    2*c/3
+    """
+    import sympy as sp
+    P = sp.Poly(sp.expand(expr), x).integrate()
+    return sp.expand(P.eval(b) - P.eval(a))
+
+
+def tidy(expr):
+    """An entry of a symbolic element matrix in its shorter form: over one denominator unless that is longer.
+
+    ``sympy.together`` puts the sum over a common denominator; it is kept when it has no more operations
+    (``sympy.count_ops``) than the expanded sum. On the element matrices of :func:`timoshenko_plane_stiffness`
+    and notebook 02 this is the form ``sympy.simplify`` returned, entry for entry (compared with sympy 1.14 when
+    it replaced ``simplify`` there), at a small part of its cost. It only rewrites: the value is unchanged.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        A rational function of the element's symbols.
+
+    Notebook: 02_timoshenko_element.ipynb
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> EI, L = sp.symbols("EI L_e", positive=True)
+    >>> tidy(7 * EI / (3 * L) + 2 * L / 15)
+    (35*EI + 2*L_e**2)/(15*L_e)
+    >>> tidy(EI / (3 * L) - L / 30)
+    EI/(3*L_e) - L_e/30
+    """
+    import sympy as sp
+    e = sp.expand(expr)
+    t = sp.together(e)
+    return t if sp.count_ops(t) <= sp.count_ops(e) else e
 
 
 # ====================================================================== Eq. (10)
