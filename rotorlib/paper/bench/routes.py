@@ -83,11 +83,10 @@ def _objective(case, omega, n_speeds):
 
 
 # ---------------------------------------------------------------------------- one design
-def _bench_design(case, x, omega, runs, quick, lowrank_f, primary, keep_all_modes=True, time_it=True):
-    """Routes (1)-(4) for design x on grid omega. Returns {method: {...}} (times and accuracy)."""
+def _bench_design(case, x, omega, runs, stride, lowrank_f, primary, keep_all_modes=True, time_it=True):
+    """Routes (1)-(4) for design x on grid omega, route (1) on every stride-th speed. Returns {method: {...}}."""
     probe = cases.probe(case)
     top = float(omega[-1])
-    stride = QUICK_STRIDE if quick else 1
     idx = np.arange(0, len(omega), stride)
     w1 = omega[idx]
     nrun = runs if time_it else 1
@@ -186,7 +185,8 @@ def _bench_optimisation(case, omega, n_speeds, runs, warmup=True):
 
 
 # ---------------------------------------------------------------------------- benchmark
-def run_benchmark(runs=5, quick=False, n_speeds=None, case_names=cases.CASES, optimise=True):
+def run_benchmark(runs=5, quick=False, n_speeds=None, case_names=cases.CASES, optimise=True,
+                  quick_stride=QUICK_STRIDE):
     """Time the four routes (and the didactic optimisation) on both paper rotors.
 
     Routes: (1) Eq. (26)-(28), (2) Eq. (25), (3) Eq. (33)-(36) truncated (and all modes),
@@ -197,13 +197,17 @@ def run_benchmark(runs=5, quick=False, n_speeds=None, case_names=cases.CASES, op
     runs : int
         Timed runs per method (>= 1; >= 5 for the reported table).
     quick : bool
-        Route (1) on every 10th speed only (its full-grid time is then extrapolated per speed).
+        Route (1) on every ``quick_stride``-th speed only (its full-grid time is then extrapolated per
+        speed: its cost is one eigenproblem per speed, the same at every speed).
     n_speeds : int, optional
         Speeds in the grid [-] (same range as the paper's grid); default the paper's 1000.
         Meant for tests.
     case_names : sequence of {'didactic', 'commercial'}
     optimise : bool
-        Also time the hybrid optimisation and check the routes at the optimum.
+        Also time the hybrid optimisation and check the routes at the optimum (route (1) there on every
+        ``quick_stride``-th speed).
+    quick_stride : int
+        Speed stride [-] (>= 1) of route (1) with ``quick`` and at the optimum; default :data:`QUICK_STRIDE`.
 
     Returns
     -------
@@ -216,8 +220,9 @@ def run_benchmark(runs=5, quick=False, n_speeds=None, case_names=cases.CASES, op
     Notebook: 07_gep_response.ipynb
     """
     runs = checks.integer("runs", runs, low=1)
+    quick_stride = checks.integer("quick_stride", quick_stride, low=1)
     t_start = time.perf_counter()
-    results = {"settings": {"runs": runs, "quick": bool(quick), "quick_stride": QUICK_STRIDE if quick else 1,
+    results = {"settings": {"runs": runs, "quick": bool(quick), "quick_stride": quick_stride if quick else 1,
                             "n_speeds": None if n_speeds is None else int(n_speeds), "seed": SEED,
                             "timeit_number": TIMEIT_NUMBER, "truncation_factor": TRUNCATION,
                             "timer": "time.perf_counter, in process; route (4) timeit.timeit per call",
@@ -244,7 +249,7 @@ def run_benchmark(runs=5, quick=False, n_speeds=None, case_names=cases.CASES, op
         t_set3, primary = timed(prim, max(1, min(runs, 3)))
         c["setup"] = {"gep_modal": stats(t_set3), "lowrank": stats(t_set4),
                       "reference_stiffness_N_m": [REFERENCE_STIFFNESS[case].real, REFERENCE_STIFFNESS[case].imag]}
-        c["design"] = _bench_design(case, x_mid, omega, runs, quick, f, primary)
+        c["design"] = _bench_design(case, x_mid, omega, runs, quick_stride if quick else 1, f, primary)
         d = c["design"]
         c["ratios"] = {"modal_dof_over_lowrank": d["modal_dof"]["full_grid_s"] / d["lowrank"]["median_s"],
                        "direct_over_lowrank": d["direct"]["median_s"] / d["lowrank"]["median_s"],
@@ -258,7 +263,7 @@ def run_benchmark(runs=5, quick=False, n_speeds=None, case_names=cases.CASES, op
                 results.setdefault("optimisation", {})[case] = opt
             x_opt = np.asarray(opt["x"])
             c["optimum"] = {"x": opt["x"],
-                            "methods": _bench_design(case, x_opt, omega, 1, True, f, primary,
+                            "methods": _bench_design(case, x_opt, omega, 1, quick_stride, f, primary,
                                                      keep_all_modes=False, time_it=False)}
             for v in c["optimum"]["methods"].values():   # accuracy only: drop the single untimed run
                 for k in ("times_s", "median_s", "min_s", "max_s", "runs", "full_grid_s", "per_speed_s",
@@ -327,7 +332,7 @@ def format_table(results):
             lines.append("")
             lines.append(f"At the optimum h1 = {x[0] * 1e3:.2f} mm, h2 = {x[1] * 1e3:.2f} mm, m = {x[2]:.2f} kg "
                          f"(peak {o['methods']['direct']['peak_m'] * 1e6:.4g} µm; route (1) on every "
-                         f"{QUICK_STRIDE}th speed):")
+                         f"{o['methods']['modal_dof']['speed_stride']}th speed):")
             lines.append("")
             lines.append("| Method | Max rel. diff. vs (2) | Peak rel. diff. vs (2) |")
             lines.append("|---|---|---|")
