@@ -77,9 +77,18 @@ def test_format_table(res):
     assert "didactic" in t and "commercial" in t and "Hybrid optimisation" in t
 
 
-def test_main_writes_json(tmp_path, capsys):
+def test_main_writes_json(res, tmp_path, capsys, monkeypatch):
+    """The command line hands its options to the paper section and writes and prints what it returns; the
+    benchmark itself is the module's fixture (the same call with these options), computed once."""
+    seen = {}
+
+    def run_benchmark(**kwargs):
+        seen.update(kwargs)
+        return res
+    monkeypatch.setattr(bench, "run_benchmark", run_benchmark)
     out = tmp_path / "bench.json"
-    assert main(["--sections", "paper", "--quick", "--runs", "1", "--n-speeds", "20", "--json", str(out)]) == 0
+    assert main(["--sections", "paper", "--quick", "--runs", "1", "--n-speeds", str(N_SPEEDS), "--json", str(out)]) == 0
+    assert seen == {"runs": 1, "quick": True, "n_speeds": N_SPEEDS}
     data = json.loads(out.read_text())["paper"]
     assert data["settings"]["runs"] == 1 and data["settings"]["quick"] is True
     assert set(data["cases"]) == {"didactic", "commercial"}
@@ -91,6 +100,8 @@ def test_main_writes_json(tmp_path, capsys):
 def test_bad_input():
     with pytest.raises(ValueError, match="runs"):
         bench.run_benchmark(runs=0)
+    with pytest.raises(ValueError, match="quick_stride"):
+        bench.run_benchmark(runs=1, quick=True, quick_stride=0)
     with pytest.raises(ValueError, match="n_speeds"):
         bench.cases.speed_grid("didactic", 1)
     with pytest.raises(SystemExit):
