@@ -34,8 +34,8 @@ def loss_factor_peak():
     Returns
     -------
     dict with sympy objects: symbols (G0, G1, r, beta), 'eta' (eta(r)), 'r_peak' (the positive
-    root of d eta/dr), 'eta_max' (eta at r_peak, simplified), 'omega_r_peak' (reduced frequency
-    [rad/s] of the peak, with symbol b1).
+    root of d eta/dr), 'eta_max' (eta at r_peak, its denominator reduced by sin^2 + cos^2 = 1),
+    'omega_r_peak' (reduced frequency [rad/s] of the peak, with symbol b1).
 
     Notebook: 01_viscoelastic_material.ipynb
     """
@@ -44,10 +44,15 @@ def loss_factor_peak():
     x = r * sp.exp(sp.I * beta * sp.pi / 2)
     G = (G0 + G1 * x) / (1 + x)
     num = sp.expand(sp.expand_complex((G0 + G1 * x) * sp.conjugate(1 + x)))
-    eta = sp.simplify(sp.im(num) / sp.re(num))
+    s, c = sp.sin(beta * sp.pi / 2), sp.cos(beta * sp.pi / 2)
+
+    def pythagoras(e):                       # sin^2 + cos^2 = 1, then expanded (what simplify found, far cheaper)
+        return sp.expand(sp.expand(e).subs(s ** 2, 1 - c ** 2))
+    eta = sp.factor_terms(sp.im(num)) / pythagoras(sp.re(num))
     crit = sp.solve(sp.Eq(sp.numer(sp.together(sp.diff(eta, r))), 0), r)
-    r_peak = [c for c in crit if c.is_positive is not False][0]
-    eta_max = sp.simplify(eta.subs(r, r_peak))
+    r_peak = [c_ for c_ in crit if c_.is_positive is not False][0]
+    e_peak = eta.subs(r, r_peak)
+    eta_max = sp.factor_terms(sp.numer(e_peak)) / pythagoras(sp.denom(e_peak))
     omega_peak = (r_peak / b1) ** (1 / beta)
     return dict(G0=G0, G1=G1, r=r, b1=b1, beta=beta, G=G, eta=eta, r_peak=r_peak, eta_max=eta_max,
                 omega_r_peak=omega_peak)
