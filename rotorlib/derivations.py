@@ -194,8 +194,8 @@ def gep_from_newton():
 
     Returns
     -------
-    dict: symbols, 'k_eq' (derived F/X, simplified), 'paper' (Eq. 10 as printed),
-    'difference' (simplified k_eq - paper: 0), 'X_bs', 'X_m' (back-substitution, per unit X).
+    dict: symbols, 'k_eq' (derived F/X, one fraction in lowest terms), 'paper' (Eq. 10 as printed),
+    'difference' (k_eq - paper in lowest terms: 0), 'X_bs', 'X_m' (back-substitution, per unit X).
 
     Notebook: 04_support_models.ipynb
     """
@@ -206,10 +206,14 @@ def gep_from_newton():
            sp.Eq(-W ** 2 * mbs * Xbs, kb * (X - Xbs) - k1 * (Xbs - Xm)),
            sp.Eq(-W ** 2 * m * Xm, k1 * (Xbs - Xm) - k2 * Xm)]
     sol = sp.solve(eqs, [F, Xbs, Xm], dict=True)[0]
-    k_eq = sp.simplify(sol[F] / X)
+
+    def reduce(e):    # one fraction in lowest terms, common factors pulled out (simplify's form here, far cheaper)
+        num, den = sp.fraction(sp.cancel(e))
+        return sp.factor_terms(num) / sp.factor_terms(den)
+    k_eq = reduce(sol[F] / X)
     paper = kb - kb ** 2 / (kb + k1 - W ** 2 * mbs - k1 ** 2 / (k1 + k2 - W ** 2 * m))
     return dict(kb=kb, k1=k1, k2=k2, mbs=mbs, m=m, Omega=W, equations=eqs, k_eq=k_eq, paper=paper,
-                difference=sp.simplify(k_eq - paper), X_bs=sp.simplify(sol[Xbs] / X), X_m=sp.simplify(sol[Xm] / X))
+                difference=reduce(k_eq - paper), X_bs=reduce(sol[Xbs] / X), X_m=reduce(sol[Xm] / X))
 
 
 # ====================================================================== analytic beam
