@@ -34,8 +34,8 @@ def loss_factor_peak():
     Returns
     -------
     dict with sympy objects: symbols (G0, G1, r, beta), 'eta' (eta(r)), 'r_peak' (the positive
-    root of d eta/dr), 'eta_max' (eta at r_peak, simplified), 'omega_r_peak' (reduced frequency
-    [rad/s] of the peak, with symbol b1).
+    root of d eta/dr), 'eta_max' (eta at r_peak, its denominator reduced by sin^2 + cos^2 = 1),
+    'omega_r_peak' (reduced frequency [rad/s] of the peak, with symbol b1).
 
     Notebook: 01_viscoelastic_material.ipynb
     """
@@ -44,10 +44,15 @@ def loss_factor_peak():
     x = r * sp.exp(sp.I * beta * sp.pi / 2)
     G = (G0 + G1 * x) / (1 + x)
     num = sp.expand(sp.expand_complex((G0 + G1 * x) * sp.conjugate(1 + x)))
-    eta = sp.simplify(sp.im(num) / sp.re(num))
+    s, c = sp.sin(beta * sp.pi / 2), sp.cos(beta * sp.pi / 2)
+
+    def pythagoras(e):                       # sin^2 + cos^2 = 1, then expanded (what simplify found, far cheaper)
+        return sp.expand(sp.expand(e).subs(s ** 2, 1 - c ** 2))
+    eta = sp.factor_terms(sp.im(num)) / pythagoras(sp.re(num))
     crit = sp.solve(sp.Eq(sp.numer(sp.together(sp.diff(eta, r))), 0), r)
-    r_peak = [c for c in crit if c.is_positive is not False][0]
-    eta_max = sp.simplify(eta.subs(r, r_peak))
+    r_peak = [c_ for c_ in crit if c_.is_positive is not False][0]
+    e_peak = eta.subs(r, r_peak)
+    eta_max = sp.factor_terms(sp.numer(e_peak)) / pythagoras(sp.denom(e_peak))
     omega_peak = (r_peak / b1) ** (1 / beta)
     return dict(G0=G0, G1=G1, r=r, b1=b1, beta=beta, G=G, eta=eta, r_peak=r_peak, eta_max=eta_max,
                 omega_r_peak=omega_peak)
@@ -99,9 +104,9 @@ def timoshenko_plane_stiffness(shear_points=None, plane="w"):
         Bt[2 * k], Br[2 * k + 1] = N[k], N[k]
         Bt_d[2 * k], Br_d[2 * k + 1] = dN[k], dN[k]
     gam = Bt_d + sign * Br
-    bend = (Br_d.T * Br_d).applyfunc(lambda e: sp.integrate(e * jac, (xi, -1, 1)))
+    bend = (Br_d.T * Br_d).applyfunc(lambda e: integrate_polynomial(e * jac, xi))
     if shear_points is None:
-        shear = (gam.T * gam).applyfunc(lambda e: sp.integrate(e * jac, (xi, -1, 1)))
+        shear = (gam.T * gam).applyfunc(lambda e: integrate_polynomial(e * jac, xi))
     else:
         n = int(shear_points)
         pts, wts = np.polynomial.legendre.leggauss(n)
@@ -111,9 +116,69 @@ def timoshenko_plane_stiffness(shear_points=None, plane="w"):
                      [sp.Rational(5, 9), sp.Rational(8, 9), sp.Rational(5, 9)])}
         pts, wts = exact.get(n, (pts, wts))
         integrand = gam.T * gam * jac
-        shear = sum((integrand.subs(xi, p) * w for p, w in zip(pts, wts)), sp.zeros(6, 6))
-    K = (EI * bend + kGA * shear).applyfunc(sp.simplify)
+        shear = sum((integrand.subs(xi, p) * w for p, w in zip(pts, wts)), sp.zeros(6, 6)).applyfunc(sp.expand)
+    K = (EI * bend + kGA * shear).applyfunc(tidy)
     return K, (L, EI, kGA)
+
+
+def integrate_polynomial(expr, x, a=-1, b=1):
+    """Exact integral of a polynomial in x from a to b, term by term (sympy).
+
+    The element integrands of :func:`timoshenko_plane_stiffness` are polynomials in xi whose
+    coefficients hold the symbols L_e, EI, kappa G A; integrating the expanded polynomial
+    (``sympy.Poly.integrate``) gives the same result as ``sympy.integrate`` at a small part of its cost.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        Polynomial in x (any other symbols are coefficients).
+    x : sympy Symbol
+        Integration variable (dimensionless here: the element coordinate xi).
+    a, b : number or sympy expression
+        Limits (default -1 and 1, the element's xi range).
+
+    Notebook: 02_timoshenko_element.ipynb
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x, c = sp.symbols("x c")
+    >>> integrate_polynomial(c * x ** 2 + x, x)
+    2*c/3
+    """
+    import sympy as sp
+    P = sp.Poly(sp.expand(expr), x).integrate()
+    return sp.expand(P.eval(b) - P.eval(a))
+
+
+def tidy(expr):
+    """An entry of a symbolic element matrix in its shorter form: over one denominator unless that is longer.
+
+    ``sympy.together`` puts the sum over a common denominator; it is kept when it has no more operations
+    (``sympy.count_ops``) than the expanded sum. On the element matrices of :func:`timoshenko_plane_stiffness`
+    and notebook 02 this is the form ``sympy.simplify`` returned, entry for entry (compared with sympy 1.14 when
+    it replaced ``simplify`` there), at a small part of its cost. It only rewrites: the value is unchanged.
+
+    Parameters
+    ----------
+    expr : sympy expression
+        A rational function of the element's symbols.
+
+    Notebook: 02_timoshenko_element.ipynb
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> EI, L = sp.symbols("EI L_e", positive=True)
+    >>> tidy(7 * EI / (3 * L) + 2 * L / 15)
+    (35*EI + 2*L_e**2)/(15*L_e)
+    >>> tidy(EI / (3 * L) - L / 30)
+    EI/(3*L_e) - L_e/30
+    """
+    import sympy as sp
+    e = sp.expand(expr)
+    t = sp.together(e)
+    return t if sp.count_ops(t) <= sp.count_ops(e) else e
 
 
 # ====================================================================== Eq. (10)
@@ -129,8 +194,8 @@ def gep_from_newton():
 
     Returns
     -------
-    dict: symbols, 'k_eq' (derived F/X, simplified), 'paper' (Eq. 10 as printed),
-    'difference' (simplified k_eq - paper: 0), 'X_bs', 'X_m' (back-substitution, per unit X).
+    dict: symbols, 'k_eq' (derived F/X, one fraction in lowest terms), 'paper' (Eq. 10 as printed),
+    'difference' (k_eq - paper in lowest terms: 0), 'X_bs', 'X_m' (back-substitution, per unit X).
 
     Notebook: 04_support_models.ipynb
     """
@@ -141,10 +206,14 @@ def gep_from_newton():
            sp.Eq(-W ** 2 * mbs * Xbs, kb * (X - Xbs) - k1 * (Xbs - Xm)),
            sp.Eq(-W ** 2 * m * Xm, k1 * (Xbs - Xm) - k2 * Xm)]
     sol = sp.solve(eqs, [F, Xbs, Xm], dict=True)[0]
-    k_eq = sp.simplify(sol[F] / X)
+
+    def reduce(e):    # one fraction in lowest terms, common factors pulled out (simplify's form here, far cheaper)
+        num, den = sp.fraction(sp.cancel(e))
+        return sp.factor_terms(num) / sp.factor_terms(den)
+    k_eq = reduce(sol[F] / X)
     paper = kb - kb ** 2 / (kb + k1 - W ** 2 * mbs - k1 ** 2 / (k1 + k2 - W ** 2 * m))
     return dict(kb=kb, k1=k1, k2=k2, mbs=mbs, m=m, Omega=W, equations=eqs, k_eq=k_eq, paper=paper,
-                difference=sp.simplify(k_eq - paper), X_bs=sp.simplify(sol[Xbs] / X), X_m=sp.simplify(sol[Xm] / X))
+                difference=reduce(k_eq - paper), X_bs=reduce(sol[Xbs] / X), X_m=reduce(sol[Xm] / X))
 
 
 # ====================================================================== analytic beam

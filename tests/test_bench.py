@@ -102,6 +102,8 @@ def test_main_writes_json(res, tmp_path, capsys, monkeypatch):
 def test_bad_input():
     with pytest.raises(ValueError, match="runs"):
         bench.run_benchmark(runs=0)
+    with pytest.raises(ValueError, match="quick_stride"):
+        bench.run_benchmark(runs=1, quick=True, quick_stride=0)
     with pytest.raises(ValueError, match="n_speeds"):
         bench.cases.speed_grid("didactic", 1)
     with pytest.raises(SystemExit):
