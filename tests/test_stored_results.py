@@ -177,7 +177,8 @@ def test_every_entry_is_checked_below():
     checked = set()
     for prefix in ("stability_map.", "robust_optimum.", "bounds_table.", "optimum.", "pareto_front.", "front_check."):
         checked |= set(_names(prefix))
-    checked |= {"journal_ve_stability_optimum", "area_for_sag.commercial", "campbell_surface.fig05"}
+    checked |= {"journal_ve_stability_optimum", "area_for_sag.commercial", "campbell_surface.fig05",
+                "campbell_damping_modes.fig14a"}
     assert checked == set(stored.names())
 
 
@@ -291,6 +292,32 @@ def test_stored_campbell_surface_is_the_models():
         assert list(row.whirl[0].ravel()) == list(np.asarray(surf.whirl[i])[cols].ravel())
 
 
+def test_stored_campbell_damping_modes_are_the_models():
+    """Fig. 14a's exact complex modes (notebook 11): one ComplexModes per Fig. 5a speed, complete by its own count;
+    every stored eigenvalue is an eigenvalue of the current model (eigen_residuals at rounding level), and two
+    speeds -- 0 rpm (the double pairs at rest) and 3000 rpm, where the number of modes in the region differs from
+    6000 rpm (notebook 11 recomputes 6000 rpm live) -- are recomputed in full by complex_modes: count, whirl,
+    completeness, frequencies, damping ratios."""
+    from rotorlib import complex_modes
+    from rotorlib.paper import cases
+    from rotorlib.paper.figures.campbell import FIG5_SPINS_RPM
+    modes = _value("campbell_damping_modes.fig14a")
+    s_ve = cases.system("didactic", "ve", design=tuple(_value("optimum.didactic.Butylic").x))
+    assert len(modes) == len(FIG5_SPINS_RPM)
+    for m, rpm in zip(modes, FIG5_SPINS_RPM):
+        assert m.spin == float(rpm_to_rad_s(rpm)) and m.shapes is None
+        assert m.region == {"f_min_hz": 1.0, "f_max_hz": 100.0, "zeta_max": 0.9}, m.region
+        assert m.complete and m.count == len(m) >= 7 and np.all(np.diff(m.eigenvalues.imag) >= 0)
+        res = eigen_residuals(s_ve, rpm, m.eigenvalues)
+        assert np.all(res <= RESIDUAL_TOL), (rpm, res.max())
+    for rpm in (0.0, 3000.0):
+        i = int(np.argmin(np.abs(FIG5_SPINS_RPM - rpm)))
+        got = complex_modes(s_ve, float(rpm_to_rad_s(rpm)), 100.0, zeta_max=0.9)
+        assert got.count == modes[i].count and got.complete and list(got.whirl) == list(modes[i].whirl), rpm
+        np.testing.assert_allclose(got.frequency_hz, modes[i].frequency_hz, rtol=RTOL)
+        np.testing.assert_allclose(got.damping_ratio, modes[i].damping_ratio, rtol=RTOL, atol=1e-12)
+
+
 @pytest.mark.parametrize("case", ["didactic", "commercial"])
 def test_stored_bounds_table_is_the_models(case):
     rows = _value(f"bounds_table.{case}")
@@ -381,6 +408,12 @@ def test_encoding_round_trip():
     from rotorlib.optimize import OptimizationResult
     r = OptimizationResult(x=np.array([1.0, 2.0]), fun=float("inf"), x_global=np.array([1.0, np.nan]), fun_global=1.0,
                            nfev_global=3, nfev_local=4, time_s=0.5)
-    back = stored._decode(stored._encode({"r": r, "t": (1, "a"), "w": np.array(["forward", ""], dtype=object)}))
+    z = np.array([[1.5 - 2j, complex(np.nan, 1.0)], [0j, complex(-3e-300, np.inf)]])
+    back = stored._decode(stored._encode({"r": r, "t": (1, "a"), "w": np.array(["forward", ""], dtype=object), "z": z,
+                                          "c": 2 - 1j, "e": np.zeros(0, complex)}))
     assert back["t"] == (1, "a") and back["w"].tolist() == ["forward", ""]
+    assert back["z"].dtype == complex and back["z"].shape == (2, 2) and back["c"] == 2 - 1j
+    np.testing.assert_array_equal(back["z"].real, z.real)
+    np.testing.assert_array_equal(back["z"].imag, z.imag)
+    assert back["e"].dtype == complex and back["e"].shape == (0,)
     assert np.isinf(back["r"].fun) and np.isnan(back["r"].x_global[1]) and back["r"].nfev_local == 4

@@ -3,9 +3,11 @@
 The stability maps of notebook 11, its stability-optimised journal-in-VE support (an optimisation of
 complex-mode evaluations), the bounds-sensitivity table of notebook 14 (fourteen re-runs of the
 hybrid optimiser), the robust optima and the nominal and sag-limited optima of notebook 12, the
-Pareto fronts of notebook 13 (40 optimisations each) and the Fig. 5 Campbell surface of notebook 05
+Pareto fronts of notebook 13 (40 optimisations each), the Fig. 5 Campbell surface of notebook 05
 (468 modal analyses; about 2 s since :func:`rotorlib.modal.campbell_surface` splits the isotropic
-system into its whirl halves, 13 s before) take minutes together. They are computed by the model, written to
+system into its whirl halves, 13 s before) and the exact complex modes of Fig. 14a in notebook 11 (13
+``complex_modes`` calls, about 1.3 s; kept without their mode shapes, which the figure does not use) take
+minutes together. They are computed by the model, written to
 ``data/stored_results.json`` by :func:`refresh` (``python -m rotorlib.paper.stored``), and read back
 by :func:`get`. Each entry carries a fingerprint of the inputs it depends on (the data tables and
 the settings named in :data:`ENTRIES`); when the fingerprint does not match -- a data table was
@@ -89,6 +91,11 @@ def _campbell_surface():
     return campbell._default_surface()
 
 
+def _campbell_damping_modes():
+    from .figures import stability
+    return [dataclasses.replace(m, shapes=None) for m in stability.campbell_damping_modes()]
+
+
 def _entries():
     from . import cases, design, results, stability_maps as sm
     from .figures import campbell
@@ -108,6 +115,8 @@ def _entries():
     out["area_for_sag.commercial"] = (lambda: _area_for_sag("commercial"), fronts)
     out["campbell_surface.fig05"] = (_campbell_surface, {"seed": results.SEED, "spins_rpm": repr(
         campbell.FIG5_SPINS_RPM.tolist()), "trial_hz": repr(campbell.FIG5_TRIAL_HZ.tolist())})
+    out["campbell_damping_modes.fig14a"] = (_campbell_damping_modes, {"seed": results.SEED, "spins_rpm": repr(
+        campbell.FIG5_SPINS_RPM.tolist()), "max_hz": 100.0, "zeta_max": 0.9})
     for case in cases.CASES:
         out[f"bounds_table.{case}"] = (lambda c=case: _bounds_table(c), settings)
         for mat in design.MATERIALS:
@@ -173,8 +182,13 @@ def _encode(v):
         cls = type(v)
         return {"__dataclass__": f"{cls.__module__}:{cls.__qualname__}",
                 "fields": {f.name: _encode(getattr(v, f.name)) for f in dataclasses.fields(v)}}
+    if isinstance(v, np.ndarray) and v.dtype.kind == "c":      # complex: the real and imaginary parts, last axis
+        return {"__ndarray__": _encode(np.stack([v.real, v.imag], axis=-1).tolist()), "dtype": str(v.dtype),
+                "complex": True}
     if isinstance(v, np.ndarray):
         return {"__ndarray__": _encode(v.tolist()), "dtype": "object" if v.dtype.kind in "OU" else str(v.dtype)}
+    if isinstance(v, (complex, np.complexfloating)):
+        return {"__complex__": [_encode(float(v.real)), _encode(float(v.imag))]}
     if isinstance(v, tuple):
         return {"__tuple__": [_encode(x) for x in v]}
     if isinstance(v, list):
@@ -200,6 +214,15 @@ def _decode(v):
         return float(v["__float__"])
     if "__tuple__" in v:
         return tuple(_decode(x) for x in v["__tuple__"])
+    if "__complex__" in v:
+        return complex(*(_decode(x) for x in v["__complex__"]))
+    if v.get("complex") and "__ndarray__" in v:
+        a = np.array(_decode(v["__ndarray__"]), dtype=float)
+        if not a.size:
+            return np.zeros(0, dtype=v["dtype"])
+        z = np.empty(a.shape[:-1], dtype=v["dtype"])
+        z.real, z.imag = a[..., 0], a[..., 1]          # not a + 1j b: 1j * inf has a NaN real part
+        return z
     if "__ndarray__" in v:
         return np.array(_decode(v["__ndarray__"]), dtype=object if v["dtype"] == "object" else v["dtype"])
     if "__dataclass__" in v:
