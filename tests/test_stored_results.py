@@ -211,15 +211,18 @@ def test_stored_nominal_optimum_is_the_models(name):
     check_optimization_result(f, _value(name), f.bounds)
 
 
-@pytest.mark.parametrize("case", ["didactic", "commercial"])
-def test_stored_sag_limited_optimum_is_the_models(case):
-    r, f = _value(f"optimum.{case}.sag_limited"), results.objective(case)
+@pytest.mark.parametrize("name", [n for n in _names("optimum.") if n.endswith(".sag_limited")])
+def test_stored_sag_limited_optimum_is_the_models(name):
+    """optimum.<case>.sag_limited (the case's material, Butylic) and optimum.<case>.<material>.sag_limited."""
+    case, *mat = name.split(".")[1:-1]
+    mat = mat[0] if mat else None
+    r, f = _value(name), results.objective(case, mat)
     np.testing.assert_allclose(float(f.static_sag(np.asarray(r.x))), r.sag_m, rtol=RTOL)
-    if r.feasible:                      # didactic: an optimisation with the sag penalty
+    if r.feasible:                      # an optimisation with the sag penalty (didactic; commercial, Neoprene)
         assert r.sag_m <= results.SAG_LIMIT * (1 + 1e-9)
         check_optimization_result(f, r, f.bounds, f.sag_penalty(results.SAG_LIMIT))
-    else:                               # commercial: no design meets the limit; the least-sag corner, no search
-        live = results.optimum(case, sag_limit=results.SAG_LIMIT)
+    else:                               # commercial, Butylic: no design meets the limit; the least-sag corner
+        live = results.optimum(case, mat, sag_limit=results.SAG_LIMIT)
         assert not live.feasible and r.nfev_global == 0
         np.testing.assert_allclose([*r.x, r.fun, r.least_sag_m], [*live.x, live.fun, live.least_sag_m], rtol=RTOL)
 

@@ -2,7 +2,8 @@
 
 The stability maps of notebook 11, its stability-optimised journal-in-VE support (an optimisation of
 complex-mode evaluations), the bounds-sensitivity table of notebook 14 (fourteen re-runs of the
-hybrid optimiser), the robust optima and the nominal and sag-limited optima of notebook 12, the
+hybrid optimiser), the robust optima and the nominal and sag-limited optima of notebook 12 (and the
+commercial rotor's sag-limited Neoprene optimum of notebook 09), the
 Pareto fronts of notebook 13 (40 optimisations each), the Fig. 5 Campbell surface of notebook 05
 (468 modal analyses; about 2 s since :func:`rotorlib.modal.campbell_surface` splits the isotropic
 system into its whirl halves, 13 s before) and the exact complex modes of Fig. 14a in notebook 11 (13
@@ -17,8 +18,8 @@ re-evaluated and shown to be a local minimum, a stored eigenvalue shown to be on
 front's designs re-evaluated, rows of the Campbell surface recomputed), so the file cannot drift from the
 model; :func:`refresh` recomputes everything, global searches included.
 
-Notebooks: 05_campbell.ipynb, 11_stability.ipynb, 12_design_for_service.ipynb, 13_pareto_and_area.ipynb,
-14_bounds_sensitivity.ipynb
+Notebooks: 05_campbell.ipynb, 09_commercial_rotor.ipynb, 11_stability.ipynb, 12_design_for_service.ipynb,
+13_pareto_and_area.ipynb, 14_bounds_sensitivity.ipynb
 """
 import dataclasses
 import hashlib
@@ -108,6 +109,7 @@ def _entries():
         for mat in design.MATERIALS:
             out[f"optimum.{case}.{mat}"] = (lambda c=case, m=mat: _optimum(c, m, False), optimum)
         out[f"optimum.{case}.sag_limited"] = (lambda c=case: _optimum(c, None, True), optimum)
+    out["optimum.commercial.Neoprene.sag_limited"] = (lambda: _optimum("commercial", "Neoprene", True), optimum)
     for case, area in (("didactic", False), ("commercial", False), ("commercial", True)):
         tail = f"{case}.area" if area else case
         out[f"pareto_front.{tail}"] = (lambda c=case, a=area: _front(c, a), fronts)
