@@ -177,7 +177,8 @@ def test_every_entry_is_checked_below():
     checked = set()
     for prefix in ("stability_map.", "robust_optimum.", "bounds_table.", "optimum.", "pareto_front.", "front_check."):
         checked |= set(_names(prefix))
-    checked |= {"journal_ve_stability_optimum", "area_for_sag.commercial", "campbell_surface.fig05"}
+    checked |= {"journal_ve_stability_optimum", "area_for_sag.commercial", "campbell_surface.fig05",
+                "campbell_damping_modes.fig14a"}
     assert checked == set(stored.names())
 
 
@@ -210,15 +211,18 @@ def test_stored_nominal_optimum_is_the_models(name):
     check_optimization_result(f, _value(name), f.bounds)
 
 
-@pytest.mark.parametrize("case", ["didactic", "commercial"])
-def test_stored_sag_limited_optimum_is_the_models(case):
-    r, f = _value(f"optimum.{case}.sag_limited"), results.objective(case)
+@pytest.mark.parametrize("name", [n for n in _names("optimum.") if n.endswith(".sag_limited")])
+def test_stored_sag_limited_optimum_is_the_models(name):
+    """optimum.<case>.sag_limited (the case's material, Butylic) and optimum.<case>.<material>.sag_limited."""
+    case, *mat = name.split(".")[1:-1]
+    mat = mat[0] if mat else None
+    r, f = _value(name), results.objective(case, mat)
     np.testing.assert_allclose(float(f.static_sag(np.asarray(r.x))), r.sag_m, rtol=RTOL)
-    if r.feasible:                      # didactic: an optimisation with the sag penalty
+    if r.feasible:                      # an optimisation with the sag penalty (didactic; commercial, Neoprene)
         assert r.sag_m <= results.SAG_LIMIT * (1 + 1e-9)
         check_optimization_result(f, r, f.bounds, f.sag_penalty(results.SAG_LIMIT))
-    else:                               # commercial: no design meets the limit; the least-sag corner, no search
-        live = results.optimum(case, sag_limit=results.SAG_LIMIT)
+    else:                               # commercial, Butylic: no design meets the limit; the least-sag corner
+        live = results.optimum(case, mat, sag_limit=results.SAG_LIMIT)
         assert not live.feasible and r.nfev_global == 0
         np.testing.assert_allclose([*r.x, r.fun, r.least_sag_m], [*live.x, live.fun, live.least_sag_m], rtol=RTOL)
 
@@ -289,6 +293,32 @@ def test_stored_campbell_surface_is_the_models():
         row = campbell_surface(s_ve, surf.spins[i:i + 1], surf.trial_omegas[cols])
         np.testing.assert_allclose(row.frequencies[0], surf.frequencies[i][cols], rtol=1e-9)
         assert list(row.whirl[0].ravel()) == list(np.asarray(surf.whirl[i])[cols].ravel())
+
+
+def test_stored_campbell_damping_modes_are_the_models():
+    """Fig. 14a's exact complex modes (notebook 11): one ComplexModes per Fig. 5a speed, complete by its own count;
+    every stored eigenvalue is an eigenvalue of the current model (eigen_residuals at rounding level), and two
+    speeds -- 0 rpm (the double pairs at rest) and 3000 rpm, where the number of modes in the region differs from
+    6000 rpm (notebook 11 recomputes 6000 rpm live) -- are recomputed in full by complex_modes: count, whirl,
+    completeness, frequencies, damping ratios."""
+    from rotorlib import complex_modes
+    from rotorlib.paper import cases
+    from rotorlib.paper.figures.campbell import FIG5_SPINS_RPM
+    modes = _value("campbell_damping_modes.fig14a")
+    s_ve = cases.system("didactic", "ve", design=tuple(_value("optimum.didactic.Butylic").x))
+    assert len(modes) == len(FIG5_SPINS_RPM)
+    for m, rpm in zip(modes, FIG5_SPINS_RPM):
+        assert m.spin == float(rpm_to_rad_s(rpm)) and m.shapes is None
+        assert m.region == {"f_min_hz": 1.0, "f_max_hz": 100.0, "zeta_max": 0.9}, m.region
+        assert m.complete and m.count == len(m) >= 7 and np.all(np.diff(m.eigenvalues.imag) >= 0)
+        res = eigen_residuals(s_ve, rpm, m.eigenvalues)
+        assert np.all(res <= RESIDUAL_TOL), (rpm, res.max())
+    for rpm in (0.0, 3000.0):
+        i = int(np.argmin(np.abs(FIG5_SPINS_RPM - rpm)))
+        got = complex_modes(s_ve, float(rpm_to_rad_s(rpm)), 100.0, zeta_max=0.9)
+        assert got.count == modes[i].count and got.complete and list(got.whirl) == list(modes[i].whirl), rpm
+        np.testing.assert_allclose(got.frequency_hz, modes[i].frequency_hz, rtol=RTOL)
+        np.testing.assert_allclose(got.damping_ratio, modes[i].damping_ratio, rtol=RTOL, atol=1e-12)
 
 
 @pytest.mark.parametrize("case", ["didactic", "commercial"])
@@ -381,6 +411,12 @@ def test_encoding_round_trip():
     from rotorlib.optimize import OptimizationResult
     r = OptimizationResult(x=np.array([1.0, 2.0]), fun=float("inf"), x_global=np.array([1.0, np.nan]), fun_global=1.0,
                            nfev_global=3, nfev_local=4, time_s=0.5)
-    back = stored._decode(stored._encode({"r": r, "t": (1, "a"), "w": np.array(["forward", ""], dtype=object)}))
+    z = np.array([[1.5 - 2j, complex(np.nan, 1.0)], [0j, complex(-3e-300, np.inf)]])
+    back = stored._decode(stored._encode({"r": r, "t": (1, "a"), "w": np.array(["forward", ""], dtype=object), "z": z,
+                                          "c": 2 - 1j, "e": np.zeros(0, complex)}))
     assert back["t"] == (1, "a") and back["w"].tolist() == ["forward", ""]
+    assert back["z"].dtype == complex and back["z"].shape == (2, 2) and back["c"] == 2 - 1j
+    np.testing.assert_array_equal(back["z"].real, z.real)
+    np.testing.assert_array_equal(back["z"].imag, z.imag)
+    assert back["e"].dtype == complex and back["e"].shape == (0,)
     assert np.isinf(back["r"].fun) and np.isnan(back["r"].x_global[1]) and back["r"].nfev_local == 4
