@@ -133,3 +133,35 @@ def test_fig10_has_one_legend_entry_per_case_and_decade_limits():
     assert np.isclose(np.log10(lo), np.round(np.log10(lo))) and np.isclose(np.log10(hi), np.round(np.log10(hi)))
     assert lo <= 2.1e-3 and hi >= 70.0
     plt.close(fig)
+
+
+def test_the_offline_player_draws_each_frame_once_and_the_same_pixels():
+    """offline_jshtml stops the animation's own redraw between frames (the writer's savefig draws each one): the
+    frames are the PNGs of the plain ``to_jshtml`` to the byte, each drawn once (orbit_animation lays the figure
+    out once, so savefig does not lay it out again per frame), and the canvas has its own draw_idle back after."""
+    import re
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from rotorlib.plots.time import offline_jshtml, orbit_animation
+    t = np.linspace(0.0, 0.1, 201)
+    q = np.c_[np.sin(300 * t), np.cos(310 * t)] * 1e-5
+    y = np.linspace(0.0, 1.0, 5)
+
+    def frames(export):
+        fig, _, anim = orbit_animation(t, 300.0 + 0 * t, q, y, np.outer(q[:, 1], np.ones(5)), frames=4, dpi=30)
+        draws = []
+        real = FigureCanvasAgg.draw
+        FigureCanvasAgg.draw = lambda self, *a, **k: (draws.append(1), real(self, *a, **k))[1]
+        try:
+            html = export(anim)
+        finally:
+            FigureCanvasAgg.draw = real
+        assert "draw_idle" not in vars(fig.canvas)
+        plt.close(fig)
+        return re.findall(r'frames\[\d+\] = "([^"]+)"', html), len(draws)
+
+    plain, n_plain = frames(lambda a: a.to_jshtml())
+    offline, n_offline = frames(offline_jshtml)
+    assert len(plain) == 4 and offline == plain
+    assert n_offline == len(offline) < n_plain, (n_offline, n_plain)        # one draw per frame

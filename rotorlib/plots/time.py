@@ -163,7 +163,18 @@ def offline_jshtml(anim, **kwargs):
     Notebook: 15_run_up.ipynb
     """
     import re
-    html = anim.to_jshtml(**kwargs)
+    # a frame is drawn once, by the writer's savefig: the animation's own draw_idle after each frame (an immediate
+    # full draw on a non-interactive canvas) would only draw it a second time, so it waits meanwhile
+    canvas = anim._fig.canvas
+    own, before = "draw_idle" in vars(canvas), canvas.draw_idle
+    canvas.draw_idle = lambda *args, **kw: None
+    try:
+        html = anim.to_jshtml(**kwargs)
+    finally:
+        if own:
+            canvas.draw_idle = before
+        else:
+            del canvas.draw_idle                 # the class's method again
     html, n = re.subn(r"<link[^>]*font-awesome[^>]*>", lambda m: _PLAYER_CSS, html)
     if n != 1 or "http" in html:    # matplotlib changed its player: fail loudly rather than ship a CDN link
         raise RuntimeError("matplotlib's JavaScript player no longer has the one Font Awesome link "
@@ -219,6 +230,7 @@ def orbit_animation(t, spin, q_probe, y_nodes, w_nodes, frames=80, trail_s=0.05,
     label = ash.text(0.02, 0.92, "", transform=ash.transAxes, fontsize=8)
     ntrail = max(int(round(trail_s / (t[1] - t[0]))), 2)
     fig.tight_layout()
+    fig.set_layout_engine(None)      # laid out once: the frames' savefig would otherwise draw every frame first
 
     def draw(k):
         i = idx[k]
