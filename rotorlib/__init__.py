@@ -25,6 +25,12 @@ Public API (SI units throughout: m, kg, N, s, rad/s, K); ``rotorlib.__all__`` li
 * optimisation: :func:`hybrid_minimize` (Eq. 37-39)
 * the paper's cases: :mod:`rotorlib.paper`
 
+The names load on first use (PEP 562): ``import rotorlib`` imports only numpy and this file, and
+``rotorlib.X`` / ``from rotorlib import X`` imports the submodule that defines X (and what that needs:
+scipy.optimize for the optimiser and the material fit, scipy.interpolate for the time response, ...), so a
+process pays only for what it uses. Submodules are attributes too (``rotorlib.units``);
+``tests/test_import_cost.py`` checks that the package's import stays light.
+
 Every public function rejects bad input with a ValueError (or a TypeError for a value of the
 wrong kind) naming the parameter, its unit and the valid range (:mod:`rotorlib.checks`).
 
@@ -36,25 +42,92 @@ Examples
 >>> modes.frequency_hz.round(1).tolist()                      # Hz
 [56.2, 56.8]
 """
-from .dma import read_dma_csv
-from .element import ShaftElement, TimoshenkoElement
-from .viscoelastic import FractionalMaterial, load_table4, material_example
-from .material_fit import MaterialFit, fit_fractional_material
-from .modal import Modes, auxiliary_campbell, campbell, crossings, modal_analysis, natural_frequencies_fd
-from .optimize import OptimizationResult, hybrid_minimize
-from .orbit import Orbit, orbit, orbit_points
-from .pritz import PritzMaterial
-from .response import (LowRankGEP, PrimarySystem, Response, response_direct, response_gep_modal,
-                       response_modal_dof, transmissibility)
-from .rotor import Disc, Rotor, ShaftSection
-from .elastic import STEEL, Material
-from .stability import ComplexModes, complex_modes, energy_balance
-from .supports import (ChainSupport, JournalBearing, JournalSpring, LinearBearing, LinearSpring, LossFactorBearing,
-                       LossFactorSpring, ShearSheet, SleeveBearing, Spring, VESupport, gep_stiffness, support_example)
-from .system import RotorSystem, Unbalance, rotor_example
-from .time_response import TimeResponse, time_response
+import importlib as _importlib
+import sys as _sys
+import types as _types
+from typing import TYPE_CHECKING as _TYPE_CHECKING
+
+if _TYPE_CHECKING:      # what type checkers and IDEs read; at run time the names load on first use (__getattr__)
+    from .dma import read_dma_csv
+    from .element import ShaftElement, TimoshenkoElement
+    from .viscoelastic import FractionalMaterial, load_table4, material_example
+    from .material_fit import MaterialFit, fit_fractional_material
+    from .modal import Modes, auxiliary_campbell, campbell, crossings, modal_analysis, natural_frequencies_fd
+    from .optimize import OptimizationResult, hybrid_minimize
+    from .orbit import Orbit, orbit, orbit_points
+    from .pritz import PritzMaterial
+    from .response import (LowRankGEP, PrimarySystem, Response, response_direct, response_gep_modal,
+                           response_modal_dof, transmissibility)
+    from .rotor import Disc, Rotor, ShaftSection
+    from .elastic import STEEL, Material
+    from .stability import ComplexModes, complex_modes, energy_balance
+    from .supports import (ChainSupport, JournalBearing, JournalSpring, LinearBearing, LinearSpring,
+                           LossFactorBearing, LossFactorSpring, ShearSheet, SleeveBearing, Spring, VESupport,
+                           gep_stiffness, support_example)
+    from .system import RotorSystem, Unbalance, rotor_example
+    from .time_response import TimeResponse, time_response
 
 __version__ = "0.1.0"
+
+#: the submodule that defines each exported name (``__getattr__`` imports it on the name's first use)
+_HOME = {name: module for module, names in {
+    "dma": ("read_dma_csv",),
+    "element": ("ShaftElement", "TimoshenkoElement"),
+    "viscoelastic": ("FractionalMaterial", "load_table4", "material_example"),
+    "material_fit": ("MaterialFit", "fit_fractional_material"),
+    "modal": ("Modes", "auxiliary_campbell", "campbell", "crossings", "modal_analysis", "natural_frequencies_fd"),
+    "optimize": ("OptimizationResult", "hybrid_minimize"),
+    "orbit": ("Orbit", "orbit", "orbit_points"),
+    "pritz": ("PritzMaterial",),
+    "response": ("LowRankGEP", "PrimarySystem", "Response", "response_direct", "response_gep_modal",
+                 "response_modal_dof", "transmissibility"),
+    "rotor": ("Disc", "Rotor", "ShaftSection"),
+    "elastic": ("STEEL", "Material"),
+    "stability": ("ComplexModes", "complex_modes", "energy_balance"),
+    "supports": ("ChainSupport", "JournalBearing", "JournalSpring", "LinearBearing", "LinearSpring",
+                 "LossFactorBearing", "LossFactorSpring", "ShearSheet", "SleeveBearing", "Spring", "VESupport",
+                 "gep_stiffness", "support_example"),
+    "system": ("RotorSystem", "Unbalance", "rotor_example"),
+    "time_response": ("TimeResponse", "time_response"),
+}.items() for name in names}
+
+# ``rotorlib.orbit`` and ``rotorlib.time_response`` are functions that share their module's name: importing the
+# submodule (``from rotorlib.orbit import ...`` anywhere) would make the import system set the package attribute to
+# the module; the package's class below keeps the function there, as when every name was imported eagerly.
+_FUNCTION_NAMED_LIKE_ITS_MODULE = frozenset(n for n, m in _HOME.items() if n == m)
+
+
+class _Package(_types.ModuleType):
+    """rotorlib's module type: a plain module that refuses to let a submodule replace a function of its name."""
+
+    def __setattr__(self, name: str, value: object) -> None:
+        if name in _FUNCTION_NAMED_LIKE_ITS_MODULE and isinstance(value, _types.ModuleType):
+            return      # the submodule stays in sys.modules["rotorlib." + name]; the attribute is (or becomes) the function
+        super().__setattr__(name, value)
+
+
+_sys.modules[__name__].__class__ = _Package
+
+if not _TYPE_CHECKING:      # hidden from mypy, which would otherwise type every unknown attribute as Any
+    def __getattr__(name):
+        """PEP 562: an exported name imports its submodule on first use (and is then a plain attribute); any
+        other public name that is a submodule (``rotorlib.units``) is imported as one."""
+        home = _HOME.get(name)
+        if home is not None:
+            value = getattr(_importlib.import_module(f"{__name__}.{home}"), name)
+            globals()[name] = value
+            return value
+        if not name.startswith("_"):
+            try:
+                return _importlib.import_module(f"{__name__}.{name}")
+            except ModuleNotFoundError as e:
+                if e.name != f"{__name__}.{name}":
+                    raise           # the submodule exists but needs a package that is missing: say so
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+    def __dir__():
+        return sorted(set(globals()) | set(__all__))
+
 
 __all__ = [  # sorted (plain sorted(): upper case first); one name a line
     "ChainSupport",

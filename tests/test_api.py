@@ -12,6 +12,7 @@
 * ``rotorlib.__all__`` is sorted, complete and exports ``Modes``; :func:`rotorlib.rotor_example`.
 """
 import math
+import types
 
 import numpy as np
 import pytest
@@ -245,7 +246,7 @@ def test_all_is_sorted_complete_and_exports_modes():
         assert hasattr(rl, n), n
     for n in ("Modes", "Material", "STEEL", "LossFactorSpring", "orbit", "rotor_example", "RotorSystem"):
         assert n in names
-    public = {n for n, v in vars(rl).items() if not n.startswith("_") and not isinstance(v, type(rl))}
+    public = {n for n, v in vars(rl).items() if not n.startswith("_") and not isinstance(v, types.ModuleType)}
     assert public - {"__version__"} <= set(names), sorted(public - set(names))
     ns = {}
     exec("from rotorlib import *", ns)
