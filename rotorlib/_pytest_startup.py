@@ -1,17 +1,34 @@
 """pytest start-up for this repository's suite (``-p rotorlib._pytest_startup`` in pyproject.toml's addopts).
 
-It defers one third-party cost until it is needed: ``rfc3987_syntax`` (an optional extra of jsonschema,
-installed with the Jupyter stack through jupyter-events) compiles its Lark grammar when it is imported,
-about 1.5 CPU-s, and nbmake imports nbformat -> jsonschema -> rfc3987_syntax in every pytest process (the
-controller, each xdist worker, the suite's own pytest subprocesses). Loaded by ``-p`` before the plugins
-of the environment, this module puts a stand-in for ``rfc3987_syntax`` into ``sys.modules`` whose functions
-import the real module on their first call, so jsonschema's "iri" formats behave exactly as before and
-only a process that checks an IRI pays for the grammar (none of the suite's does).
-``tests/test_tiers.py`` checks both halves. Nothing else in rotorlib imports this module.
+Loaded by ``-p`` before the plugins of the environment, in every pytest process (the controller, each xdist
+worker, the suite's own pytest subprocesses); nothing else in rotorlib imports this module. It does three things,
+each for the tests only (``tests/test_tiers.py`` checks them):
+
+* It defers one third-party cost until it is needed: ``rfc3987_syntax`` (an optional extra of jsonschema,
+  installed with the Jupyter stack through jupyter-events) compiles its Lark grammar when it is imported,
+  about 1.5 CPU-s, and nbmake imports nbformat -> jsonschema -> rfc3987_syntax in every pytest process. This
+  module puts a stand-in for ``rfc3987_syntax`` into ``sys.modules`` whose functions import the real module on
+  their first call, so jsonschema's "iri" formats behave exactly as before and only a process that checks an
+  IRI pays for the grammar (none of the suite's does).
+* The kernels the tests start (nbmake's, the book's, JupyterLab's and voila's in the browser tests: every one
+  inherits this process's environment) read a test-only IPython profile: ``IPYTHONDIR`` points at a temporary
+  folder made once per run (:func:`kernel_profile`; the xdist workers and the suite's subprocesses inherit it;
+  the process that made it removes it at exit) whose ``ipython_kernel_config.py`` (:data:`KERNEL_CONFIG`) starts
+  the kernel without its debugger (ipykernel imports debugpy, ~0.2 CPU-s, only to offer debugging, which no test
+  uses) and without a history database (nothing reads it; parallel kernels no longer share one sqlite file). A
+  user's own profile and startup files no longer reach the test kernels either.
+* nbmake's kernels are stopped at once when a notebook has run (nbclient's ``shutdown_kernel = "immediate"``,
+  :func:`quick_kernel_shutdown`; nbmake does not expose the option): the graceful default interrupts the idle
+  kernel, asks it to shut down and polls for its exit, ~0.3 CPU-s and ~0.4 s per notebook spent tearing down an
+  interpreter whose results have already been read.
 """
+import atexit
 import importlib
 import importlib.util
+import os
+import shutil
 import sys
+import tempfile
 import types
 
 NAME = "rfc3987_syntax"
@@ -51,4 +68,43 @@ def install():
     return stub
 
 
+#: the test kernels' ``ipython_kernel_config.py`` (read by ipykernel's IPKernelApp only, not by IPython's shell)
+KERNEL_CONFIG = """# Written by rotorlib._pytest_startup for the kernels of rotorlib's test run only (a temporary IPYTHONDIR).
+import sys
+
+sys.modules["debugpy"] = None        # ipykernel's `import debugpy` fails, so the kernel starts without its debugger
+c.HistoryManager.enabled = False     # noqa: F821 - `c` is the config object IPython passes to this file
+"""
+PROFILE_MARK = "ROTORLIB_TEST_IPYTHONDIR"   #: the folder this module made (inherited by workers and subprocesses)
+
+
+def kernel_profile():
+    """Point ``IPYTHONDIR`` at the test kernels' profile (:data:`KERNEL_CONFIG`): the folder an ancestor pytest process
+    made (``$ROTORLIB_TEST_IPYTHONDIR``), else a new temporary one, removed when this process exits. Returns it."""
+    made = os.environ.get(PROFILE_MARK)
+    if made and os.environ.get("IPYTHONDIR") == made and \
+            os.path.isfile(os.path.join(made, "profile_default", "ipython_kernel_config.py")):
+        return made
+    folder = tempfile.mkdtemp(prefix="rotorlib-test-ipython-")
+    os.makedirs(os.path.join(folder, "profile_default"))
+    with open(os.path.join(folder, "profile_default", "ipython_kernel_config.py"), "w", encoding="utf-8") as f:
+        f.write(KERNEL_CONFIG)
+    os.environ["IPYTHONDIR"] = os.environ[PROFILE_MARK] = folder
+    atexit.register(shutil.rmtree, folder, True)
+    return folder
+
+
+def quick_kernel_shutdown():
+    """Make nbclient's ``NotebookClient.shutdown_kernel`` default ``"immediate"`` (nbmake builds its clients with the
+    defaults). Returns whether nbclient is installed (nbmake imports it in every pytest process anyway)."""
+    try:
+        from nbclient import NotebookClient
+    except ImportError:
+        return False
+    NotebookClient.shutdown_kernel.default_value = "immediate"
+    return True
+
+
 install()
+kernel_profile()
+quick_kernel_shutdown()

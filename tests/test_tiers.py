@@ -25,9 +25,17 @@ ROOT = Path(__file__).resolve().parent.parent
 pytestmark = pytest.mark.xdist_group("tiers")   # one worker, in file order: see guard_run
 
 
+# the quick notebook's cell: its kernel (started by nbmake in an xdist worker of a pytest subprocess) read the test
+# profile that rotorlib/_pytest_startup.py set up in the outermost pytest process: no debugger, no history database
+_PROFILE_CHECK = ("import os, sys\n"
+                  "assert os.environ['IPYTHONDIR'] == os.environ['ROTORLIB_TEST_IPYTHONDIR'], os.environ.get('IPYTHONDIR')\n"
+                  "assert sys.modules.get('debugpy', 'absent') is None, 'the kernel imported debugpy'\n"
+                  "assert not get_ipython().history_manager.enabled, 'the kernel keeps a history database'")
+
+
 def _notebook(path, sleeps):
     cells = [{"cell_type": "code", "id": f"c{i}", "metadata": {}, "outputs": [], "execution_count": None,
-              "source": f"import time\ntime.sleep({s})"} for i, s in enumerate(sleeps)]
+              "source": _PROFILE_CHECK if s is None else f"import time\ntime.sleep({s})"} for i, s in enumerate(sleeps)]
     path.write_text(json.dumps({"cells": cells, "metadata": {"kernelspec": {"name": "python3",
                     "display_name": "Python 3", "language": "python"}}, "nbformat": 4, "nbformat_minor": 5}))
 
@@ -86,7 +94,7 @@ def _pytest(tmp_path, *args):
 def _make_nbdir(path):
     (path / "notebooks").mkdir()
     shutil.copy(ROOT / "notebooks" / "conftest.py", path / "notebooks" / "conftest.py")
-    _notebook(path / "notebooks" / "quick.ipynb", [0])
+    _notebook(path / "notebooks" / "quick.ipynb", [None])              # one cell: _PROFILE_CHECK
     _notebook(path / "notebooks" / "stalls.ipynb", [3.5, 3.5, 3.5])   # each cell < 10 s, total > 10 s
     return path
 
@@ -218,6 +226,20 @@ def test_the_startup_plugin_defers_the_iri_grammar():
     assert "stand-in" in (sys.modules["rfc3987_syntax"].__doc__ or "")
 
 
+def test_the_startup_plugin_sets_up_the_test_kernels():
+    """In this pytest process (and so in every kernel it starts): IPYTHONDIR is the plugin's test profile, whose kernel
+    config is the plugin's, and nbclient stops nbmake's kernels at once. (That a kernel reads the profile is checked by
+    the guard run's quick notebook, _PROFILE_CHECK, in an xdist worker of a pytest subprocess.)"""
+    import nbformat
+    from nbclient import NotebookClient
+
+    from rotorlib import _pytest_startup as startup
+    folder = Path(os.environ["IPYTHONDIR"])
+    assert str(folder) == os.environ[startup.PROFILE_MARK] and folder.is_dir()
+    assert (folder / "profile_default" / "ipython_kernel_config.py").read_text() == startup.KERNEL_CONFIG
+    assert NotebookClient(nbformat.v4.new_notebook()).shutdown_kernel == "immediate"
+
+
 @pytest.mark.slow
 def test_the_deferred_iri_formats_check_as_before():
     """With the stand-in, a scan of every module's ``__file__`` (hypothesis does one when pytest collects) leaves the
@@ -245,7 +267,7 @@ def test_the_deferred_iri_formats_check_as_before():
 # last in the file: the other tests of this module run while its subprocess (started by guard_run) sleeps
 def test_timeout_guard_fails_a_slow_notebook_under_xdist(guard_run):
     pytest.importorskip("xdist")
-    # the quick notebook (a kernel start and one empty cell, ~1.5 s idle) must pass even on a loaded machine:
+    # the quick notebook (a kernel start and one cell, _PROFILE_CHECK, ~1.5 s idle) must pass even on a loaded machine:
     # 10 s leaves room for a kernel start several times slower than idle; the slow one's cells (3.5 s each) are
     # each well inside it, their total (10.5 s, plus its kernel start) is not
     assert guard_run is not None
