@@ -4,12 +4,11 @@ Loaded by ``-p`` before the plugins of the environment, in every pytest process 
 worker, the suite's own pytest subprocesses); nothing else in rotorlib imports this module. It does three things,
 each for the tests only (``tests/test_tiers.py`` checks them):
 
-* It defers one third-party cost until it is needed: ``rfc3987_syntax`` (an optional extra of jsonschema,
-  installed with the Jupyter stack through jupyter-events) compiles its Lark grammar when it is imported,
-  about 1.5 CPU-s, and nbmake imports nbformat -> jsonschema -> rfc3987_syntax in every pytest process. This
-  module puts a stand-in for ``rfc3987_syntax`` into ``sys.modules`` whose functions import the real module on
-  their first call, so jsonschema's "iri" formats behave exactly as before and only a process that checks an
-  IRI pays for the grammar (none of the suite's does).
+* It defers one third-party cost until it is needed: ``rfc3987_syntax`` compiles its Lark grammar when it is
+  imported, about 1.5 CPU-s, and nbmake imports nbformat -> jsonschema -> rfc3987_syntax in every pytest
+  process; the stand-in of :mod:`rotorlib._iri_stand_in` imports the real module on its first call, so
+  jsonschema's "iri" formats behave exactly as before and only a process that checks an IRI pays for the
+  grammar (none of the suite's does).
 * The kernels the tests start (nbmake's, the book's, JupyterLab's and voila's in the browser tests: every one
   inherits this process's environment) read a test-only IPython profile: ``IPYTHONDIR`` points at a temporary
   folder made once per run (:func:`kernel_profile`; the xdist workers and the suite's subprocesses inherit it;
@@ -23,50 +22,11 @@ each for the tests only (``tests/test_tiers.py`` checks them):
   interpreter whose results have already been read.
 """
 import atexit
-import importlib
-import importlib.util
 import os
 import shutil
-import sys
 import tempfile
-import types
 
-NAME = "rfc3987_syntax"
-
-
-def _real():
-    return importlib.import_module(f"{NAME}.syntax_helpers")
-
-
-def is_valid_syntax(rule_name, value):
-    """rfc3987_syntax.is_valid_syntax, imported on the first call."""
-    return _real().is_valid_syntax(rule_name, value)
-
-
-def _getattr(name):
-    """Any other public name: the real module's. A dunder the stand-in lacks (``__wrapped__``, ``__loader__``, ...)
-    is an AttributeError, as for a plain module: tools that probe every module in ``sys.modules`` for such
-    attributes (hypothesis scans them when pytest collects) must not pay for the grammar."""
-    if name.startswith("__") and name.endswith("__"):
-        raise AttributeError(name)
-    return getattr(_real(), name)
-
-
-def install():
-    """Put the stand-in into ``sys.modules`` unless the real module is loaded already or absent. Returns it or None."""
-    if NAME in sys.modules:
-        return None
-    spec = importlib.util.find_spec(NAME)
-    if spec is None or not spec.submodule_search_locations:
-        return None
-    stub = types.ModuleType(NAME, "stand-in: the real module is imported on first use (rotorlib._pytest_startup)")
-    stub.__path__ = list(spec.submodule_search_locations)       # so that its submodules import from the package
-    setattr(stub, "is_valid_syntax", is_valid_syntax)
-    stub.__file__ = spec.origin      # what tools that scan sys.modules read (hypothesis's collection hook), not a trigger
-    setattr(stub, "__getattr__", _getattr)
-    sys.modules[NAME] = stub
-    return stub
-
+from rotorlib._iri_stand_in import install
 
 #: the test kernels' ``ipython_kernel_config.py`` (read by ipykernel's IPKernelApp only, not by IPython's shell)
 KERNEL_CONFIG = """# Written by rotorlib._pytest_startup for the kernels of rotorlib's test run only (a temporary IPYTHONDIR).

@@ -352,6 +352,8 @@ def book_notebooks(src: str | Path) -> list[Path]:
 def _execute_one(path, timeout):
     """Worker: run one notebook in its own folder, as myst-nb's cache mode does (a fresh kernel);
     returns (executed notebook as JSON text, seconds, traceback text or None)."""
+    from ._iri_stand_in import install
+    install()          # a spawned worker: nbformat's jsonschema would compile the IRI grammar (~1.5 CPU-s) for nothing
     import nbformat
     from jupyter_cache.executors.utils import single_nb_execution
     nb = _read_notebook(path)
@@ -406,6 +408,8 @@ def execute_notebooks(paths: Sequence[str | Path], cache: str | Path, workers: i
     ...
     ValueError: workers [-] must be an integer >= 1; got 0
     """
+    from ._iri_stand_in import install
+    install()          # before jupyter-cache imports nbformat (rotorlib._iri_stand_in)
     from jupyter_cache import get_cache
     from jupyter_cache.base import CacheBundleIn
 
@@ -501,6 +505,8 @@ def build(out: str | Path = DEFAULT_OUT, cache: str | Path = DEFAULT_CACHE, root
     >>> callable(build)          # building takes minutes: tests/test_book.py builds it once
     True
     """
+    from ._iri_stand_in import install
+    install()          # before myst-nb imports nbformat (rotorlib._iri_stand_in); Sphinx's forked workers inherit it
     from sphinx.application import Sphinx
     from sphinx.util.docutils import docutils_namespace
 
