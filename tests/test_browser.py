@@ -51,10 +51,12 @@ CHROMIUM_ARGS = ["--no-sandbox", "--headless", "--disable-gpu", "--disable-backg
                  "--disable-component-update", "--disable-sync"]
 MOVE_TIMEOUT_MS = 30_000      # a move whose plot has not changed by then fails the test
 RUN_ALL_TIMEOUT_MS = 240_000
-# moves per control in JupyterLab: N_PAIRS (away, back) pairs per slider, alternating arrow keys (one step) and page
-# keys (several steps), i.e. 4 moves; N_MATERIAL menu choices (there and back). Each move is asserted (the plot
-# changed, no error); the latency file holds each control's median and maximum over its moves.
-N_PAIRS = 2
+# moves per control in JupyterLab: N_PAIRS[rotor] (away, back) pairs per slider, alternating arrow keys (one step) and
+# page keys (several steps): 4 moves on the didactic rotor, 2 (arrow keys; the page keys' code path is the same) on the
+# commercial one, so that every control of each rotor has at least 2 moves for its median; N_MATERIAL menu choices
+# (there and back). Each move is asserted (the plot changed, no error); the latency file holds each control's median
+# and maximum over its moves.
+N_PAIRS = {"didactic": 2, "commercial": 1}
 N_MATERIAL = 2
 LATENCY = {}                  # rotor -> control -> [ms], filled by the tests, written to the JSON file
 WALL = {}
@@ -164,6 +166,34 @@ def _start_server(cmd, workdir, log_name):
     log = open(workdir / log_name, "w")
     return subprocess.Popen(cmd, cwd=workdir / "root", env=_env(workdir), stdout=log, stderr=subprocess.STDOUT,
                             start_new_session=True)
+
+
+class Dashboard:
+    """The dashboard's voila server, started once per module by :meth:`start` (idempotent): the JupyterLab test
+    starts it early, so that voila and its preheated kernel come up while that test waits on its browser; the
+    dashboard test starts it (if not yet) and waits for it. Stopped at the module's end."""
+
+    def __init__(self, workdir):
+        self.workdir, self.proc, self.port = workdir, None, None
+
+    def start(self):
+        if self.proc is None:
+            self.port = _free_port()
+            self.proc = _start_server([sys.executable, "-m", "rotorlib.paper.dashboard", "--no-browser",
+                                       f"--port={self.port}", "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"],
+                                      self.workdir, "dashboard.log")
+        return self
+
+    def stop(self):
+        if self.proc is not None:
+            _stop(self.proc)
+
+
+@pytest.fixture(scope="module")
+def dashboard(workdir):
+    d = Dashboard(workdir)
+    yield d
+    d.stop()
 
 
 class PageWatch:
@@ -361,10 +391,22 @@ def _rejections(page, root):
     return [n for n, _ in refused]
 
 
+# In the page: true once at least `n` saved widget views are there and the widget manager has given up on each one's
+# model -- jupyterlab-manager's final word, after its 2 s search in the new kernel: the view reads "Error displaying
+# widget: model not found" (class jupyter-widgets) -- and no view still reads "Loading widget...".
+GIVEN_UP_JS = """(n) => {
+  const outs = [...document.querySelectorAll('.jp-OutputArea-output')];
+  const dead = outs.filter(o => o.classList.contains('jupyter-widgets') && o.textContent.startsWith('Error displaying widget'));
+  return dead.length >= n && !outs.some(o => o.textContent.startsWith('Loading widget'));
+}"""
+
+
 def _reopen_after_save(page, workdir):
-    """Save the notebook with its outputs (what JupyterLab's autosave does), shut its kernel down and
-    reload the page: the widget models are gone, so each explorer must show a clean still with its
-    one-line hint -- no "Error displaying widget: model not found", no "Loading widget..."."""
+    """Save the notebook with its outputs (what JupyterLab's autosave does), close it, shut its kernel down and
+    open the saved file again from the file browser: a new notebook panel reads the file from disk, with a new
+    widget manager and a new kernel, so the widget models are gone -- as for a reader who opens the saved notebook
+    later. Each explorer must show a clean still with its one-line hint -- no "Error displaying widget: model not
+    found", no "Loading widget..." -- once the widget manager has given up on every saved view."""
     saved = workdir / "root" / NOTEBOOK.name
     page.keyboard.press("Escape")
     page.keyboard.press("Control+s")
@@ -372,17 +414,23 @@ def _reopen_after_save(page, workdir):
     while "application/vnd.jupyter.widget-view+json" not in saved.read_text():
         assert time.monotonic() - t0 < 30, "the notebook was not saved with its outputs within 30 s"
         page.wait_for_timeout(250)
+    tab = page.locator(".lm-DockPanel-tabBar .lm-TabBar-tab", has_text=NOTEBOOK.name)
+    tab.locator(".lm-TabBar-tabCloseIcon").click()
+    tab.wait_for(state="detached", timeout=30_000)     # closed without a question: nothing was left unsaved
+    assert page.locator(".jp-Notebook").count() == 0, "the notebook is still open after its tab was closed"
     page.evaluate("""async () => {
         const x = document.cookie.match(/_xsrf=([^;]+)/);
         const headers = x ? {'X-XSRFToken': decodeURIComponent(x[1])} : {};
         for (const s of await (await fetch('/api/sessions')).json())
             await fetch('/api/sessions/' + s.id, {method: 'DELETE', headers});
+        if ((await (await fetch('/api/kernels')).json()).length) throw new Error('a kernel is still running');
     }""")
-    page.reload()
+    page.locator(".jp-DirListing-item", has_text=NOTEBOOK.name).dblclick()
     _kernel_ready(page)
     stills = page.locator(".rotorlib-explorer-still")
-    stills.first.wait_for(timeout=60_000)
-    page.wait_for_timeout(2000)               # the widget manager has given up on the old models by now
+    page.wait_for_function(f"() => document.querySelectorAll('.rotorlib-explorer-still').length >= {len(ROTORS)}",
+                           timeout=60_000)
+    page.wait_for_function(GIVEN_UP_JS, arg=len(ROTORS), timeout=60_000, polling=100)
     assert stills.count() == len(ROTORS), stills.count()
     for k in range(stills.count()):
         still = stills.nth(k)
@@ -452,9 +500,10 @@ class Diagnose:
         return False
 
 
-def test_explorer_live_in_jupyterlab(workdir):
+def test_explorer_live_in_jupyterlab(workdir, dashboard):
     """Run notebook 10 in JupyterLab, move every control of both explorers, measure latency."""
     sync_playwright, chromium = _browser()
+    dashboard.start()             # for the dashboard test: voila and its preheated kernel come up meanwhile
     t_start = time.monotonic()
     port = _free_port()
     lab = _start_server([sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root",
@@ -490,7 +539,7 @@ def test_explorer_live_in_jupyterlab(workdir):
                     page.locator(f"{root} .rotorlib-message").scroll_into_view_if_needed()
                     _shot(page, workdir, "lab-refused")
                 for name in NUMBERS:
-                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=N_PAIRS))
+                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=N_PAIRS[rotor]))
                 _record(rotor, "material", _material_moves(page, root, N_MATERIAL))
                 _record(rotor, "typed (h1, h2, m, T)", [_typed_move(page, root, name) for name in NUMBERS])
                 page.locator(root).scroll_into_view_if_needed()
@@ -525,61 +574,63 @@ def test_explorer_live_in_jupyterlab(workdir):
     assert lab.returncode is not None
 
 
-def _session_cpu_s(pgid):
-    """CPU time [s] used so far by the processes of a process group (the server and its kernels)."""
-    tick, total = os.sysconf("SC_CLK_TCK"), 0
+def _cpu_times():
+    """{pid: (parent pid, CPU time [s] used so far)} of every process (utime + stime from /proc/PID/stat)."""
+    tick, out = os.sysconf("SC_CLK_TCK"), {}
     for stat in pathlib.Path("/proc").glob("[0-9]*/stat"):
         try:
             fields = stat.read_text().rsplit(")", 1)[1].split()
         except OSError:
             continue
-        if int(fields[2]) == pgid:                       # field 5 of /proc/PID/stat: the process group
-            total += int(fields[11]) + int(fields[12])   # utime + stime, in ticks
-    return total / tick
-
-
-def _wait_idle(proc, quiet_s=1.5, timeout_s=120.0):
-    """Wait until the server's process group has used (almost) no CPU for `quiet_s` (voila's
-    preheated kernel has run the dashboard's cells)."""
-    t0, last = time.monotonic(), _session_cpu_s(proc.pid)
-    while time.monotonic() - t0 < timeout_s:
-        time.sleep(quiet_s)
-        now = _session_cpu_s(proc.pid)
-        if now - last < 0.05 * quiet_s:
-            return
-        last = now
-    raise AssertionError(f"the dashboard's server was still busy after {timeout_s:.0f} s")
-
-
-def _tree_cpu_s(root_pid):
-    """CPU time [s] used so far by each process under `root_pid` (Playwright's driver and the Chromium it starts)."""
-    tick, kids, cpu = os.sysconf("SC_CLK_TCK"), {}, {}
-    for stat in pathlib.Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        pid = int(stat.parent.name)
-        kids.setdefault(int(fields[1]), []).append(pid)         # field 4: the parent
-        cpu[pid] = (int(fields[11]) + int(fields[12])) / tick
-    out, todo = {}, [root_pid]
-    while todo:
-        pid = todo.pop()
-        out[pid] = cpu.get(pid, 0.0)
-        todo += kids.get(pid, [])
+        out[int(stat.parent.name)] = (int(fields[1]), (int(fields[11]) + int(fields[12])) / tick)   # fields 4, 14, 15
     return out
 
 
-def _browser_quiet(quiet_s=1.0, timeout_s=60.0):
-    """Wait until the browser's processes (this process's descendants) use almost no CPU for `quiet_s`."""
-    t0 = time.monotonic()
-    last = sum(v for p, v in _tree_cpu_s(os.getpid()).items() if p != os.getpid())
-    while time.monotonic() - t0 < timeout_s:
-        time.sleep(quiet_s)
-        now = sum(v for p, v in _tree_cpu_s(os.getpid()).items() if p != os.getpid())
-        if now - last < 0.1 * quiet_s:
+def _tree(procs, root, skip=None):
+    """{pid: CPU [s]} of `root` and its descendants, without the subtree of `skip`. (A tree, not a process group:
+    jupyter_client starts each kernel in a session of its own.)"""
+    kids = {}
+    for pid, (parent, _) in procs.items():
+        kids.setdefault(parent, []).append(pid)
+    out, todo = {}, [root]
+    while todo:
+        pid = todo.pop()
+        if pid != skip:
+            out[pid] = procs[pid][1] if pid in procs else 0.0
+            todo += kids.get(pid, [])
+    return out
+
+
+def _cpu_split(server):
+    """(CPU [s] used so far by the server and its kernels, {pid: CPU [s]} of the browser's processes: this
+    process's other descendants, Playwright's driver and the Chromium it starts)."""
+    procs = _cpu_times()
+    browser = _tree(procs, os.getpid(), skip=server.pid)
+    browser.pop(os.getpid(), None)
+    return sum(_tree(procs, server.pid).values()), browser
+
+
+def _wait_quiet(server, server_s=1.5, browser_s=1.0, step_s=0.25, timeout_s=120.0):
+    """Wait until the server and its kernels have used (almost) no CPU for the last `server_s` (voila's preheated
+    kernel has run the dashboard's cells; else fail after `timeout_s`) and the browser's processes almost none for
+    the last `browser_s` (given up, as a busy machine may never be quiet, after `timeout_s`). One window of
+    samples for both: the two conditions hold at the same moment."""
+    t0, samples = time.monotonic(), []
+    while True:
+        now = time.monotonic()
+        srv_cpu, brw_cpu = _cpu_split(server)
+        samples.append((now, srv_cpu, sum(brw_cpu.values())))
+
+        def used(window_s, k):       # CPU-s over the last window_s, None while the samples are shorter
+            old = [s for s in samples if s[0] <= now - window_s]
+            return None if not old else samples[-1][k] - old[-1][k]
+        srv, brw = used(server_s, 1), used(browser_s, 2)
+        server_quiet = srv is not None and srv < 0.05 * server_s
+        if server_quiet and ((brw is not None and brw < 0.1 * browser_s) or now - t0 > timeout_s):
             return
-        last = now
+        if now - t0 > timeout_s:
+            raise AssertionError(f"the dashboard's server was still busy after {timeout_s:.0f} s")
+        time.sleep(step_s)
 
 
 def _cpu_share(seconds=0.5):
@@ -598,14 +649,12 @@ DRAWN_JS = """(root) => { const c = document.querySelector(root + ' .rotorlib-ca
 DASHBOARD_OPEN_S = 5.0        # s, navigation to the explorer drawn: the target on an idle machine (recorded, see below)
 
 
-def test_dashboard_opens_offline_and_is_live(workdir):
+def test_dashboard_opens_offline_and_is_live(workdir, dashboard):
     """`python -m rotorlib.paper.dashboard`: a page with the explorer, its readout and guidance, no code,
     no request beyond the local server, drawn within DASHBOARD_OPEN_S of the navigation."""
     sync_playwright, chromium = _browser()
     t_start = time.monotonic()
-    port = _free_port()
-    voila = _start_server([sys.executable, "-m", "rotorlib.paper.dashboard", "--no-browser", f"--port={port}",
-                           "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"], workdir, "dashboard.log")
+    voila, port = dashboard.start().proc, dashboard.port   # started by the JupyterLab test, if that ran first
     try:
         with sync_playwright() as pw, Diagnose(workdir) as failing:
             ctx, page, watch = _open_page(pw, chromium, workdir, failing, "dashboard")     # while voila starts
@@ -615,17 +664,18 @@ def test_dashboard_opens_offline_and_is_live(workdir):
             # dashboard's time: most of the browser's CPU during the navigation, measured on the reference machine)
             page.goto("data:text/html,<p>the browser is up</p>")
             _wait_ready(port, None, voila)
-            _wait_idle(voila)               # voila's preheated kernel has run the page's cells
-            _browser_quiet()
+            WALL["dashboard_server_up"] = round(time.monotonic() - t_start, 1)
+            _wait_quiet(voila)              # voila's preheated kernel has run the page's cells; the browser is idle
+            WALL["dashboard_quiet"] = round(time.monotonic() - t_start, 1)
             load = os.getloadavg()[0] / (os.cpu_count() or 1)
             share = _cpu_share()
-            b0, s0 = _tree_cpu_s(os.getpid()), _session_cpu_s(voila.pid)
+            s0, b0 = _cpu_split(voila)
             t0 = time.monotonic()
             page.goto(f"http://127.0.0.1:{port}/", timeout=RUN_ALL_TIMEOUT_MS)
             page.wait_for_function(DRAWN_JS, arg=root, timeout=RUN_ALL_TIMEOUT_MS, polling=50)
             opened = time.monotonic() - t0
-            b1, s1 = _tree_cpu_s(os.getpid()), _session_cpu_s(voila.pid)
-            browser_cpu = sum(b1[p] - b0.get(p, 0.0) for p in b1 if p != os.getpid())
+            s1, b1 = _cpu_split(voila)
+            browser_cpu = sum(b1[p] - b0.get(p, 0.0) for p in b1)
             # where the time goes: the browser's processes (voila's page, ~100 scripts), or the server and its kernel
             # (voila renders and runs the notebook before the visit: preheated kernel); and how busy the machine was
             WALL["dashboard_open"] = round(opened, 2)
@@ -652,7 +702,7 @@ def test_dashboard_opens_offline_and_is_live(workdir):
             ctx.close()
         WALL["dashboard"] = round(time.monotonic() - t_start, 1)
     finally:
-        _stop(voila)
+        dashboard.stop()
         _write_latency(chromium)
     assert voila.returncode is not None
     # the 5 s target is a figure of the reference machine when idle (README, *Teaching dashboard*; recorded in
