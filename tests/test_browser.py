@@ -23,6 +23,7 @@ prints it), not asserted here.
 Without chromium (or playwright) the test skips with one line -- except in CI (``CI=true``),
 where that fails. Every server the test starts is stopped by its process group.
 """
+import http.cookiejar
 import json
 import os
 import pathlib
@@ -124,6 +125,21 @@ def _wait_ready(port, path, proc, timeout=120.0):
         except OSError:
             time.sleep(0.3)
     raise RuntimeError(f"server not ready on port {port} within {timeout:.0f} s")
+
+
+def _start_session(port, path):
+    """Start the notebook's kernel on the server (POST /api/sessions, the kernel its metadata names), as JupyterLab
+    does when it opens a notebook that has none; the page then connects to that session."""
+    kernel = json.loads((ROOT / "notebooks" / path).read_text())["metadata"]["kernelspec"]["name"]
+    jar = http.cookiejar.CookieJar()
+    opener = urllib.request.build_opener(urllib.request.HTTPCookieProcessor(jar))
+    opener.open(f"http://127.0.0.1:{port}/lab", timeout=60).close()          # sets the _xsrf cookie
+    xsrf = next(c.value for c in jar if c.name == "_xsrf")
+    body = json.dumps({"path": path, "name": path, "type": "notebook", "kernel": {"name": kernel}}).encode()
+    req = urllib.request.Request(f"http://127.0.0.1:{port}/api/sessions", data=body, method="POST",
+                                 headers={"Content-Type": "application/json", "X-XSRFToken": xsrf})
+    with opener.open(req, timeout=60) as r:
+        assert r.status == 201, r.status
 
 
 def _stop(proc):
@@ -245,17 +261,56 @@ def _kernel_ready(page, timeout_s=120.0):
     raise AssertionError(f"the notebook's kernel did not become idle within {timeout_s:.0f} s")
 
 
-def _launch(pw, chromium, workdir, name):
-    profile = workdir / f"chromium-profile-{name}"          # a fresh user-data-dir
-    return pw.chromium.launch_persistent_context(str(profile), executable_path=chromium, headless=True,
-                                                 args=CHROMIUM_ARGS, viewport={"width": 1400, "height": 1000})
+WARM_URL = "data:text/html,<p>the browser is up</p>"
 
 
-def _open_page(pw, chromium, workdir, failing, name):
-    """(context, page, watch): a page in a fresh Chromium profile, watched for errors and kept for
-    the failure report."""
-    ctx = _launch(pw, chromium, workdir, name)
-    page = ctx.new_page()
+class Chromium:
+    """One headless Chromium for the module, launched on first use (by the JupyterLab test, while its server
+    starts), and a fresh browser context per page: its own cookies, cache and storage, as a new profile has.
+    :meth:`warm` opens a context ahead of its test, on a blank page (a new window's processes start up for
+    several CPU-seconds): the JupyterLab test does so for the dashboard's visitor."""
+
+    def __init__(self):
+        self.pw = self.browser = None
+        self.warmed = {}
+
+    def new_context(self):
+        if self.browser is None:
+            sync_playwright, chromium = _browser()
+            self.pw = sync_playwright().start()
+            self.browser = self.pw.chromium.launch(executable_path=chromium, headless=True, args=CHROMIUM_ARGS)
+        return self.browser.new_context(viewport={"width": 1400, "height": 1000})
+
+    def warm(self, name):
+        if name not in self.warmed:
+            ctx = self.new_context()
+            page = ctx.new_page()
+            page.goto(WARM_URL)
+            self.warmed[name] = ctx, page
+        return self.warmed[name]
+
+    def close(self):
+        if self.browser is not None:
+            self.browser.close()
+        if self.pw is not None:
+            self.pw.stop()
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    c = Chromium()
+    yield c
+    c.close()
+
+
+def _open_page(chromium, failing, name):
+    """(context, page, watch): a page in a fresh browser context (the one warmed for `name`, if any), watched
+    for errors and kept for the failure report."""
+    if name in chromium.warmed:
+        ctx, page = chromium.warmed.pop(name)
+    else:
+        ctx = chromium.new_context()
+        page = ctx.new_page()
     failing.pages.append((page, name))
     return ctx, page, PageWatch(page)
 
@@ -275,21 +330,30 @@ def _measure(page, root, ev, key, action, what):
     return page.evaluate("() => window.__rl.t1 - window.__rl.t0")
 
 
-def _unchanged(page, root, action, answered, ms=750):
+KERNEL_IDLE_JS = "() => !document.querySelector(\".jp-Notebook-ExecutionIndicator[data-status='busy']\")"
+
+
+def _unchanged(page, root, action, answered, ms=400):
     """True if the canvas pixels stay unchanged from `action` until `ms` after `answered()` returns (it waits for
-    the kernel's answer to the action). ExplorerUI.update sends a redraw before it resets the boxes, so a redraw
-    would be in the page when the answer is; `ms` gives the browser the frames to paint it."""
+    the kernel's answer to the action) and the kernel is idle (the callback has finished: all it sent is in the
+    page). ExplorerUI.update sends a redraw before it resets the boxes, so a redraw would be in the page when the
+    answer is; `ms` gives the browser the frames to decode and paint it: 3 times a whole move (input event, kernel,
+    paint: ~130 ms) on an idle machine."""
     page.evaluate(ARM_JS, [root, "keydown", "Enter"])
     action()
     answered()
+    page.wait_for_function(KERNEL_IDLE_JS, timeout=MOVE_TIMEOUT_MS, polling=50)
     page.wait_for_timeout(ms)
     changed = page.evaluate("() => { window.__rl.cancelled = true; return window.__rl.changed; }")
     return not changed
 
 
-def _settle(page, root, quiet_ms=1500, timeout_s=90.0):
+def _settle(page, root, quiet_ms=600, timeout_s=90.0):
     """Wait until the kernel is idle and the canvas has not changed for `quiet_ms` (the view's
-    initial full draws, queued behind the cells, are done)."""
+    initial full draws, queued behind the cells, are done: the kernel was busy answering them, so once
+    it is idle only the browser's paint can be pending; `quiet_ms` is over 4 times a whole move on an idle
+    machine, and in every run measured on the reference machine, at loads of 2-5 per CPU, the first
+    window of 1.5 s saw no change)."""
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout_s:
         if page.locator(".jp-Notebook-ExecutionIndicator[data-status='busy']").count() == 0:
@@ -415,6 +479,9 @@ def _reopen_after_save(page, workdir):
         assert time.monotonic() - t0 < 30, "the notebook was not saved with its outputs within 30 s"
         page.wait_for_timeout(250)
     tab = page.locator(".lm-DockPanel-tabBar .lm-TabBar-tab", has_text=NOTEBOOK.name)
+    page.wait_for_function("(t) => { const e = [...document.querySelectorAll('.lm-DockPanel-tabBar .lm-TabBar-tab')]"
+                           ".find(e => e.textContent.includes(t)); return e && !e.classList.contains('jp-mod-dirty'); }",
+                           arg=NOTEBOOK.name, timeout=30_000)     # the save has finished
     tab.locator(".lm-TabBar-tabCloseIcon").click()
     tab.wait_for(state="detached", timeout=30_000)     # closed without a question: nothing was left unsaved
     assert page.locator(".jp-Notebook").count() == 0, "the notebook is still open after its tab was closed"
@@ -500,9 +567,9 @@ class Diagnose:
         return False
 
 
-def test_explorer_live_in_jupyterlab(workdir, dashboard):
+def test_explorer_live_in_jupyterlab(workdir, dashboard, chromium):
     """Run notebook 10 in JupyterLab, move every control of both explorers, measure latency."""
-    sync_playwright, chromium = _browser()
+    _, chromium_path = _browser()
     dashboard.start()             # for the dashboard test: voila and its preheated kernel come up meanwhile
     t_start = time.monotonic()
     port = _free_port()
@@ -511,10 +578,12 @@ def test_explorer_live_in_jupyterlab(workdir, dashboard):
                          "--ServerApp.password=", "--ServerApp.port_retries=0", "--ServerApp.root_dir=."],
                         workdir, "lab.log")
     try:
-        with sync_playwright() as pw, Diagnose(workdir) as failing:
-            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "lab")     # while the server starts
+        with Diagnose(workdir) as failing:
+            ctx, page, watch = _open_page(chromium, failing, "lab")     # while the server starts
+            chromium.warm("dashboard")     # the dashboard's visitor: a browser window already up and idle
             _wait_ready(port, "/api/status", lab)
             WALL["lab_server_and_browser_up"] = round(time.monotonic() - t_start, 1)
+            _start_session(port, NOTEBOOK.name)      # the kernel starts while the page loads; the page joins it
             page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK.name}")
             _kernel_ready(page)
             WALL["lab_page_and_kernel_up"] = round(time.monotonic() - t_start, 1)
@@ -570,7 +639,7 @@ def test_explorer_live_in_jupyterlab(workdir, dashboard):
         WALL["lab_reopen"] = round(time.monotonic() - t_moves, 1)
     finally:
         _stop(lab)
-        _write_latency(chromium)
+        _write_latency(chromium_path)
     assert lab.returncode is not None
 
 
@@ -649,20 +718,22 @@ DRAWN_JS = """(root) => { const c = document.querySelector(root + ' .rotorlib-ca
 DASHBOARD_OPEN_S = 5.0        # s, navigation to the explorer drawn: the target on an idle machine (recorded, see below)
 
 
-def test_dashboard_opens_offline_and_is_live(workdir, dashboard):
+def test_dashboard_opens_offline_and_is_live(workdir, dashboard, chromium):
     """`python -m rotorlib.paper.dashboard`: a page with the explorer, its readout and guidance, no code,
     no request beyond the local server, drawn within DASHBOARD_OPEN_S of the navigation."""
-    sync_playwright, chromium = _browser()
+    _, chromium_path = _browser()
     t_start = time.monotonic()
     voila, port = dashboard.start().proc, dashboard.port   # started by the JupyterLab test, if that ran first
     try:
-        with sync_playwright() as pw, Diagnose(workdir) as failing:
-            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "dashboard")     # while voila starts
+        with Diagnose(workdir) as failing:
+            ctx, page, watch = _open_page(chromium, failing, "dashboard")     # while voila starts (if not yet)
             root = ".rotorlib-explorer-didactic"
             # the visitor's browser is already running: a first page brings up Chromium's renderer, GPU and
             # network processes (with a fresh profile, their start-up would otherwise be counted in the
-            # dashboard's time: most of the browser's CPU during the navigation, measured on the reference machine)
-            page.goto("data:text/html,<p>the browser is up</p>")
+            # dashboard's time: most of the browser's CPU during the navigation, measured on the reference machine);
+            # after the JupyterLab test, the browser itself is up, and this context is new
+            if page.url != WARM_URL:
+                page.goto(WARM_URL)
             _wait_ready(port, None, voila)
             WALL["dashboard_server_up"] = round(time.monotonic() - t_start, 1)
             _wait_quiet(voila)              # voila's preheated kernel has run the page's cells; the browser is idle
@@ -703,7 +774,7 @@ def test_dashboard_opens_offline_and_is_live(workdir, dashboard):
         WALL["dashboard"] = round(time.monotonic() - t_start, 1)
     finally:
         dashboard.stop()
-        _write_latency(chromium)
+        _write_latency(chromium_path)
     assert voila.returncode is not None
     # the 5 s target is a figure of the reference machine when idle (README, *Teaching dashboard*; recorded in
     # browser-latency.json with the CPU it took), not a pass mark: a page that needs a few CPU-seconds of the
