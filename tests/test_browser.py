@@ -1,18 +1,22 @@
 """Notebook 10's explorer as a person meets it: JupyterLab and the voila dashboard in headless Chromium.
 
-Playwright drives Debian's ``chromium`` (no browser download): the test starts JupyterLab on
+Playwright drives Debian's ``chromium`` (no browser download; one browser for the module, a fresh
+context -- cookies, cache, storage -- per page): the test starts JupyterLab on
 127.0.0.1 on a free port, opens a copy of notebooks/10_explorer.ipynb, runs all cells, moves
-every control of both rotors' explorers several times (arrow and page keys on the sliders,
-Enter in the text boxes, the material menu), and asserts that the plot's pixels changed after
-every move, that refused values (out of range, not a number) leave the plot unchanged, put their
-box back at the value in use and keep one message line per box without moving the plot, and that
-no widget error, page error or console error appeared; then it saves the notebook with its
-outputs (as JupyterLab's autosave does), shuts the kernel down, reloads, and asserts a clean still
-with a one-line hint per explorer and no "Error displaying widget". Each move's latency
+every control of both rotors' explorers at least twice (arrow and page keys on the didactic rotor's
+sliders, arrow keys on the commercial rotor's, Enter in the text boxes, the material menu), and
+asserts that the plot's pixels changed after every move, that refused values (out of range, not a
+number) leave the plot unchanged, put their box back at the value in use and keep one message line
+per box without moving the plot, and that no widget error, page error or console error appeared;
+then it saves the notebook with its outputs (as JupyterLab's autosave does), closes it, shuts its
+kernel down, opens the saved file again from the file browser (a new panel, widget manager and
+kernel: the widget models are gone) and, once the widget manager has given up on every saved view,
+asserts a clean still with a one-line hint per explorer and no "Error displaying widget". Each move's latency
 is measured in the page, from the input event to the first animation frame whose canvas pixels
 differ (``requestAnimationFrame`` polling of the ipympl canvas). Then the teaching dashboard
-(``python -m rotorlib.paper.dashboard``, voila) is opened: the time from the navigation to the
-explorer drawn is measured with the CPU the browser and the server used meanwhile and the share of a
+(``python -m rotorlib.paper.dashboard``, voila; started with the JupyterLab test, so that it and its
+preheated kernel come up meanwhile) is opened, once voila, its kernel and the browser are idle: the time
+from the navigation to the explorer drawn is measured with the CPU the browser and the server used meanwhile and the share of a
 core a busy loop got just before (all recorded; only a stall, three times ``DASHBOARD_OPEN_S`` scaled by
 that share, fails), the page must ask nothing of any other host (the test machine is offline), show
 no code, and be live (one slider and the menu moved). The medians go to
@@ -21,8 +25,10 @@ file, never committed; the latency goal is judged from that file (``python -m ro
 prints it), not asserted here.
 
 Without chromium (or playwright) the test skips with one line -- except in CI (``CI=true``),
-where that fails. Every server the test starts is stopped by its process group.
+where that fails. Every server the test starts is stopped by its process group: asked to (SIGTERM) when its
+test is done, waited for (SIGKILL if it lingers) at the session's end.
 """
+import functools
 import http.cookiejar
 import json
 import os
@@ -155,7 +161,7 @@ def _stop(proc):
 
 
 @pytest.fixture(scope="module")
-def workdir():
+def workdir(_reaper):
     d = pathlib.Path(tempfile.mkdtemp(prefix="rotorlib-browser-"))
     (d / "root").mkdir()
     shutil.copy(NOTEBOOK, d / "root" / NOTEBOOK.name)     # Lab may autosave: never touch the repository's copy
@@ -164,7 +170,7 @@ def workdir():
     (settings / "notification.jupyterlab-settings").write_text(json.dumps({"fetchNews": "false",
                                                                            "checkForUpdates": False}))
     yield d
-    shutil.rmtree(d, ignore_errors=True)
+    _reaper[1].append(d)          # removed once the servers working in it have exited
 
 
 def _env(workdir):
@@ -184,32 +190,54 @@ def _start_server(cmd, workdir, log_name):
                             start_new_session=True)
 
 
-class Dashboard:
-    """The dashboard's voila server, started once per module by :meth:`start` (idempotent): the JupyterLab test
-    starts it early, so that voila and its preheated kernel come up while that test waits on its browser; the
-    dashboard test starts it (if not yet) and waits for it. Stopped at the module's end."""
+class Servers:
+    """The servers of the module. :meth:`dashboard` starts the dashboard's voila server once (idempotent): the
+    JupyterLab test starts it early, so that voila and its preheated kernel come up while that test waits on its
+    browser; the dashboard test starts it (if not yet) and waits for it. :meth:`stop_later` asks a server to stop
+    (SIGTERM to its group) without waiting: its shutdown overlaps what follows. All are asked to stop at the
+    module's end and waited for at the session's end."""
 
     def __init__(self, workdir):
-        self.workdir, self.proc, self.port = workdir, None, None
+        self.workdir, self.voila, self.port, self.stopping = workdir, None, None, []
 
-    def start(self):
-        if self.proc is None:
+    def dashboard(self):
+        if self.voila is None:
             self.port = _free_port()
-            self.proc = _start_server([sys.executable, "-m", "rotorlib.paper.dashboard", "--no-browser",
-                                       f"--port={self.port}", "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"],
-                                      self.workdir, "dashboard.log")
-        return self
+            self.voila = _start_server([sys.executable, "-m", "rotorlib.paper.dashboard", "--no-browser",
+                                        f"--port={self.port}", "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"],
+                                       self.workdir, "dashboard.log")
+        return self.voila, self.port
 
-    def stop(self):
-        if self.proc is not None:
-            _stop(self.proc)
+    def stop_later(self, proc):
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGTERM)
+        self.stopping.append(proc)
+
+    def close(self):
+        if self.voila is not None and self.voila not in self.stopping:
+            self.stop_later(self.voila)
+
+
+@pytest.fixture(scope="session")
+def _reaper():
+    """(servers asked to stop, folders): at the session's end the servers are waited for (SIGKILL if they linger),
+    then the folders removed -- so that a server's shutdown (its kernels' too: several seconds on a loaded machine)
+    overlaps the tests that follow instead of holding the worker."""
+    procs, dirs = [], []
+    yield procs, dirs
+    for proc in procs:
+        _stop(proc)
+    for d in dirs:
+        shutil.rmtree(d, ignore_errors=True)
+    assert all(proc.returncode is not None for proc in procs)
 
 
 @pytest.fixture(scope="module")
-def dashboard(workdir):
-    d = Dashboard(workdir)
-    yield d
-    d.stop()
+def servers(workdir, _reaper):
+    s = Servers(workdir)
+    yield s
+    s.close()
+    _reaper[0].extend(s.stopping)
 
 
 class PageWatch:
@@ -479,9 +507,14 @@ def _reopen_after_save(page, workdir):
         assert time.monotonic() - t0 < 30, "the notebook was not saved with its outputs within 30 s"
         page.wait_for_timeout(250)
     tab = page.locator(".lm-DockPanel-tabBar .lm-TabBar-tab", has_text=NOTEBOOK.name)
-    page.wait_for_function("(t) => { const e = [...document.querySelectorAll('.lm-DockPanel-tabBar .lm-TabBar-tab')]"
-                           ".find(e => e.textContent.includes(t)); return e && !e.classList.contains('jp-mod-dirty'); }",
-                           arg=NOTEBOOK.name, timeout=30_000)     # the save has finished
+    while "jp-mod-dirty" in (tab.get_attribute("class") or ""):       # until the save has finished
+        # JupyterLab's autosave may have written the file while Ctrl+S was on its way: it then asks whether to
+        # overwrite the file with the notebook open here -- which is what saving means
+        dialog = page.locator(".jp-Dialog", has_text="File Changed")
+        if dialog.count() and dialog.first.is_visible():
+            dialog.locator("button", has_text="Overwrite").click()
+        assert time.monotonic() - t0 < 60, "the notebook's save did not finish within 60 s"
+        page.wait_for_timeout(100)
     tab.locator(".lm-TabBar-tabCloseIcon").click()
     tab.wait_for(state="detached", timeout=30_000)     # closed without a question: nothing was left unsaved
     assert page.locator(".jp-Notebook").count() == 0, "the notebook is still open after its tab was closed"
@@ -514,13 +547,18 @@ def _record(rotor, control, values):
     LATENCY.setdefault(rotor, {}).setdefault(control, []).extend(values)
 
 
+@functools.lru_cache(maxsize=None)
+def _browser_version(chromium):
+    try:
+        return subprocess.run([chromium, "--version"], capture_output=True, text=True, timeout=30).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "chromium"
+
+
 def _write_latency(chromium):
     out = pathlib.Path(os.environ.get("ROTORLIB_BENCH_DIR", ".")) / "browser-latency.json"
     from jupyterlab import __version__ as lab_version
-    try:
-        browser = subprocess.run([chromium, "--version"], capture_output=True, text=True, timeout=30).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        browser = "chromium"
+    browser = _browser_version(chromium)
     data = {"schema": 1, "target_ms": 100.0, "browser": browser, "jupyterlab": f"JupyterLab {lab_version}",
             "machine": bench_browser.this_machine(), "host": platform.node(),
             "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
@@ -533,10 +571,14 @@ def _write_latency(chromium):
     return out
 
 
-def _shot(page, workdir, name):
+def _shot(page, workdir, name, failure=False):
+    """A screenshot of the page into `workdir` (a failure's, always) and into $ROTORLIB_BROWSER_SHOTS, if set; without
+    it, a passing test's screenshots would go nowhere (`workdir` is removed), so none is taken."""
+    keep = os.environ.get("ROTORLIB_BROWSER_SHOTS")
+    if not (keep or failure):
+        return
     path = workdir / f"{name}.png"
     page.screenshot(path=str(path), full_page=False)
-    keep = os.environ.get("ROTORLIB_BROWSER_SHOTS")
     if keep:
         pathlib.Path(keep).mkdir(parents=True, exist_ok=True)
         shutil.copy(path, pathlib.Path(keep) / path.name)
@@ -558,7 +600,7 @@ class Diagnose:
             return False
         for page, name in self.pages:
             try:
-                _shot(page, self.workdir, f"failure-{name}")
+                _shot(page, self.workdir, f"failure-{name}", failure=True)
                 print(f"screenshot: {self.workdir / f'failure-{name}.png'}")
             except Exception as e:          # noqa: BLE001 - best-effort diagnostics
                 print(f"no screenshot: {e}")
@@ -567,10 +609,10 @@ class Diagnose:
         return False
 
 
-def test_explorer_live_in_jupyterlab(workdir, dashboard, chromium):
+def test_explorer_live_in_jupyterlab(workdir, servers, chromium):
     """Run notebook 10 in JupyterLab, move every control of both explorers, measure latency."""
     _, chromium_path = _browser()
-    dashboard.start()             # for the dashboard test: voila and its preheated kernel come up meanwhile
+    servers.dashboard()           # for the dashboard test: voila and its preheated kernel come up meanwhile
     t_start = time.monotonic()
     port = _free_port()
     lab = _start_server([sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root",
@@ -638,9 +680,8 @@ def test_explorer_live_in_jupyterlab(workdir, dashboard, chromium):
         WALL["lab_moves"] = round(t_moves - t_run, 1)
         WALL["lab_reopen"] = round(time.monotonic() - t_moves, 1)
     finally:
-        _stop(lab)
+        servers.stop_later(lab)   # its shutdown (and its kernel's) overlaps the next test; waited for at the end
         _write_latency(chromium_path)
-    assert lab.returncode is not None
 
 
 def _cpu_times():
@@ -655,46 +696,47 @@ def _cpu_times():
     return out
 
 
-def _tree(procs, root, skip=None):
-    """{pid: CPU [s]} of `root` and its descendants, without the subtree of `skip`. (A tree, not a process group:
-    jupyter_client starts each kernel in a session of its own.)"""
+def _tree(procs, root, skip=()):
+    """{pid: CPU [s]} of `root` and its descendants, without the subtrees of the pids in `skip`. (A tree, not a
+    process group: jupyter_client starts each kernel in a session of its own.)"""
     kids = {}
     for pid, (parent, _) in procs.items():
         kids.setdefault(parent, []).append(pid)
     out, todo = {}, [root]
     while todo:
         pid = todo.pop()
-        if pid != skip:
+        if pid not in skip:
             out[pid] = procs[pid][1] if pid in procs else 0.0
             todo += kids.get(pid, [])
     return out
 
 
-def _cpu_split(server):
+def _cpu_split(server, others=()):
     """(CPU [s] used so far by the server and its kernels, {pid: CPU [s]} of the browser's processes: this
-    process's other descendants, Playwright's driver and the Chromium it starts)."""
+    process's other descendants -- Playwright's driver and the Chromium it starts -- but the server and the
+    processes `others`, with theirs)."""
     procs = _cpu_times()
-    browser = _tree(procs, os.getpid(), skip=server.pid)
+    browser = _tree(procs, os.getpid(), skip={server.pid, *(p.pid for p in others)})
     browser.pop(os.getpid(), None)
     return sum(_tree(procs, server.pid).values()), browser
 
 
-def _wait_quiet(server, server_s=1.5, browser_s=1.0, step_s=0.25, timeout_s=120.0):
-    """Wait until the server and its kernels have used (almost) no CPU for the last `server_s` (voila's preheated
-    kernel has run the dashboard's cells; else fail after `timeout_s`) and the browser's processes almost none for
-    the last `browser_s` (given up, as a busy machine may never be quiet, after `timeout_s`). One window of
-    samples for both: the two conditions hold at the same moment."""
+def _wait_quiet(server, stopping=(), server_s=1.5, browser_s=1.0, step_s=0.25, timeout_s=120.0):
+    """Wait until the servers asked to stop (`stopping`) have exited, the server and its kernels have used (almost)
+    no CPU for the last `server_s` (voila's preheated kernel has run the dashboard's cells; else fail after
+    `timeout_s`) and the browser's processes almost none for the last `browser_s` (given up, as a busy machine
+    may never be quiet, after `timeout_s`). One window of samples for all: the conditions hold at the same moment."""
     t0, samples = time.monotonic(), []
     while True:
         now = time.monotonic()
-        srv_cpu, brw_cpu = _cpu_split(server)
+        srv_cpu, brw_cpu = _cpu_split(server, stopping)
         samples.append((now, srv_cpu, sum(brw_cpu.values())))
 
         def used(window_s, k):       # CPU-s over the last window_s, None while the samples are shorter
             old = [s for s in samples if s[0] <= now - window_s]
             return None if not old else samples[-1][k] - old[-1][k]
         srv, brw = used(server_s, 1), used(browser_s, 2)
-        server_quiet = srv is not None and srv < 0.05 * server_s
+        server_quiet = srv is not None and srv < 0.05 * server_s and all(p.poll() is not None for p in stopping)
         if server_quiet and ((brw is not None and brw < 0.1 * browser_s) or now - t0 > timeout_s):
             return
         if now - t0 > timeout_s:
@@ -718,12 +760,12 @@ DRAWN_JS = """(root) => { const c = document.querySelector(root + ' .rotorlib-ca
 DASHBOARD_OPEN_S = 5.0        # s, navigation to the explorer drawn: the target on an idle machine (recorded, see below)
 
 
-def test_dashboard_opens_offline_and_is_live(workdir, dashboard, chromium):
+def test_dashboard_opens_offline_and_is_live(workdir, servers, chromium):
     """`python -m rotorlib.paper.dashboard`: a page with the explorer, its readout and guidance, no code,
     no request beyond the local server, drawn within DASHBOARD_OPEN_S of the navigation."""
     _, chromium_path = _browser()
     t_start = time.monotonic()
-    voila, port = dashboard.start().proc, dashboard.port   # started by the JupyterLab test, if that ran first
+    voila, port = servers.dashboard()       # started by the JupyterLab test, if that ran first
     try:
         with Diagnose(workdir) as failing:
             ctx, page, watch = _open_page(chromium, failing, "dashboard")     # while voila starts (if not yet)
@@ -736,16 +778,17 @@ def test_dashboard_opens_offline_and_is_live(workdir, dashboard, chromium):
                 page.goto(WARM_URL)
             _wait_ready(port, None, voila)
             WALL["dashboard_server_up"] = round(time.monotonic() - t_start, 1)
-            _wait_quiet(voila)              # voila's preheated kernel has run the page's cells; the browser is idle
+            _wait_quiet(voila, servers.stopping)    # JupyterLab has exited, voila's preheated kernel has run the
+            #                                         page's cells, the browser is idle
             WALL["dashboard_quiet"] = round(time.monotonic() - t_start, 1)
             load = os.getloadavg()[0] / (os.cpu_count() or 1)
             share = _cpu_share()
-            s0, b0 = _cpu_split(voila)
+            s0, b0 = _cpu_split(voila, servers.stopping)
             t0 = time.monotonic()
             page.goto(f"http://127.0.0.1:{port}/", timeout=RUN_ALL_TIMEOUT_MS)
             page.wait_for_function(DRAWN_JS, arg=root, timeout=RUN_ALL_TIMEOUT_MS, polling=50)
             opened = time.monotonic() - t0
-            s1, b1 = _cpu_split(voila)
+            s1, b1 = _cpu_split(voila, servers.stopping)
             browser_cpu = sum(b1[p] - b0.get(p, 0.0) for p in b1)
             # where the time goes: the browser's processes (voila's page, ~100 scripts), or the server and its kernel
             # (voila renders and runs the notebook before the visit: preheated kernel); and how busy the machine was
@@ -773,9 +816,8 @@ def test_dashboard_opens_offline_and_is_live(workdir, dashboard, chromium):
             ctx.close()
         WALL["dashboard"] = round(time.monotonic() - t_start, 1)
     finally:
-        dashboard.stop()
+        servers.stop_later(voila)
         _write_latency(chromium_path)
-    assert voila.returncode is not None
     # the 5 s target is a figure of the reference machine when idle (README, *Teaching dashboard*; recorded in
     # browser-latency.json with the CPU it took), not a pass mark: a page that needs a few CPU-seconds of the
     # browser cannot promise a wall time on a shared machine. What fails is a stall: more than three times the
