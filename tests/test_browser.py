@@ -380,8 +380,8 @@ def _settle(page, root, quiet_ms=600, timeout_s=90.0):
     """Wait until the kernel is idle and the canvas has not changed for `quiet_ms` (the view's
     initial full draws, queued behind the cells, are done: the kernel was busy answering them, so once
     it is idle only the browser's paint can be pending; `quiet_ms` is over 4 times a whole move on an idle
-    machine, and in every run measured on the reference machine, at loads of 2-5 per CPU, the first
-    window of 1.5 s saw no change)."""
+    machine; on the reference machine on 2026-12-21, at loads of 3-5 per CPU, none of 5 settles in 2 runs saw
+    a change in its first window, then 1.5 s)."""
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout_s:
         if page.locator(".jp-Notebook-ExecutionIndicator[data-status='busy']").count() == 0:
