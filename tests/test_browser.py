@@ -609,10 +609,13 @@ class Diagnose:
         return False
 
 
-def test_explorer_live_in_jupyterlab(workdir, servers, chromium):
+def test_explorer_live_in_jupyterlab(workdir, servers, chromium, request):
     """Run notebook 10 in JupyterLab, move every control of both explorers, measure latency."""
     _, chromium_path = _browser()
-    servers.dashboard()           # for the dashboard test: voila and its preheated kernel come up meanwhile
+    dashboard_next = any(item.name == "test_dashboard_opens_offline_and_is_live" for item in request.session.items
+                         ) and servers.voila is None     # selected, and not run yet
+    if dashboard_next:
+        servers.dashboard()       # for the dashboard test: voila and its preheated kernel come up meanwhile
     t_start = time.monotonic()
     port = _free_port()
     lab = _start_server([sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root",
@@ -622,7 +625,8 @@ def test_explorer_live_in_jupyterlab(workdir, servers, chromium):
     try:
         with Diagnose(workdir) as failing:
             ctx, page, watch = _open_page(chromium, failing, "lab")     # while the server starts
-            chromium.warm("dashboard")     # the dashboard's visitor: a browser window already up and idle
+            if dashboard_next:
+                chromium.warm("dashboard")     # the dashboard's visitor: a browser window already up and idle
             _wait_ready(port, "/api/status", lab)
             WALL["lab_server_and_browser_up"] = round(time.monotonic() - t_start, 1)
             _start_session(port, NOTEBOOK.name)      # the kernel starts while the page loads; the page joins it
