@@ -1,18 +1,22 @@
 """Notebook 10's explorer as a person meets it: JupyterLab and the voila dashboard in headless Chromium.
 
-Playwright drives Debian's ``chromium`` (no browser download): the test starts JupyterLab on
+Playwright drives Debian's ``chromium`` (no browser download; one browser for the module, a fresh
+context -- cookies, cache, storage -- per page): the test starts JupyterLab on
 127.0.0.1 on a free port, opens a copy of notebooks/10_explorer.ipynb, runs all cells, moves
-every control of both rotors' explorers several times (arrow and page keys on the sliders,
-Enter in the text boxes, the material menu), and asserts that the plot's pixels changed after
-every move, that refused values (out of range, not a number) leave the plot unchanged, put their
-box back at the value in use and keep one message line per box without moving the plot, and that
-no widget error, page error or console error appeared; then it saves the notebook with its
-outputs (as JupyterLab's autosave does), shuts the kernel down, reloads, and asserts a clean still
-with a one-line hint per explorer and no "Error displaying widget". Each move's latency
+every control of both rotors' explorers at least twice (arrow and page keys on the didactic rotor's
+sliders, arrow keys on the commercial rotor's, Enter in the text boxes, the material menu), and
+asserts that the plot's pixels changed after every move, that refused values (out of range, not a
+number) leave the plot unchanged, put their box back at the value in use and keep one message line
+per box without moving the plot, and that no widget error, page error or console error appeared;
+then it saves the notebook with its outputs (as JupyterLab's autosave does), closes it, shuts its
+kernel down, opens the saved file again from the file browser (a new panel, widget manager and
+kernel: the widget models are gone) and, once the widget manager has given up on every saved view,
+asserts a clean still with a one-line hint per explorer and no "Error displaying widget". Each move's latency
 is measured in the page, from the input event to the first animation frame whose canvas pixels
 differ (``requestAnimationFrame`` polling of the ipympl canvas). Then the teaching dashboard
-(``python -m rotorlib.paper.dashboard``, voila) is opened: the time from the navigation to the
-explorer drawn is measured with the CPU the browser and the server used meanwhile and the share of a
+(``python -m rotorlib.paper.dashboard``, voila; started with the JupyterLab test, so that it and its
+preheated kernel come up meanwhile) is opened, once voila, its kernel and the browser are idle: the time
+from the navigation to the explorer drawn is measured with the CPU the browser and the server used meanwhile and the share of a
 core a busy loop got just before (all recorded; only a stall, three times ``DASHBOARD_OPEN_S`` scaled by
 that share, fails), the page must ask nothing of any other host (the test machine is offline), show
 no code, and be live (one slider and the menu moved). The medians go to
@@ -21,8 +25,11 @@ file, never committed; the latency goal is judged from that file (``python -m ro
 prints it), not asserted here.
 
 Without chromium (or playwright) the test skips with one line -- except in CI (``CI=true``),
-where that fails. Every server the test starts is stopped by its process group.
+where that fails. Every server the test starts is stopped by its process group: asked to (SIGTERM) when its
+test is done, waited for (SIGKILL if it lingers) at the session's end.
 """
+import functools
+import http.cookiejar
 import json
 import os
 import pathlib
@@ -51,10 +58,12 @@ CHROMIUM_ARGS = ["--no-sandbox", "--headless", "--disable-gpu", "--disable-backg
                  "--disable-component-update", "--disable-sync"]
 MOVE_TIMEOUT_MS = 30_000      # a move whose plot has not changed by then fails the test
 RUN_ALL_TIMEOUT_MS = 240_000
-# moves per control in JupyterLab: N_PAIRS (away, back) pairs per slider, alternating arrow keys (one step) and page
-# keys (several steps), i.e. 4 moves; N_MATERIAL menu choices (there and back). Each move is asserted (the plot
-# changed, no error); the latency file holds each control's median and maximum over its moves.
-N_PAIRS = 2
+# moves per control in JupyterLab: N_PAIRS[rotor] (away, back) pairs per slider, alternating arrow keys (one step) and
+# page keys (several steps): 4 moves on the didactic rotor, 2 (arrow keys; the page keys' code path is the same) on the
+# commercial one, so that every control of each rotor has at least 2 moves for its median; N_MATERIAL menu choices
+# (there and back). Each move is asserted (the plot changed, no error); the latency file holds each control's median
+# and maximum over its moves.
+N_PAIRS = {"didactic": 2, "commercial": 1}
 N_MATERIAL = 2
 LATENCY = {}                  # rotor -> control -> [ms], filled by the tests, written to the JSON file
 WALL = {}
@@ -124,6 +133,21 @@ def _wait_ready(port, path, proc, timeout=120.0):
     raise RuntimeError(f"server not ready on port {port} within {timeout:.0f} s")
 
 
+def _start_session(port, path):
+    """Start the notebook's kernel on the server (POST /api/sessions, the kernel its metadata names), as JupyterLab
+    does when it opens a notebook that has none; the page then connects to that session."""
+    kernel = json.loads((ROOT / "notebooks" / path).read_text())["metadata"]["kernelspec"]["name"]
+    jar = http.cookiejar.CookieJar()
+    opener = urllib.request.build_opener(urllib.request.HTTPCookieProcessor(jar))
+    opener.open(f"http://127.0.0.1:{port}/lab", timeout=60).close()          # sets the _xsrf cookie
+    xsrf = next(c.value for c in jar if c.name == "_xsrf")
+    body = json.dumps({"path": path, "name": path, "type": "notebook", "kernel": {"name": kernel}}).encode()
+    req = urllib.request.Request(f"http://127.0.0.1:{port}/api/sessions", data=body, method="POST",
+                                 headers={"Content-Type": "application/json", "X-XSRFToken": xsrf})
+    with opener.open(req, timeout=60) as r:
+        assert r.status == 201, r.status
+
+
 def _stop(proc):
     """Stop a server started in its own session: SIGTERM to its process group (jupyter_server and
     voila then shut their kernels down), SIGKILL if it lingers."""
@@ -137,7 +161,7 @@ def _stop(proc):
 
 
 @pytest.fixture(scope="module")
-def workdir():
+def workdir(_reaper):
     d = pathlib.Path(tempfile.mkdtemp(prefix="rotorlib-browser-"))
     (d / "root").mkdir()
     shutil.copy(NOTEBOOK, d / "root" / NOTEBOOK.name)     # Lab may autosave: never touch the repository's copy
@@ -146,7 +170,7 @@ def workdir():
     (settings / "notification.jupyterlab-settings").write_text(json.dumps({"fetchNews": "false",
                                                                            "checkForUpdates": False}))
     yield d
-    shutil.rmtree(d, ignore_errors=True)
+    _reaper[1].append(d)          # removed once the servers working in it have exited
 
 
 def _env(workdir):
@@ -164,6 +188,56 @@ def _start_server(cmd, workdir, log_name):
     log = open(workdir / log_name, "w")
     return subprocess.Popen(cmd, cwd=workdir / "root", env=_env(workdir), stdout=log, stderr=subprocess.STDOUT,
                             start_new_session=True)
+
+
+class Servers:
+    """The servers of the module. :meth:`dashboard` starts the dashboard's voila server once (idempotent): the
+    JupyterLab test starts it early, so that voila and its preheated kernel come up while that test waits on its
+    browser; the dashboard test starts it (if not yet) and waits for it. :meth:`stop_later` asks a server to stop
+    (SIGTERM to its group) without waiting: its shutdown overlaps what follows. All are asked to stop at the
+    module's end and waited for at the session's end."""
+
+    def __init__(self, workdir):
+        self.workdir, self.voila, self.port, self.stopping = workdir, None, None, []
+
+    def dashboard(self):
+        if self.voila is None:
+            self.port = _free_port()
+            self.voila = _start_server([sys.executable, "-m", "rotorlib.paper.dashboard", "--no-browser",
+                                        f"--port={self.port}", "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"],
+                                       self.workdir, "dashboard.log")
+        return self.voila, self.port
+
+    def stop_later(self, proc):
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGTERM)
+        self.stopping.append(proc)
+
+    def close(self):
+        if self.voila is not None and self.voila not in self.stopping:
+            self.stop_later(self.voila)
+
+
+@pytest.fixture(scope="session")
+def _reaper():
+    """(servers asked to stop, folders): at the session's end the servers are waited for (SIGKILL if they linger),
+    then the folders removed -- so that a server's shutdown (its kernels' too: several seconds on a loaded machine)
+    overlaps the tests that follow instead of holding the worker."""
+    procs, dirs = [], []
+    yield procs, dirs
+    for proc in procs:
+        _stop(proc)
+    for d in dirs:
+        shutil.rmtree(d, ignore_errors=True)
+    assert all(proc.returncode is not None for proc in procs)
+
+
+@pytest.fixture(scope="module")
+def servers(workdir, _reaper):
+    s = Servers(workdir)
+    yield s
+    s.close()
+    _reaper[0].extend(s.stopping)
 
 
 class PageWatch:
@@ -215,17 +289,56 @@ def _kernel_ready(page, timeout_s=120.0):
     raise AssertionError(f"the notebook's kernel did not become idle within {timeout_s:.0f} s")
 
 
-def _launch(pw, chromium, workdir, name):
-    profile = workdir / f"chromium-profile-{name}"          # a fresh user-data-dir
-    return pw.chromium.launch_persistent_context(str(profile), executable_path=chromium, headless=True,
-                                                 args=CHROMIUM_ARGS, viewport={"width": 1400, "height": 1000})
+WARM_URL = "data:text/html,<p>the browser is up</p>"
 
 
-def _open_page(pw, chromium, workdir, failing, name):
-    """(context, page, watch): a page in a fresh Chromium profile, watched for errors and kept for
-    the failure report."""
-    ctx = _launch(pw, chromium, workdir, name)
-    page = ctx.new_page()
+class Chromium:
+    """One headless Chromium for the module, launched on first use (by the JupyterLab test, while its server
+    starts), and a fresh browser context per page: its own cookies, cache and storage, as a new profile has.
+    :meth:`warm` opens a context ahead of its test, on a blank page (a new window's processes start up for
+    several CPU-seconds): the JupyterLab test does so for the dashboard's visitor."""
+
+    def __init__(self):
+        self.pw = self.browser = None
+        self.warmed = {}
+
+    def new_context(self):
+        if self.browser is None:
+            sync_playwright, chromium = _browser()
+            self.pw = sync_playwright().start()
+            self.browser = self.pw.chromium.launch(executable_path=chromium, headless=True, args=CHROMIUM_ARGS)
+        return self.browser.new_context(viewport={"width": 1400, "height": 1000})
+
+    def warm(self, name):
+        if name not in self.warmed:
+            ctx = self.new_context()
+            page = ctx.new_page()
+            page.goto(WARM_URL)
+            self.warmed[name] = ctx, page
+        return self.warmed[name]
+
+    def close(self):
+        if self.browser is not None:
+            self.browser.close()
+        if self.pw is not None:
+            self.pw.stop()
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    c = Chromium()
+    yield c
+    c.close()
+
+
+def _open_page(chromium, failing, name):
+    """(context, page, watch): a page in a fresh browser context (the one warmed for `name`, if any), watched
+    for errors and kept for the failure report."""
+    if name in chromium.warmed:
+        ctx, page = chromium.warmed.pop(name)
+    else:
+        ctx = chromium.new_context()
+        page = ctx.new_page()
     failing.pages.append((page, name))
     return ctx, page, PageWatch(page)
 
@@ -245,21 +358,30 @@ def _measure(page, root, ev, key, action, what):
     return page.evaluate("() => window.__rl.t1 - window.__rl.t0")
 
 
-def _unchanged(page, root, action, answered, ms=750):
+KERNEL_IDLE_JS = "() => !document.querySelector(\".jp-Notebook-ExecutionIndicator[data-status='busy']\")"
+
+
+def _unchanged(page, root, action, answered, ms=400):
     """True if the canvas pixels stay unchanged from `action` until `ms` after `answered()` returns (it waits for
-    the kernel's answer to the action). ExplorerUI.update sends a redraw before it resets the boxes, so a redraw
-    would be in the page when the answer is; `ms` gives the browser the frames to paint it."""
+    the kernel's answer to the action) and the kernel is idle (the callback has finished: all it sent is in the
+    page). ExplorerUI.update sends a redraw before it resets the boxes, so a redraw would be in the page when the
+    answer is; `ms` gives the browser the frames to decode and paint it: 3 times a whole move (input event, kernel,
+    paint: ~130 ms) on an idle machine."""
     page.evaluate(ARM_JS, [root, "keydown", "Enter"])
     action()
     answered()
+    page.wait_for_function(KERNEL_IDLE_JS, timeout=MOVE_TIMEOUT_MS, polling=50)
     page.wait_for_timeout(ms)
     changed = page.evaluate("() => { window.__rl.cancelled = true; return window.__rl.changed; }")
     return not changed
 
 
-def _settle(page, root, quiet_ms=1500, timeout_s=90.0):
+def _settle(page, root, quiet_ms=600, timeout_s=90.0):
     """Wait until the kernel is idle and the canvas has not changed for `quiet_ms` (the view's
-    initial full draws, queued behind the cells, are done)."""
+    initial full draws, queued behind the cells, are done: the kernel was busy answering them, so once
+    it is idle only the browser's paint can be pending; `quiet_ms` is over 4 times a whole move on an idle
+    machine; on the reference machine on 2026-12-21, at loads of 3-5 per CPU, none of 5 settles in 2 runs saw
+    a change in its first window, then 1.5 s)."""
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout_s:
         if page.locator(".jp-Notebook-ExecutionIndicator[data-status='busy']").count() == 0:
@@ -361,10 +483,22 @@ def _rejections(page, root):
     return [n for n, _ in refused]
 
 
+# In the page: true once at least `n` saved widget views are there and the widget manager has given up on each one's
+# model -- jupyterlab-manager's final word, after its 2 s search in the new kernel: the view reads "Error displaying
+# widget: model not found" (class jupyter-widgets) -- and no view still reads "Loading widget...".
+GIVEN_UP_JS = """(n) => {
+  const outs = [...document.querySelectorAll('.jp-OutputArea-output')];
+  const dead = outs.filter(o => o.classList.contains('jupyter-widgets') && o.textContent.startsWith('Error displaying widget'));
+  return dead.length >= n && !outs.some(o => o.textContent.startsWith('Loading widget'));
+}"""
+
+
 def _reopen_after_save(page, workdir):
-    """Save the notebook with its outputs (what JupyterLab's autosave does), shut its kernel down and
-    reload the page: the widget models are gone, so each explorer must show a clean still with its
-    one-line hint -- no "Error displaying widget: model not found", no "Loading widget..."."""
+    """Save the notebook with its outputs (what JupyterLab's autosave does), close it, shut its kernel down and
+    open the saved file again from the file browser: a new notebook panel reads the file from disk, with a new
+    widget manager and a new kernel, so the widget models are gone -- as for a reader who opens the saved notebook
+    later. Each explorer must show a clean still with its one-line hint -- no "Error displaying widget: model not
+    found", no "Loading widget..." -- once the widget manager has given up on every saved view."""
     saved = workdir / "root" / NOTEBOOK.name
     page.keyboard.press("Escape")
     page.keyboard.press("Control+s")
@@ -372,17 +506,31 @@ def _reopen_after_save(page, workdir):
     while "application/vnd.jupyter.widget-view+json" not in saved.read_text():
         assert time.monotonic() - t0 < 30, "the notebook was not saved with its outputs within 30 s"
         page.wait_for_timeout(250)
+    tab = page.locator(".lm-DockPanel-tabBar .lm-TabBar-tab", has_text=NOTEBOOK.name)
+    while "jp-mod-dirty" in (tab.get_attribute("class") or ""):       # until the save has finished
+        # JupyterLab's autosave may have written the file while Ctrl+S was on its way: it then asks whether to
+        # overwrite the file with the notebook open here -- which is what saving means
+        dialog = page.locator(".jp-Dialog", has_text="File Changed")
+        if dialog.count() and dialog.first.is_visible():
+            dialog.locator("button", has_text="Overwrite").click()
+        assert time.monotonic() - t0 < 60, "the notebook's save did not finish within 60 s"
+        page.wait_for_timeout(100)
+    tab.locator(".lm-TabBar-tabCloseIcon").click()
+    tab.wait_for(state="detached", timeout=30_000)     # closed without a question: nothing was left unsaved
+    assert page.locator(".jp-Notebook").count() == 0, "the notebook is still open after its tab was closed"
     page.evaluate("""async () => {
         const x = document.cookie.match(/_xsrf=([^;]+)/);
         const headers = x ? {'X-XSRFToken': decodeURIComponent(x[1])} : {};
         for (const s of await (await fetch('/api/sessions')).json())
             await fetch('/api/sessions/' + s.id, {method: 'DELETE', headers});
+        if ((await (await fetch('/api/kernels')).json()).length) throw new Error('a kernel is still running');
     }""")
-    page.reload()
+    page.locator(".jp-DirListing-item", has_text=NOTEBOOK.name).dblclick()
     _kernel_ready(page)
     stills = page.locator(".rotorlib-explorer-still")
-    stills.first.wait_for(timeout=60_000)
-    page.wait_for_timeout(2000)               # the widget manager has given up on the old models by now
+    page.wait_for_function(f"() => document.querySelectorAll('.rotorlib-explorer-still').length >= {len(ROTORS)}",
+                           timeout=60_000)
+    page.wait_for_function(GIVEN_UP_JS, arg=len(ROTORS), timeout=60_000, polling=100)
     assert stills.count() == len(ROTORS), stills.count()
     for k in range(stills.count()):
         still = stills.nth(k)
@@ -399,13 +547,18 @@ def _record(rotor, control, values):
     LATENCY.setdefault(rotor, {}).setdefault(control, []).extend(values)
 
 
+@functools.lru_cache(maxsize=None)
+def _browser_version(chromium):
+    try:
+        return subprocess.run([chromium, "--version"], capture_output=True, text=True, timeout=30).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "chromium"
+
+
 def _write_latency(chromium):
     out = pathlib.Path(os.environ.get("ROTORLIB_BENCH_DIR", ".")) / "browser-latency.json"
     from jupyterlab import __version__ as lab_version
-    try:
-        browser = subprocess.run([chromium, "--version"], capture_output=True, text=True, timeout=30).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        browser = "chromium"
+    browser = _browser_version(chromium)
     data = {"schema": 1, "target_ms": 100.0, "browser": browser, "jupyterlab": f"JupyterLab {lab_version}",
             "machine": bench_browser.this_machine(), "host": platform.node(),
             "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
@@ -418,10 +571,14 @@ def _write_latency(chromium):
     return out
 
 
-def _shot(page, workdir, name):
+def _shot(page, workdir, name, failure=False):
+    """A screenshot of the page into `workdir` (a failure's, always) and into $ROTORLIB_BROWSER_SHOTS, if set; without
+    it, a passing test's screenshots would go nowhere (`workdir` is removed), so none is taken."""
+    keep = os.environ.get("ROTORLIB_BROWSER_SHOTS")
+    if not (keep or failure):
+        return
     path = workdir / f"{name}.png"
     page.screenshot(path=str(path), full_page=False)
-    keep = os.environ.get("ROTORLIB_BROWSER_SHOTS")
     if keep:
         pathlib.Path(keep).mkdir(parents=True, exist_ok=True)
         shutil.copy(path, pathlib.Path(keep) / path.name)
@@ -443,7 +600,7 @@ class Diagnose:
             return False
         for page, name in self.pages:
             try:
-                _shot(page, self.workdir, f"failure-{name}")
+                _shot(page, self.workdir, f"failure-{name}", failure=True)
                 print(f"screenshot: {self.workdir / f'failure-{name}.png'}")
             except Exception as e:          # noqa: BLE001 - best-effort diagnostics
                 print(f"no screenshot: {e}")
@@ -452,9 +609,13 @@ class Diagnose:
         return False
 
 
-def test_explorer_live_in_jupyterlab(workdir):
+def test_explorer_live_in_jupyterlab(workdir, servers, chromium, request):
     """Run notebook 10 in JupyterLab, move every control of both explorers, measure latency."""
-    sync_playwright, chromium = _browser()
+    _, chromium_path = _browser()
+    dashboard_next = any(item.name == "test_dashboard_opens_offline_and_is_live" for item in request.session.items
+                         ) and servers.voila is None     # selected, and not run yet
+    if dashboard_next:
+        servers.dashboard()       # for the dashboard test: voila and its preheated kernel come up meanwhile
     t_start = time.monotonic()
     port = _free_port()
     lab = _start_server([sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root",
@@ -462,10 +623,13 @@ def test_explorer_live_in_jupyterlab(workdir):
                          "--ServerApp.password=", "--ServerApp.port_retries=0", "--ServerApp.root_dir=."],
                         workdir, "lab.log")
     try:
-        with sync_playwright() as pw, Diagnose(workdir) as failing:
-            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "lab")     # while the server starts
+        with Diagnose(workdir) as failing:
+            ctx, page, watch = _open_page(chromium, failing, "lab")     # while the server starts
+            if dashboard_next:
+                chromium.warm("dashboard")     # the dashboard's visitor: a browser window already up and idle
             _wait_ready(port, "/api/status", lab)
             WALL["lab_server_and_browser_up"] = round(time.monotonic() - t_start, 1)
+            _start_session(port, NOTEBOOK.name)      # the kernel starts while the page loads; the page joins it
             page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK.name}")
             _kernel_ready(page)
             WALL["lab_page_and_kernel_up"] = round(time.monotonic() - t_start, 1)
@@ -490,7 +654,7 @@ def test_explorer_live_in_jupyterlab(workdir):
                     page.locator(f"{root} .rotorlib-message").scroll_into_view_if_needed()
                     _shot(page, workdir, "lab-refused")
                 for name in NUMBERS:
-                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=N_PAIRS))
+                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=N_PAIRS[rotor]))
                 _record(rotor, "material", _material_moves(page, root, N_MATERIAL))
                 _record(rotor, "typed (h1, h2, m, T)", [_typed_move(page, root, name) for name in NUMBERS])
                 page.locator(root).scroll_into_view_if_needed()
@@ -520,66 +684,68 @@ def test_explorer_live_in_jupyterlab(workdir):
         WALL["lab_moves"] = round(t_moves - t_run, 1)
         WALL["lab_reopen"] = round(time.monotonic() - t_moves, 1)
     finally:
-        _stop(lab)
-        _write_latency(chromium)
-    assert lab.returncode is not None
+        servers.stop_later(lab)   # its shutdown (and its kernel's) overlaps the next test; waited for at the end
+        _write_latency(chromium_path)
 
 
-def _session_cpu_s(pgid):
-    """CPU time [s] used so far by the processes of a process group (the server and its kernels)."""
-    tick, total = os.sysconf("SC_CLK_TCK"), 0
+def _cpu_times():
+    """{pid: (parent pid, CPU time [s] used so far)} of every process (utime + stime from /proc/PID/stat)."""
+    tick, out = os.sysconf("SC_CLK_TCK"), {}
     for stat in pathlib.Path("/proc").glob("[0-9]*/stat"):
         try:
             fields = stat.read_text().rsplit(")", 1)[1].split()
         except OSError:
             continue
-        if int(fields[2]) == pgid:                       # field 5 of /proc/PID/stat: the process group
-            total += int(fields[11]) + int(fields[12])   # utime + stime, in ticks
-    return total / tick
-
-
-def _wait_idle(proc, quiet_s=1.5, timeout_s=120.0):
-    """Wait until the server's process group has used (almost) no CPU for `quiet_s` (voila's
-    preheated kernel has run the dashboard's cells)."""
-    t0, last = time.monotonic(), _session_cpu_s(proc.pid)
-    while time.monotonic() - t0 < timeout_s:
-        time.sleep(quiet_s)
-        now = _session_cpu_s(proc.pid)
-        if now - last < 0.05 * quiet_s:
-            return
-        last = now
-    raise AssertionError(f"the dashboard's server was still busy after {timeout_s:.0f} s")
-
-
-def _tree_cpu_s(root_pid):
-    """CPU time [s] used so far by each process under `root_pid` (Playwright's driver and the Chromium it starts)."""
-    tick, kids, cpu = os.sysconf("SC_CLK_TCK"), {}, {}
-    for stat in pathlib.Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        pid = int(stat.parent.name)
-        kids.setdefault(int(fields[1]), []).append(pid)         # field 4: the parent
-        cpu[pid] = (int(fields[11]) + int(fields[12])) / tick
-    out, todo = {}, [root_pid]
-    while todo:
-        pid = todo.pop()
-        out[pid] = cpu.get(pid, 0.0)
-        todo += kids.get(pid, [])
+        out[int(stat.parent.name)] = (int(fields[1]), (int(fields[11]) + int(fields[12])) / tick)   # fields 4, 14, 15
     return out
 
 
-def _browser_quiet(quiet_s=1.0, timeout_s=60.0):
-    """Wait until the browser's processes (this process's descendants) use almost no CPU for `quiet_s`."""
-    t0 = time.monotonic()
-    last = sum(v for p, v in _tree_cpu_s(os.getpid()).items() if p != os.getpid())
-    while time.monotonic() - t0 < timeout_s:
-        time.sleep(quiet_s)
-        now = sum(v for p, v in _tree_cpu_s(os.getpid()).items() if p != os.getpid())
-        if now - last < 0.1 * quiet_s:
+def _tree(procs, root, skip=()):
+    """{pid: CPU [s]} of `root` and its descendants, without the subtrees of the pids in `skip`. (A tree, not a
+    process group: jupyter_client starts each kernel in a session of its own.)"""
+    kids = {}
+    for pid, (parent, _) in procs.items():
+        kids.setdefault(parent, []).append(pid)
+    out, todo = {}, [root]
+    while todo:
+        pid = todo.pop()
+        if pid not in skip:
+            out[pid] = procs[pid][1] if pid in procs else 0.0
+            todo += kids.get(pid, [])
+    return out
+
+
+def _cpu_split(server, others=()):
+    """(CPU [s] used so far by the server and its kernels, {pid: CPU [s]} of the browser's processes: this
+    process's other descendants -- Playwright's driver and the Chromium it starts -- but the server and the
+    processes `others`, with theirs)."""
+    procs = _cpu_times()
+    browser = _tree(procs, os.getpid(), skip={server.pid, *(p.pid for p in others)})
+    browser.pop(os.getpid(), None)
+    return sum(_tree(procs, server.pid).values()), browser
+
+
+def _wait_quiet(server, stopping=(), server_s=1.5, browser_s=1.0, step_s=0.25, timeout_s=120.0):
+    """Wait until the servers asked to stop (`stopping`) have exited, the server and its kernels have used (almost)
+    no CPU for the last `server_s` (voila's preheated kernel has run the dashboard's cells; else fail after
+    `timeout_s`) and the browser's processes almost none for the last `browser_s` (given up, as a busy machine
+    may never be quiet, after `timeout_s`). One window of samples for all: the conditions hold at the same moment."""
+    t0, samples = time.monotonic(), []
+    while True:
+        now = time.monotonic()
+        srv_cpu, brw_cpu = _cpu_split(server, stopping)
+        samples.append((now, srv_cpu, sum(brw_cpu.values())))
+
+        def used(window_s, k):       # CPU-s over the last window_s, None while the samples are shorter
+            old = [s for s in samples if s[0] <= now - window_s]
+            return None if not old else samples[-1][k] - old[-1][k]
+        srv, brw = used(server_s, 1), used(browser_s, 2)
+        server_quiet = srv is not None and srv < 0.05 * server_s and all(p.poll() is not None for p in stopping)
+        if server_quiet and ((brw is not None and brw < 0.1 * browser_s) or now - t0 > timeout_s):
             return
-        last = now
+        if now - t0 > timeout_s:
+            raise AssertionError(f"the dashboard's server was still busy after {timeout_s:.0f} s")
+        time.sleep(step_s)
 
 
 def _cpu_share(seconds=0.5):
@@ -598,34 +764,36 @@ DRAWN_JS = """(root) => { const c = document.querySelector(root + ' .rotorlib-ca
 DASHBOARD_OPEN_S = 5.0        # s, navigation to the explorer drawn: the target on an idle machine (recorded, see below)
 
 
-def test_dashboard_opens_offline_and_is_live(workdir):
+def test_dashboard_opens_offline_and_is_live(workdir, servers, chromium):
     """`python -m rotorlib.paper.dashboard`: a page with the explorer, its readout and guidance, no code,
     no request beyond the local server, drawn within DASHBOARD_OPEN_S of the navigation."""
-    sync_playwright, chromium = _browser()
+    _, chromium_path = _browser()
     t_start = time.monotonic()
-    port = _free_port()
-    voila = _start_server([sys.executable, "-m", "rotorlib.paper.dashboard", "--no-browser", f"--port={port}",
-                           "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"], workdir, "dashboard.log")
+    voila, port = servers.dashboard()       # started by the JupyterLab test, if that ran first
     try:
-        with sync_playwright() as pw, Diagnose(workdir) as failing:
-            ctx, page, watch = _open_page(pw, chromium, workdir, failing, "dashboard")     # while voila starts
+        with Diagnose(workdir) as failing:
+            ctx, page, watch = _open_page(chromium, failing, "dashboard")     # while voila starts (if not yet)
             root = ".rotorlib-explorer-didactic"
             # the visitor's browser is already running: a first page brings up Chromium's renderer, GPU and
             # network processes (with a fresh profile, their start-up would otherwise be counted in the
-            # dashboard's time: most of the browser's CPU during the navigation, measured on the reference machine)
-            page.goto("data:text/html,<p>the browser is up</p>")
+            # dashboard's time: most of the browser's CPU during the navigation, measured on the reference machine);
+            # after the JupyterLab test, the browser itself is up, and this context is new
+            if page.url != WARM_URL:
+                page.goto(WARM_URL)
             _wait_ready(port, None, voila)
-            _wait_idle(voila)               # voila's preheated kernel has run the page's cells
-            _browser_quiet()
+            WALL["dashboard_server_up"] = round(time.monotonic() - t_start, 1)
+            _wait_quiet(voila, servers.stopping)    # JupyterLab has exited, voila's preheated kernel has run the
+            #                                         page's cells, the browser is idle
+            WALL["dashboard_quiet"] = round(time.monotonic() - t_start, 1)
             load = os.getloadavg()[0] / (os.cpu_count() or 1)
             share = _cpu_share()
-            b0, s0 = _tree_cpu_s(os.getpid()), _session_cpu_s(voila.pid)
+            s0, b0 = _cpu_split(voila, servers.stopping)
             t0 = time.monotonic()
             page.goto(f"http://127.0.0.1:{port}/", timeout=RUN_ALL_TIMEOUT_MS)
             page.wait_for_function(DRAWN_JS, arg=root, timeout=RUN_ALL_TIMEOUT_MS, polling=50)
             opened = time.monotonic() - t0
-            b1, s1 = _tree_cpu_s(os.getpid()), _session_cpu_s(voila.pid)
-            browser_cpu = sum(b1[p] - b0.get(p, 0.0) for p in b1 if p != os.getpid())
+            s1, b1 = _cpu_split(voila, servers.stopping)
+            browser_cpu = sum(b1[p] - b0.get(p, 0.0) for p in b1)
             # where the time goes: the browser's processes (voila's page, ~100 scripts), or the server and its kernel
             # (voila renders and runs the notebook before the visit: preheated kernel); and how busy the machine was
             WALL["dashboard_open"] = round(opened, 2)
@@ -652,9 +820,8 @@ def test_dashboard_opens_offline_and_is_live(workdir):
             ctx.close()
         WALL["dashboard"] = round(time.monotonic() - t_start, 1)
     finally:
-        _stop(voila)
-        _write_latency(chromium)
-    assert voila.returncode is not None
+        servers.stop_later(voila)
+        _write_latency(chromium_path)
     # the 5 s target is a figure of the reference machine when idle (README, *Teaching dashboard*; recorded in
     # browser-latency.json with the CPU it took), not a pass mark: a page that needs a few CPU-seconds of the
     # browser cannot promise a wall time on a shared machine. What fails is a stall: more than three times the
