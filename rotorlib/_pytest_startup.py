@@ -9,8 +9,9 @@ each for the tests only (``tests/test_tiers.py`` checks them):
   process; the stand-in of :mod:`rotorlib._iri_stand_in` imports the real module on its first call, so
   jsonschema's "iri" formats behave exactly as before and only a process that checks an IRI pays for the
   grammar (none of the suite's does).
-* The kernels the tests start (nbmake's, the book's, JupyterLab's and voila's in the browser tests: every one
-  inherits this process's environment) read a test-only IPython profile: ``IPYTHONDIR`` points at a temporary
+* The kernels the tests start (nbmake's and the book test's: they inherit this process's environment; the browser
+  tests give JupyterLab and voila a fresh IPYTHONDIR of their own, so their kernels are a user's) read a test-only
+  IPython profile: ``IPYTHONDIR`` points at a temporary
   folder made once per run (:func:`kernel_profile`; the xdist workers and the suite's subprocesses inherit it;
   the process that made it removes it at exit) whose ``ipython_kernel_config.py`` (:data:`KERNEL_CONFIG`) starts
   the kernel without its debugger (ipykernel imports debugpy, ~0.2 CPU-s, only to offer debugging, which no test

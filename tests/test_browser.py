@@ -179,6 +179,11 @@ def _env(workdir):
                JUPYTERLAB_WORKSPACES_DIR=str(workdir / "config" / "lab" / "workspaces"),
                OPENBLAS_NUM_THREADS=os.environ.get("OPENBLAS_NUM_THREADS", "1"))
     env.pop("MPLBACKEND", None)       # the kernel picks its own (inline); CI exports Agg for the test process
+    # the servers' kernels are a user's: IPython's defaults (debugger, history) in a fresh IPYTHONDIR, not the
+    # test-only profile rotorlib._pytest_startup gives nbmake's kernels (JupyterLab's debugger panel asks a kernel
+    # without debugpy for its state and logs a console error)
+    env["IPYTHONDIR"] = str(workdir / "ipython")
+    env.pop("ROTORLIB_TEST_IPYTHONDIR", None)
     return env
 
 
