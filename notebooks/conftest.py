@@ -4,6 +4,9 @@
   ``pytest -m notebook`` runs only them (CONTRIBUTING.md, *Test tiers*).
 * The notebooks run first, the slowest first (:data:`SLOW_FIRST`), so that no long notebook starts last and
   leaves one xdist worker busy while the other idles.
+* Notebook 10 is left to the browser test when that runs in the same session (:func:`_explorer_in_the_browser`):
+  ``tests/test_browser.py`` runs all of notebook 10's cells in JupyterLab and asserts its last cell's "all checks
+  passed" and no error output -- what nbmake's run of it would show, with a live kernel and the widgets drawn.
 * A notebook that takes longer than the per-cell timeout (``--nbmake-timeout`` in pyproject.toml)
   fails, also under pytest-xdist (``tests/test_tiers.py`` checks this with a notebook that does).
 
@@ -13,6 +16,8 @@ waits there), it sleeps until the cell timeout and then finds the reply -- the c
 after a full timeout. Every notebook runs in well under the timeout, so a run that lasts longer
 has stalled (or has become too slow for CI); either way it must not pass silently.
 """
+import importlib.util
+import shutil
 import time
 from pathlib import Path
 
@@ -38,15 +43,43 @@ def _rank(item):
     return SLOW_FIRST.index(stem) if stem in SLOW_FIRST else len(SLOW_FIRST)
 
 
+@pytest.hookimpl(wrapper=True)
 def pytest_collection_modifyitems(config, items):
     """Mark every notebook item ``slow`` and ``notebook``, and move the notebooks to the front of the run, the
-    slowest (:data:`SLOW_FIRST`) first, so that the longest items start first on the xdist workers."""
+    slowest (:data:`SLOW_FIRST`) first, so that the longest items start first on the xdist workers -- before the
+    other hooks (``-m`` selects by these marks); after them (selection done), :func:`_explorer_in_the_browser`."""
     nbs = [item for item in items if _is_notebook(item)]
     for item in nbs:
         item.add_marker(pytest.mark.slow)
         item.add_marker(pytest.mark.notebook)
     rest = [item for item in items if not _is_notebook(item)]
     items[:] = sorted(nbs, key=_rank) + rest      # sorted() is stable: the other notebooks keep their order
+    result = yield
+    _explorer_in_the_browser(config, items)
+    return result
+
+
+BROWSER_TEST = "tests/test_browser.py::test_explorer_live_in_jupyterlab"
+EXPLORER = "10_explorer"
+
+
+def _browser_available():
+    """What tests/test_browser.py needs to run rather than skip: playwright and Debian's chromium."""
+    return importlib.util.find_spec("playwright") is not None and bool(
+        shutil.which("chromium") or shutil.which("chromium-browser"))
+
+
+def _explorer_in_the_browser(config, items):
+    """Deselect nbmake's run of notebook 10 when the JupyterLab test (which runs all of its cells and asserts its
+    checks) is selected and can run: one execution of the notebook instead of two. ``pytest -m notebook`` or
+    ``pytest notebooks/10_explorer.ipynb`` (no browser test selected), or a machine without the browser, still runs
+    it with nbmake."""
+    if not _browser_available() or not any(i.nodeid == BROWSER_TEST for i in items):
+        return
+    drop = [i for i in items if _is_notebook(i) and Path(str(i.fspath)).stem == EXPLORER]
+    if drop:
+        items[:] = [i for i in items if i not in drop]
+        config.hook.pytest_deselected(items=drop)
 
 
 @pytest.hookimpl(wrapper=True)

@@ -198,6 +198,31 @@ def test_the_book_runs_only_when_asked(tmp_path):
     assert {n for n, m in {**selected, **deselected}.items() if "book" in m} == book_tests
 
 
+def test_notebook_10_runs_once_with_the_browser_test(tmp_path):
+    """notebooks/conftest.py leaves nbmake's run of notebook 10 out when the JupyterLab test, which runs all its cells
+    and asserts its checks, is selected and can run; `-m notebook` (no browser test) still runs it with nbmake. Two
+    collections of the repository's configuration on notebook 10, another notebook and the browser tests."""
+    from notebooks import conftest as nbconf
+    files = ["tests/test_browser.py", "notebooks/10_explorer.ipynb", "notebooks/03_rotor_model.ipynb"]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+
+    def collect(*args):
+        r, seen = _probe(tmp_path, [sys.executable, "-m", "pytest", "--collect-only", "-q", "-n", "0", *args, *files],
+                         ROOT, env)
+        assert r.returncode == 0, r.stdout + r.stderr
+        return {k: {n.split("::")[0].rsplit("/", 1)[-1] for n in v} for k, v in seen.items()}
+
+    default = collect()
+    assert "03_rotor_model.ipynb" in default["selected"] and "test_browser.py" in default["selected"], default
+    if nbconf._browser_available():
+        assert "10_explorer.ipynb" in default["deselected"] and "10_explorer.ipynb" not in default["selected"], default
+    else:
+        assert "10_explorer.ipynb" in default["selected"], default
+    only_notebooks = collect("-m", "notebook")
+    assert {"10_explorer.ipynb", "03_rotor_model.ipynb"} <= only_notebooks["selected"], only_notebooks
+    assert "test_browser.py" not in only_notebooks["selected"], only_notebooks
+
+
 def test_every_slow_test_entry_names_a_test_function():
     """Each ``SLOW_TESTS`` entry (tests/conftest.py) is ``file::name`` of a test function that exists, so a renamed
     test cannot drop out of the slow tier unnoticed (collection only warns, and only when the file is collected)."""
