@@ -25,13 +25,15 @@ import pytest
 
 
 # The slowest notebooks, slowest first: their durations in a full `pytest` (2 xdist workers, quiet machine,
-# 2026-12-21: 11 14.5 s, 15 13.9, 07 11.0, 02 10.8, 01 10.6, 05 10.4, 10 10.3, 17 8.6, 12 8.3, 08 7.3; the others
-# <= 6.6 s keep their file order). pytest-xdist (`--dist loadgroup`) hands out first the xdist groups of several tests
-# (tests/conftest.py: the browser tests, the summary's tests), then the single items in collection order, so a
-# 25 s notebook collected last would run alone on one core at the end of `pytest`; placed first, the ~1800
-# short items that follow fill both workers' tails. Re-sort from `pytest --durations=40` when a notebook changes.
-SLOW_FIRST = ("11_stability", "15_run_up", "07_gep_response", "02_timoshenko_element", "01_viscoelastic_material",
-              "05_campbell", "10_explorer", "17_your_material", "12_design_for_service", "08_optimization")
+# 2026-12-21: 15 11.5 s, 11 11.5, 01 8.9, 07 8.6, 12 7.1, 17 7.0, 05 6.8, 16 6.0, 02 6.0, 09 5.8, 08 5.2; the others
+# <= 5 s keep their file order; 10 runs in the browser test). pytest-xdist (`--dist loadgroup`) hands out first the
+# xdist groups of several tests (tests/conftest.py: the browser tests, the summary's tests), then the single items in
+# collection order, so a long notebook collected last would run alone on one core at the end of `pytest`; placed
+# first, the ~1800 short items that follow fill both workers' tails. Re-sort from `pytest --durations=40` when a
+# notebook changes.
+SLOW_FIRST = ("15_run_up", "11_stability", "01_viscoelastic_material", "07_gep_response", "12_design_for_service",
+              "17_your_material", "05_campbell", "16_oil_whip", "02_timoshenko_element", "09_commercial_rotor",
+              "08_optimization", "10_explorer")
 
 
 def _is_notebook(item):
