@@ -42,7 +42,6 @@ Examples
 >>> modes.frequency_hz.round(1).tolist()                      # Hz
 [56.2, 56.8]
 """
-import importlib as _importlib
 import sys as _sys
 import types as _types
 from typing import TYPE_CHECKING as _TYPE_CHECKING
@@ -109,21 +108,8 @@ class _Package(_types.ModuleType):
 _sys.modules[__name__].__class__ = _Package
 
 if not _TYPE_CHECKING:      # hidden from mypy, which would otherwise type every unknown attribute as Any
-    def __getattr__(name):
-        """PEP 562: an exported name imports its submodule on first use (and is then a plain attribute); any
-        other public name that is a submodule (``rotorlib.units``) is imported as one."""
-        home = _HOME.get(name)
-        if home is not None:
-            value = getattr(_importlib.import_module(f"{__name__}.{home}"), name)
-            globals()[name] = value
-            return value
-        if not name.startswith("_"):
-            try:
-                return _importlib.import_module(f"{__name__}.{name}")
-            except ModuleNotFoundError as e:
-                if e.name != f"{__name__}.{name}":
-                    raise           # the submodule exists but needs a package that is missing: say so
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    from rotorlib._lazy import module_getattr as _module_getattr
+    __getattr__ = _module_getattr(__name__, _HOME, globals())
 
     def __dir__():
         return sorted(set(globals()) | set(__all__))
