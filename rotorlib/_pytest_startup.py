@@ -15,8 +15,12 @@ each for the tests only (``tests/test_tiers.py`` checks them):
   folder made once per run (:func:`kernel_profile`; the xdist workers and the suite's subprocesses inherit it;
   the process that made it removes it at exit) whose ``ipython_kernel_config.py`` (:data:`KERNEL_CONFIG`) starts
   the kernel without its debugger (ipykernel imports debugpy, ~0.2 CPU-s, only to offer debugging, which no test
-  uses) and without a history database (nothing reads it; parallel kernels no longer share one sqlite file). A
-  user's own profile and startup files no longer reach the test kernels either.
+  uses), without a history database (nothing reads it; parallel kernels no longer share one sqlite file) and with
+  one BLAS thread unless the run sets a count (``OPENBLAS_NUM_THREADS`` ...): with one xdist worker per core, a
+  kernel's second OpenBLAS thread only waits for the other worker's core (the full run took 151-177 s with the
+  kernels on OpenBLAS's default two threads, 124 s with ``OPENBLAS_NUM_THREADS=1`` for the whole run, on the 2-core
+  machine; the book, ``python -m rotorlib.book``, still runs every notebook with the default threads). A user's own
+  profile and startup files no longer reach the test kernels either.
 * nbmake's kernels are stopped at once when a notebook has run (nbclient's ``shutdown_kernel = "immediate"``,
   :func:`quick_kernel_shutdown`; nbmake does not expose the option): the graceful default interrupts the idle
   kernel, asks it to shut down and polls for its exit, ~0.3 CPU-s and ~0.4 s per notebook spent tearing down an
@@ -31,9 +35,14 @@ from rotorlib._iri_stand_in import install
 
 #: the test kernels' ``ipython_kernel_config.py`` (read by ipykernel's IPKernelApp only, not by IPython's shell)
 KERNEL_CONFIG = """# Written by rotorlib._pytest_startup for the kernels of rotorlib's test run only (a temporary IPYTHONDIR).
+import os
 import sys
 
 sys.modules["debugpy"] = None        # ipykernel's `import debugpy` fails, so the kernel starts without its debugger
+# one BLAS thread per kernel unless the run sets a count: the test run has one xdist worker per core, and a kernel's
+# extra OpenBLAS threads only wait for the core the other worker holds (tests/conftest.py does the same in-process)
+for _name in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OMP_NUM_THREADS"):
+    os.environ.setdefault(_name, "1")
 c.HistoryManager.enabled = False     # noqa: F821 - `c` is the config object IPython passes to this file
 """
 PROFILE_MARK = "ROTORLIB_TEST_IPYTHONDIR"   #: the folder this module made (inherited by workers and subprocesses)

@@ -26,11 +26,15 @@ pytestmark = pytest.mark.xdist_group("tiers")   # one worker, in file order: see
 
 
 # the quick notebook's cell: its kernel (started by nbmake in an xdist worker of a pytest subprocess) read the test
-# profile that rotorlib/_pytest_startup.py set up in the outermost pytest process: no debugger, no history database
+# profile that rotorlib/_pytest_startup.py set up in the outermost pytest process: no debugger, no history database,
+# the BLAS thread count the profile set (1) or the run asked for, in effect when numpy loads
 _PROFILE_CHECK = ("import os, sys\n"
                   "assert os.environ['IPYTHONDIR'] == os.environ['ROTORLIB_TEST_IPYTHONDIR'], os.environ.get('IPYTHONDIR')\n"
                   "assert sys.modules.get('debugpy', 'absent') is None, 'the kernel imported debugpy'\n"
-                  "assert not get_ipython().history_manager.enabled, 'the kernel keeps a history database'")
+                  "assert not get_ipython().history_manager.enabled, 'the kernel keeps a history database'\n"
+                  "import numpy, threadpoolctl\n"
+                  "blas = [i['num_threads'] for i in threadpoolctl.threadpool_info() if i['user_api'] == 'blas']\n"
+                  "assert blas and all(n == int(os.environ['OPENBLAS_NUM_THREADS']) for n in blas), blas")
 
 
 def _notebook(path, sleeps):
