@@ -1,7 +1,8 @@
 """pytest start-up for this repository's suite (``-p rotorlib._pytest_startup`` in pyproject.toml's addopts).
 
 Loaded by ``-p`` before the plugins of the environment, in every pytest process (the controller, each xdist
-worker, the suite's own pytest subprocesses); nothing else in rotorlib imports this module. It does three things,
+worker, the suite's own pytest subprocesses); nothing else in rotorlib imports it (the kernel fork server reads
+its :data:`KERNEL_PRELUDE`). It does four things,
 each for the tests only (``tests/test_tiers.py`` checks them):
 
 * It defers one third-party cost until it is needed: ``rfc3987_syntax`` compiles its Lark grammar when it is
@@ -25,17 +26,24 @@ each for the tests only (``tests/test_tiers.py`` checks them):
   :func:`quick_kernel_shutdown`; nbmake does not expose the option): the graceful default interrupts the idle
   kernel, asks it to shut down and polls for its exit, ~0.3 CPU-s and ~0.4 s per notebook spent tearing down an
   interpreter whose results have already been read.
+* nbmake's kernels are forked from a process that has imported ipykernel, NumPy, SciPy, pandas, sympy, matplotlib
+  and rotorlib once (:mod:`rotorlib._kernel_forkserver`, where it gives the kernel a launch would give: same
+  interpreter, folder, environment, one BLAS thread): each notebook still runs in a fresh process, without the
+  ~2 CPU-s of imports every notebook's kernel paid before it computed anything. ``tests/test_kernel_forkserver.py``
+  checks what a forked kernel is.
 """
 import atexit
 import os
 import shutil
 import tempfile
 
+from rotorlib import _kernel_forkserver as forkserver
 from rotorlib._iri_stand_in import install
 
 #: the test kernels' ``ipython_kernel_config.py`` (read by ipykernel's IPKernelApp only, not by IPython's shell)
-KERNEL_CONFIG = """# Written by rotorlib._pytest_startup for the kernels of rotorlib's test run only (a temporary IPYTHONDIR).
-import os
+#: the lines of the test kernels' profile that must run before ipykernel and NumPy are imported (the kernel fork
+#: server of :mod:`rotorlib._kernel_forkserver` runs them too, before it imports what it forks kernels from)
+KERNEL_PRELUDE = """import os
 import sys
 
 sys.modules["debugpy"] = None        # ipykernel's `import debugpy` fails, so the kernel starts without its debugger
@@ -43,8 +51,14 @@ sys.modules["debugpy"] = None        # ipykernel's `import debugpy` fails, so th
 # extra OpenBLAS threads only wait for the core the other worker holds (tests/conftest.py does the same in-process)
 for _name in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OMP_NUM_THREADS"):
     os.environ.setdefault(_name, "1")
-c.HistoryManager.enabled = False     # noqa: F821 - `c` is the config object IPython passes to this file
+# ROSS (notebook 18) imports nbformat -> jsonschema -> rfc3987_syntax: the stand-in spares the grammar, as in pytest
+from rotorlib._iri_stand_in import install as _install_iri_stand_in
+_install_iri_stand_in()
 """
+#: the test kernels' ``ipython_kernel_config.py`` (read by ipykernel's IPKernelApp only, not by IPython's shell)
+KERNEL_CONFIG = ("# Written by rotorlib._pytest_startup for the kernels of rotorlib's test run only (a temporary "
+                 "IPYTHONDIR).\n" + KERNEL_PRELUDE +
+                 "c.HistoryManager.enabled = False     # noqa: F821 - `c` is the config object IPython passes to this file\n")
 PROFILE_MARK = "ROTORLIB_TEST_IPYTHONDIR"   #: the folder this module made (inherited by workers and subprocesses)
 
 
@@ -75,6 +89,16 @@ def quick_kernel_shutdown():
     return True
 
 
+def pytest_collection_finish(session):
+    """Fork nbmake's kernels (:mod:`rotorlib._kernel_forkserver`) only when a process will start more than one: the
+    session has more notebooks than it has processes running tests (xdist workers). A fork server costs more than
+    one kernel's start (it imports what every notebook needs), so with one notebook per process it only adds."""
+    notebooks = sum(1 for item in session.items if item.nodeid.split("::")[0].endswith(".ipynb"))
+    processes = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    forkserver.ENABLED = notebooks > processes
+
+
 install()
 kernel_profile()
 quick_kernel_shutdown()
+forkserver.install()

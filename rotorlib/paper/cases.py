@@ -2,10 +2,10 @@
 
 Notebooks: 03_rotor_model.ipynb, 08_optimization.ipynb, 09_commercial_rotor.ipynb
 """
+import csv
 from functools import lru_cache
 
 import numpy as np
-import pandas as pd
 
 from .. import checks
 from ..viscoelastic import DATA_DIR, FractionalMaterial, load_table4
@@ -30,8 +30,10 @@ from .kinds import CASES, register_kind
 @lru_cache(maxsize=None)
 def assumptions():
     """The assumed values of data/assumptions.csv (reasons: data/README.md): {(case, item): (value, unit, source)}."""
-    df = pd.read_csv(DATA_DIR / "assumptions.csv", dtype=str)
-    return {(r.case, r.item): (r.value, r.unit, r.source) for r in df.itertuples()}
+    # the csv module, not pandas: module constants read this table at import (results.SAG_LIMIT, ...), and importing
+    # pandas then would fix its display defaults before a notebook's kernel exists (rotorlib/_kernel_forkserver.py)
+    with open(DATA_DIR / "assumptions.csv", newline="", encoding="utf-8") as f:
+        return {(r["case"], r["item"]): (r["value"], r["unit"], r["source"]) for r in csv.DictReader(f)}
 
 
 def assumption(case, item):
@@ -54,6 +56,7 @@ def assumption(case, item):
 
 def table(name):
     """A data/ table as a DataFrame (paper units, as printed)."""
+    import pandas as pd
     return pd.read_csv(DATA_DIR / f"{name}.csv")
 
 
