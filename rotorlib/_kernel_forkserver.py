@@ -268,7 +268,8 @@ class ForkServer:
             self.process.kill()
 
 
-_SERVERS: "dict[str, ForkServer | None]" = {}   #: this process's fork servers by working folder (a notebook's kernel starts in the notebook's folder)
+#: this process's fork servers by working folder (a notebook's kernel starts in the notebook's folder)
+_SERVERS: "dict[str, ForkServer | None]" = {}
 
 
 def _server(env, cwd):
