@@ -89,10 +89,17 @@ def quick_kernel_shutdown():
     return True
 
 
+_DECIDED: list = []    #: [True] once this process's first session has decided
+
+
 def pytest_collection_finish(session):
     """Fork nbmake's kernels (:mod:`rotorlib._kernel_forkserver`) only when a process will start more than one: the
     session has more notebooks than it has processes running tests (xdist workers). A fork server costs more than
-    one kernel's start (it imports what every notebook needs), so with one notebook per process it only adds."""
+    one kernel's start (it imports what every notebook needs), so with one notebook per process it only adds. The
+    process's first session decides (a pytest run inside a test, ``pytest.main``, does not)."""
+    if _DECIDED:
+        return
+    _DECIDED.append(True)
     notebooks = sum(1 for item in session.items if item.nodeid.split("::")[0].endswith(".ipynb"))
     processes = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
     forkserver.ENABLED = notebooks > processes

@@ -141,6 +141,7 @@ def test_enabled_when_a_process_will_start_two_kernels(monkeypatch, notebooks, w
 
     from rotorlib import _pytest_startup
     monkeypatch.setattr(forkserver, "ENABLED", not enabled)
+    monkeypatch.setattr(_pytest_startup, "_DECIDED", [])      # as in a process whose first session this is
     if workers is None:
         monkeypatch.delenv("PYTEST_XDIST_WORKER_COUNT", raising=False)
     else:
@@ -148,4 +149,6 @@ def test_enabled_when_a_process_will_start_two_kernels(monkeypatch, notebooks, w
     items = [SimpleNamespace(nodeid=f"notebooks/{i:02d}_x.ipynb::{i:02d}_x.ipynb") for i in range(notebooks)]
     items += [SimpleNamespace(nodeid="tests/test_x.py::test_y"), SimpleNamespace(nodeid="rotorlib/x.py::x.f")]
     _pytest_startup.pytest_collection_finish(SimpleNamespace(items=items))
+    assert forkserver.ENABLED is enabled
+    _pytest_startup.pytest_collection_finish(SimpleNamespace(items=[]))     # a later (inner) session: no say
     assert forkserver.ENABLED is enabled
