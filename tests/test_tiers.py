@@ -6,9 +6,12 @@ The guard's case is a notebook whose cells each finish inside the per-cell timeo
 does not (what a stalled cell looks like to nbclient: it passes after waiting out the timeout).
 
 Each pytest subprocess costs an interpreter with pytest's plugins (nbmake's nbformat alone takes ~2 CPU-s to
-import here), so each check runs as few as give its evidence: the markers are read from one ``--collect-only``
-run by a small plugin (``_PROBE``) that records the items pytest selected and the ones it deselected, with
-their markers.
+import here), so the checks start as few as give their evidence: the guard's run (``guard_run``, a real
+``pytest -n 2`` that executes its notebooks) and one more interpreter (``collections``, :data:`_DRIVER`) that
+first checks the deferred IRI grammar in its fresh state and then runs, one after the other, each
+``--collect-only`` the collection checks read (``pytest.main`` per collection, as a separate ``pytest`` command
+would: a fresh configuration, the plugins of the command line or the environment); the items each collection
+selected and deselected, with their markers, are recorded by a small plugin (``_PROBE``).
 """
 import importlib.util
 import json
@@ -44,7 +47,7 @@ def _notebook(path, sleeps):
                     "display_name": "Python 3", "language": "python"}}, "nbformat": 4, "nbformat_minor": 5}))
 
 
-# a plugin for the pytest subprocesses: one JSON line per item -- selected (after every hook) or deselected
+# a plugin for the pytest collections: one JSON line per item -- selected (after every hook) or deselected
 # (pytest's -m, or tests/conftest.py's book hook) -- with its markers, into $ROTORLIB_PROBE_OUT
 _PROBE = """import json, os
 def _write(kind, items):
@@ -57,42 +60,56 @@ def pytest_collection_finish(session):
     _write("selected", session.items)
 """
 
+# the collections' interpreter (`python _DRIVER SPEC RESULT`): first, if SPEC asks, _IRI_CHECK in its fresh state (no
+# pytest imported yet); then each of SPEC's runs [name, argv, cwd, env] as `pytest argv` run in `cwd` with `env`
+# would: pytest.main(argv), its output captured, the environment restored afterwards and the conftest modules it
+# imported forgotten (the repository's notebooks/conftest.py and the temporary copy have the same module name under
+# --import-mode=importlib), so that no run reuses another's hooks. RESULT: {"iri": traceback or None,
+# name: {"code": exit status, "out": what pytest printed}}.
+_DRIVER = r"""import contextlib, io, json, os, sys, traceback
+with open(sys.argv[1]) as f:
+    spec = json.load(f)
+result = {"iri": None}
+if spec["iri"] is not None:
+    try:
+        exec(compile(spec["iri"], "<iri check>", "exec"), {})
+    except BaseException:
+        result["iri"] = traceback.format_exc()
+import pytest
+for name, argv, cwd, env in spec["runs"]:
+    saved, before = dict(os.environ), set(sys.modules)
+    os.environ.update(env)
+    os.chdir(cwd)
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
+        code = pytest.main(argv)
+    result[name] = {"code": int(code), "out": out.getvalue()}
+    os.environ.clear()
+    os.environ.update(saved)
+    for m in set(sys.modules) - before:
+        if m.rsplit(".", 1)[-1] == "conftest":
+            del sys.modules[m]
+with open(sys.argv[2], "w") as f:
+    json.dump(result, f)
+"""
 
-def _probe(tmp_path, cmd, cwd, env):
-    """Run `cmd` (a pytest command line) with the _PROBE plugin: (completed process, {"selected": {nodeid:
-    markers}, "deselected": {nodeid: markers}})."""
-    (tmp_path / "probe").mkdir(exist_ok=True)
-    (tmp_path / "probe" / "rotorlib_probe.py").write_text(_PROBE)
-    out = tmp_path / "probe" / "items.jsonl"
-    out.unlink(missing_ok=True)
-    env = {**env, "ROTORLIB_PROBE_OUT": str(out),
-           "PYTHONPATH": os.pathsep.join([str(tmp_path / "probe"), env.get("PYTHONPATH", "")])}
-    r = subprocess.run([*cmd, "-p", "rotorlib_probe"], cwd=cwd, env=env, capture_output=True, text=True, timeout=240)
-    seen = {"selected": {}, "deselected": {}}
-    for line in (out.read_text().splitlines() if out.exists() else []):
-        kind, nodeid, marks = json.loads(line)
-        seen[kind][nodeid] = set(marks)
-    return r, seen
+
+def _pytest_args(tmp_path, *args):
+    """pytest's arguments for tmp_path/notebooks with notebooks/conftest.py and only the plugins the tiers need
+    (nbmake, xdist): the other installed plugins (hypothesis, pytest-benchmark, anyio, ...) would cost each process
+    and its xdist workers seconds of imports and play no part here (see _env)."""
+    return ["-p", "rotorlib._pytest_startup", "-p", "nbmake.pytest_plugin", "-p", "xdist.plugin",
+            "-p", "no:cacheprovider", "--import-mode=importlib", "--nbmake", "-q", "-c", os.devnull,
+            "--rootdir", str(tmp_path), *args, str(tmp_path / "notebooks")]
 
 
 def _pytest_cmd(tmp_path, *args):
-    """pytest on tmp_path/notebooks with notebooks/conftest.py and only the plugins the tiers need (nbmake, xdist):
-    the other installed plugins (hypothesis, pytest-benchmark, anyio, ...) would cost each process and its
-    xdist workers seconds of imports and play no part here (see _env)."""
-    return [sys.executable, "-m", "pytest", "-p", "rotorlib._pytest_startup", "-p", "nbmake.pytest_plugin",
-            "-p", "xdist.plugin", "-p", "no:cacheprovider",
-            "--import-mode=importlib", "--nbmake", "-q", "-c", os.devnull, "--rootdir", str(tmp_path), *args,
-            str(tmp_path / "notebooks")]
+    return [sys.executable, "-m", "pytest", *_pytest_args(tmp_path, *args)]
 
 
 def _env():
     # no entry-point plugins but those named with -p (the xdist workers inherit the variable and the -p options)
     return {**os.environ, "PYTHONPATH": str(ROOT), "PYTEST_DISABLE_PLUGIN_AUTOLOAD": "1"}
-
-
-def _pytest(tmp_path, *args):
-    return subprocess.run(_pytest_cmd(tmp_path, *args), cwd=tmp_path, env=_env(), capture_output=True, text=True,
-                          timeout=240)
 
 
 def _make_nbdir(path):
@@ -101,11 +118,6 @@ def _make_nbdir(path):
     _notebook(path / "notebooks" / "quick.ipynb", [None])              # one cell: _PROFILE_CHECK
     _notebook(path / "notebooks" / "stalls.ipynb", [3.5, 3.5, 3.5])   # each cell < 10 s, total > 10 s
     return path
-
-
-@pytest.fixture
-def nbdir(tmp_path):
-    return _make_nbdir(tmp_path)
 
 
 GUARD = "test_timeout_guard_fails_a_slow_notebook_under_xdist"
@@ -130,26 +142,88 @@ def guard_run(request, tmp_path_factory):
         p.communicate()
 
 
-def test_not_slow_leaves_the_notebooks_out(nbdir):
+NOT_SLOW, BOOK, NB10, IRI = ("test_not_slow_leaves_the_notebooks_out", "test_the_book_runs_only_when_asked",
+                             "test_notebook_10_runs_once_with_the_browser_test",
+                             "test_the_deferred_iri_formats_check_as_before")
+# what the two collections of the repository's configuration collect: the book's tests (for BOOK); notebook 10,
+# another notebook and the browser tests (for NB10)
+_REPO_FILES = ["tests/test_book.py", "tests/test_browser.py", "notebooks/10_explorer.ipynb",
+               "notebooks/03_rotor_model.ipynb"]
+
+# the deferred IRI grammar in a fresh interpreter (the driver's first act, before pytest is imported): with the
+# stand-in, a scan of every module's ``__file__`` (what hypothesis's collection hook does) leaves the grammar
+# uncompiled, and jsonschema's formats give the real module's answers (the grammar is compiled on the first check)
+_IRI_CHECK = (
+    "import sys, rotorlib._pytest_startup, nbformat, jsonschema\n"
+    "assert 'rfc3987_syntax.syntax_helpers' not in sys.modules\n"
+    "for m in list(sys.modules.values()):   # what hypothesis's collection hook reads of every module\n"
+    "    getattr(m, '__file__', None), getattr(m, '__wrapped__', None)\n"
+    "assert 'rfc3987_syntax.syntax_helpers' not in sys.modules, 'a scan of sys.modules compiled the grammar'\n"
+    "fc = jsonschema.Draft7Validator.FORMAT_CHECKER\n"
+    "got = [fc.conforms(v, f) for v, f in [('http://example.com/\u00e4', 'iri'), ('not an iri ::', 'iri'),\n"
+    "       ('../a?b#c', 'iri-reference'), ('http://exa mple.com', 'iri')]]\n"
+    "import rfc3987_syntax.syntax_helpers as h\n"
+    "want = [h.is_valid_syntax('iri', 'http://example.com/\u00e4'), h.is_valid_syntax('iri', 'not an iri ::'),\n"
+    "        h.is_valid_syntax('iri_reference', '../a?b#c'), h.is_valid_syntax('iri', 'http://exa mple.com')]\n"
+    "assert got == want == [True, False, True, False], (got, want)\n")
+
+
+@pytest.fixture(scope="module")
+def collections(request, tmp_path_factory):
+    """What the selected ones of NOT_SLOW, BOOK, NB10 and IRI read, from one interpreter (:data:`_DRIVER`): ``iri``
+    (the traceback of _IRI_CHECK, None when it passed) and, per collection, (exit status, pytest's output,
+    {"selected": {nodeid: markers}, "deselected": {nodeid: markers}}):
+
+    * ``default``: `pytest --collect-only -n 0` of :data:`_REPO_FILES` with the repository's configuration;
+    * ``notebook``: the same with `-m notebook`, without the book's file;
+    * ``not_slow``: `-m "not slow" --collect-only` of the two temporary notebooks with notebooks/conftest.py and
+      only the tiers' plugins (as in the guard's run).
+
+    Only the parts the selected tests read are run (`-m "not slow"` keeps NB10's two collections only)."""
+    wanted = {i.name for i in request.session.items} & {NOT_SLOW, BOOK, NB10, IRI}
+    tmp = tmp_path_factory.mktemp("collections")
+    (tmp / "probe").mkdir()
+    (tmp / "probe" / "rotorlib_probe.py").write_text(_PROBE)
+    probe = ["-p", "rotorlib_probe"]
+    runs = []
+    if BOOK in wanted or NB10 in wanted:
+        runs.append(["default", ["--collect-only", "-q", "-n", "0", *probe, *_REPO_FILES], str(ROOT), {}])
+    if NB10 in wanted:
+        runs.append(["notebook", ["--collect-only", "-q", "-n", "0", "-m", "notebook", *probe, *_REPO_FILES[1:]],
+                     str(ROOT), {}])
+    if NOT_SLOW in wanted:
+        d = _make_nbdir(tmp_path_factory.mktemp("notslow"))
+        runs.append(["not_slow", [*_pytest_args(d, "-n", "0", "-m", "not slow", "--collect-only"), *probe], str(d),
+                     {"PYTEST_DISABLE_PLUGIN_AUTOLOAD": "1"}])
+    for name, _, _, env in runs:
+        env["ROTORLIB_PROBE_OUT"] = str(tmp / f"{name}.jsonl")
+    iri = _IRI_CHECK if IRI in wanted else None      # (the test skips without rfc3987_syntax)
+    (tmp / "driver.py").write_text(_DRIVER)
+    (tmp / "spec.json").write_text(json.dumps({"iri": iri, "runs": runs}))
+    r = subprocess.run([sys.executable, str(tmp / "driver.py"), str(tmp / "spec.json"), str(tmp / "result.json")],
+                       cwd=tmp, capture_output=True, text=True, timeout=240,
+                       env={**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp / "probe"), str(ROOT)])})
+    assert r.returncode == 0 and (tmp / "result.json").exists(), r.stdout + r.stderr
+    result = json.loads((tmp / "result.json").read_text())
+    got = {"iri": result["iri"]}
+    for name, *_ in runs:
+        seen = {"selected": {}, "deselected": {}}
+        out = tmp / f"{name}.jsonl"
+        for line in (out.read_text().splitlines() if out.exists() else []):
+            kind, nodeid, marks = json.loads(line)
+            seen[kind][nodeid] = set(marks)
+        got[name] = (result[name]["code"], result[name]["out"], seen)
+    return got
+
+
+def test_not_slow_leaves_the_notebooks_out(collections):
     """`-m "not slow"` deselects both notebooks, and they carry the ``notebook`` marker (what `-m notebook`
-    selects by): one collection, its items' markers read by the probe plugin."""
-    r, seen = _probe(nbdir, _pytest_cmd(nbdir, "-n", "0", "-m", "not slow", "--collect-only"), nbdir, _env())
-    out = r.stdout + r.stderr
+    selects by): one collection (``collections["not_slow"]``), its items' markers read by the probe plugin."""
+    code, out, seen = collections["not_slow"]
     assert "2 deselected" in out, out
     assert not seen["selected"], seen
     assert sorted(n.rsplit("/", 1)[-1].split("::")[0] for n in seen["deselected"]) == ["quick.ipynb", "stalls.ipynb"], seen
     assert all({"slow", "notebook"} <= marks for marks in seen["deselected"].values()), seen
-
-
-def _collected(tmp_path, *args):
-    """(selected, deselected): the names of tests/test_book.py's tests that `pytest --collect-only` with the
-    repository's configuration selects and deselects (node ids without the file), and each one's markers."""
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    cmd = [sys.executable, "-m", "pytest", "--collect-only", "-q", "-n", "0", *args]
-    r, seen = _probe(tmp_path, cmd, ROOT, env)
-    assert r.returncode in (0, 5), r.stdout + r.stderr            # 5: nothing collected
-    return tuple({n.split("::", 1)[1]: m for n, m in seen[k].items() if n.startswith("tests/test_book.py::")}
-                 for k in ("selected", "deselected"))
 
 
 class _Item:
@@ -184,17 +258,20 @@ def test_book_hook_keeps_the_book_only_when_asked():
 
 
 @pytest.mark.slow
-def test_the_book_runs_only_when_asked(tmp_path):
+def test_the_book_runs_only_when_asked(collections):
     """With the repository's configuration: the book's tests are out of the default `pytest` -- deselected by
     tests/conftest.py's hook, after collection, with the ``book`` marker on each -- and `-m book` selects exactly
-    them. One collection of the default run: the probe plugin sees what the hook deselects and the markers of
-    every item; `-m book` then selects by that marker (pytest's own -m, with the hook standing aside,
-    test_book_hook_keeps_the_book_only_when_asked)."""
+    them. One collection of the default run (``collections["default"]``): the probe plugin sees what the hook
+    deselects and the markers of every item; `-m book` then selects by that marker (pytest's own -m, with the hook
+    standing aside, test_book_hook_keeps_the_book_only_when_asked)."""
     from tests import test_book as tb
     book_tests = {name for name in dir(tb) if name.startswith("test_")
                   and any(m.name == "book" for m in getattr(getattr(tb, name), "pytestmark", []))}
     assert len(book_tests) >= 4, book_tests          # the four build-reading tests of tests/test_book.py
-    selected, deselected = _collected(tmp_path, "tests/test_book.py")
+    code, out, seen = collections["default"]
+    assert code == 0, out
+    selected, deselected = ({n.split("::", 1)[1]: m for n, m in seen[k].items() if n.startswith("tests/test_book.py::")}
+                            for k in ("selected", "deselected"))
     assert selected and not set(selected) & book_tests, selected           # the fast checks stay
     assert set(deselected) == book_tests, deselected                       # ... the book's are left out
     assert all("book" in m for m in deselected.values()) and not any("book" in m for m in selected.values())
@@ -202,27 +279,26 @@ def test_the_book_runs_only_when_asked(tmp_path):
     assert {n for n, m in {**selected, **deselected}.items() if "book" in m} == book_tests
 
 
-def test_notebook_10_runs_once_with_the_browser_test(tmp_path):
+def test_notebook_10_runs_once_with_the_browser_test(collections):
     """notebooks/conftest.py leaves nbmake's run of notebook 10 out when the JupyterLab test, which runs all its cells
     and asserts its checks, is selected and can run; `-m notebook` (no browser test) still runs it with nbmake. Two
-    collections of the repository's configuration on notebook 10, another notebook and the browser tests."""
+    collections of the repository's configuration on notebook 10, another notebook and the browser tests
+    (``collections["default"]``, which also collects the book's file for the book's test, and
+    ``collections["notebook"]``)."""
     from notebooks import conftest as nbconf
-    files = ["tests/test_browser.py", "notebooks/10_explorer.ipynb", "notebooks/03_rotor_model.ipynb"]
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
 
-    def collect(*args):
-        r, seen = _probe(tmp_path, [sys.executable, "-m", "pytest", "--collect-only", "-q", "-n", "0", *args, *files],
-                         ROOT, env)
-        assert r.returncode == 0, r.stdout + r.stderr
+    def files(name):
+        code, out, seen = collections[name]
+        assert code == 0, out
         return {k: {n.split("::")[0].rsplit("/", 1)[-1] for n in v} for k, v in seen.items()}
 
-    default = collect()
+    default = files("default")
     assert "03_rotor_model.ipynb" in default["selected"] and "test_browser.py" in default["selected"], default
     if nbconf._browser_available():
         assert "10_explorer.ipynb" in default["deselected"] and "10_explorer.ipynb" not in default["selected"], default
     else:
         assert "10_explorer.ipynb" in default["selected"], default
-    only_notebooks = collect("-m", "notebook")
+    only_notebooks = files("notebook")
     assert {"10_explorer.ipynb", "03_rotor_model.ipynb"} <= only_notebooks["selected"], only_notebooks
     assert "test_browser.py" not in only_notebooks["selected"], only_notebooks
 
@@ -236,13 +312,15 @@ def test_every_slow_test_entry_names_a_test_function():
     conf = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(conf)
     assert conf.SLOW_TESTS, "SLOW_TESTS is empty"
+    defs = {}                                       # file -> the names of its functions (each file parsed once)
     for entry in sorted(conf.SLOW_TESTS):
         file, name = entry.split("::")
         path = ROOT / "tests" / file
         assert path.is_file(), entry
-        defs = {n.name for n in ast.walk(ast.parse(path.read_text(encoding="utf-8")))
-                if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef))}
-        assert name in defs and name.startswith("test_"), entry
+        if file not in defs:
+            defs[file] = {n.name for n in ast.walk(ast.parse(path.read_text(encoding="utf-8")))
+                          if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef))}
+        assert name in defs[file] and name.startswith("test_"), entry
 
 
 def test_the_startup_plugin_defers_the_iri_grammar():
@@ -270,27 +348,13 @@ def test_the_startup_plugin_sets_up_the_test_kernels():
 
 
 @pytest.mark.slow
-def test_the_deferred_iri_formats_check_as_before():
+def test_the_deferred_iri_formats_check_as_before(collections):
     """With the stand-in, a scan of every module's ``__file__`` (hypothesis does one when pytest collects) leaves the
     grammar uncompiled, and jsonschema's "iri" and "iri-reference" formats give the answers of the real module (the
-    grammar is compiled on the first check), in a fresh interpreter."""
+    grammar is compiled on the first check), in a fresh interpreter: :data:`_IRI_CHECK`, the first thing the
+    collections' interpreter runs, before it imports pytest."""
     pytest.importorskip("rfc3987_syntax")
-    code = (
-        "import sys, rotorlib._pytest_startup, nbformat, jsonschema\n"
-        "assert 'rfc3987_syntax.syntax_helpers' not in sys.modules\n"
-        "for m in list(sys.modules.values()):   # what hypothesis's collection hook reads of every module\n"
-        "    getattr(m, '__file__', None), getattr(m, '__wrapped__', None)\n"
-        "assert 'rfc3987_syntax.syntax_helpers' not in sys.modules, 'a scan of sys.modules compiled the grammar'\n"
-        "fc = jsonschema.Draft7Validator.FORMAT_CHECKER\n"
-        "got = [fc.conforms(v, f) for v, f in [('http://example.com/\u00e4', 'iri'), ('not an iri ::', 'iri'),\n"
-        "       ('../a?b#c', 'iri-reference'), ('http://exa mple.com', 'iri')]]\n"
-        "import rfc3987_syntax.syntax_helpers as h\n"
-        "want = [h.is_valid_syntax('iri', 'http://example.com/\u00e4'), h.is_valid_syntax('iri', 'not an iri ::'),\n"
-        "        h.is_valid_syntax('iri_reference', '../a?b#c'), h.is_valid_syntax('iri', 'http://exa mple.com')]\n"
-        "assert got == want == [True, False, True, False], (got, want)\n")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
-                       env={**os.environ, "PYTHONPATH": str(ROOT)})
-    assert r.returncode == 0, r.stdout + r.stderr
+    assert collections["iri"] is None, collections["iri"]
 
 
 # last in the file: the other tests of this module run while its subprocess (started by guard_run) sleeps
