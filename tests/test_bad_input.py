@@ -746,22 +746,25 @@ def test_load_table4_refuses_a_corrupt_csv(tmp_path):
 
 
 def test_batch_memory_is_bounded_by_chunking():
-    """1e4 designs on the 1000-speed grid: unchunked, the (P, 2, nf) complex temporaries need ~1 GB."""
+    """4000 designs on the 1000-speed grid: unchunked, the (P, 2, nf) complex temporaries need ~0.6 GB (576 MB by
+    tracemalloc with BATCH_CHUNK out of the way; 1.4 GB for 1e4 designs), chunked ~40 MB (37 MB, as for 1e4 designs:
+    the peak is one chunk's), so the 200 MB limit fails an unchunked batch by a factor of ~3 and passes a chunked one
+    by ~5."""
     import tracemalloc
 
     from rotorlib.paper import objective as objective_module
     f = objective("didactic")
     rng = np.random.default_rng(0)
     b = np.array(paper.design_bounds("didactic"))
-    X = b[:, :1] + (b[:, 1:] - b[:, :1]) * rng.random((3, 10_000))
+    X = b[:, :1] + (b[:, 1:] - b[:, :1]) * rng.random((3, 4000))
     f.batch(X[:, :10])                                     # warm up (imports, caches)
     tracemalloc.start()
     v = f.batch(X)
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    assert v.shape == (10_000,) and np.isfinite(v).all()
+    assert v.shape == (4000,) and np.isfinite(v).all()
     assert peak < 200e6, f"peak {peak / 1e6:.0f} MB"
     chunk = objective_module.BATCH_CHUNK
     np.testing.assert_allclose(v[:chunk + 5], np.concatenate([f.batch(X[:, :chunk]), f.batch(X[:, chunk:chunk + 5])]),
                                rtol=1e-12)
-    np.testing.assert_allclose(v[[0, 4321, 9999]], [f(X[:, i]) for i in (0, 4321, 9999)], rtol=1e-12)
+    np.testing.assert_allclose(v[[0, 2345, 3999]], [f(X[:, i]) for i in (0, 2345, 3999)], rtol=1e-12)
