@@ -134,10 +134,12 @@ def test_energy_balance(n_modes):
 
 
 def test_callable_spin_equals_array_spin():
-    s = rl.rotor_example()
+    """On the small Jeffcott-like rotor (36 DOFs; what is checked -- the spin schedule from a callable, the phase
+    integral, the state's parts -- does not depend on the size: rotorlib.rotor_example's 100 DOFs took 8x as long)."""
+    s = _jeffcott()
     t = np.linspace(0, 0.03, 31)
-    a = time_response(s, t, 100 + 2000 * t, 0.6)
-    b = time_response(s, t, lambda x: 100 + 2000 * x, 0.6)
+    a = time_response(s, t, 100 + 2000 * t, 0.3)
+    b = time_response(s, t, lambda x: 100 + 2000 * x, 0.3)
     np.testing.assert_allclose(a.q, b.q, rtol=0, atol=1e-9 * np.abs(a.q).max())
     np.testing.assert_allclose(a.theta, 100 * t + 1000 * t ** 2, rtol=1e-12)
     q, v, z = a.state(-1)
@@ -231,14 +233,15 @@ def test_reduced_run_up_converges_to_the_full_run():
 
 def test_reduced_basis_with_every_mode_is_the_full_system():
     """Every fixed-interface mode kept: the basis spans the whole space and the run is the full one
-    (to the Newton tolerance)."""
-    s = rl.rotor_example()
+    (to the Newton tolerance). On the small Jeffcott-like rotor: 30 interior DOFs in 30 modes (rotorlib.rotor_example's
+    94 took 8x as long and check the same identity)."""
+    s = _jeffcott()
     bnd = {4 * node + a for node, _ in s.supports for a in (0, 1)}
     bnd |= {4 * s.rotor.node_at(u.position) + a for u in s.unbalances for a in (0, 1)}
     n_all = s.n - len(bnd)
     t = np.linspace(0, 0.02, 21)
-    full = time_response(s, t, 100 + 2000 * t, 0.6)
-    red = time_response(s, t, 100 + 2000 * t, 0.6, n_modes=n_all)
+    full = time_response(s, t, 100 + 2000 * t, 0.3)
+    red = time_response(s, t, 100 + 2000 * t, 0.3, n_modes=n_all)
     assert red.model.Nr == s.n_composed
     np.testing.assert_allclose(red.y, full.y, rtol=0, atol=1e-7 * np.abs(full.y).max(axis=0).max())
 
