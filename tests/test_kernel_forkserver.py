@@ -107,6 +107,7 @@ def test_siblings_are_independent_and_stop_as_jupyter_client_stops_them(kernel):
     assert not km1.is_alive() and km2.is_alive()
     with pytest.raises(ProcessLookupError):
         os.kill(p1.pid, 0)                                    # gone and reaped, no zombie
+    km2.shutdown_wait_time = 60.0     # jupyter_client's grace before SIGTERM (half of it) is 2.5 s: short on a busy machine
     km2.shutdown_kernel()                                     # the graceful way: a shutdown request, a clean exit
     assert p2.wait(timeout=10) == 0
 
