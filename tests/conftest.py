@@ -245,17 +245,35 @@ SLOW_TESTS = frozenset({
     "test_time_response.py::test_energy_balance",
     "test_typing.py::test_mypy_is_clean",             # 15 CPU-s with a cold cache (a fresh clone), 1 s warm
     "test_speed_paths.py::test_free_free_rotor",      # 4 s per spin at load 3 (2026-12-21, after the moves above)
+    # ROSS against rotorlib (skipped without ROSS; .ci/run installs it): importing ROSS costs 5-10 s in the process
+    # that runs the first of them (its `rs` fixture), its refined compressor model ~8 s: ~20 s of a fresh clone's
+    # fast tier (2026-12-21); the full run still runs every one
+    "test_ross.py::test_rotor_example_natural_frequencies",
+    "test_ross.py::test_compressor_example_natural_frequencies",
+    "test_ross.py::test_didactic_ve_optimum_unbalance_response",
+    "test_ross.py::test_commercial_journal_unbalance_response",
+    "test_ross.py::test_round_trip_keeps_the_ve_chain",
+    "test_ross.py::test_ross_round_trip_is_exact",
+    "test_ross.py::test_unrepresentable_elements_are_named",
+    "test_ross.py::test_to_ross_bad_input",
 })
 
 
 def pytest_collection_modifyitems(config, items):
-    """Mark the browser tests, the book's tests and the tests in ``SLOW_TESTS`` as ``slow`` (the browser tests
-    share one xdist group, the book's another, the tests of the two summary computations a third); leave the
+    """Mark the browser tests, the book's tests, the tests in ``SLOW_TESTS`` and the ROSS bridge's doctests as
+    ``slow`` (the browser tests share one xdist group, the book's another, the tests of the two summary computations
+    a third, what imports ROSS a fourth); leave the
     book's tests out unless asked (:func:`_leave_out_the_book`); warn about a ``SLOW_TESTS`` entry that names no
     collected test (renamed or removed)."""
     seen, files = set(), set()
     for item in items:
         path = Path(str(item.fspath))
+        if path.name in ("test_ross.py", "ross.py") and path.parent.name in ("tests", "interop"):
+            # everything that imports ROSS (5-10 s) on one worker: test_ross and the bridge's doctests; the doctests
+            # are slow with them (the fast tier imports no ROSS; the test_ross entries are in SLOW_TESTS)
+            item.add_marker(pytest.mark.xdist_group("ross"))
+            if path.name == "ross.py":
+                item.add_marker(pytest.mark.slow)
         if path.parent.name != "tests":
             continue
         base = item.nodeid.split("[")[0].split("::", 1)[-1]
