@@ -104,34 +104,41 @@ def _preload(prelude):
 
 
 def _child(sock, request, ready):
-    """In the forked child: become the kernel ``request`` describes; never returns."""
-    sock.close()
-    os.setsid()                                 # a session of its own, as jupyter_client's launch makes it
-    os.write(ready, b"1")
-    os.close(ready)
-    null = os.open(os.devnull, os.O_RDONLY)     # jupyter_client gives a kernel a closed stdin pipe
-    os.dup2(null, 0)
-    os.close(null)
-    os.chdir(request["cwd"])
-    os.environ.clear()
-    os.environ.update(request["env"])
-    sys.argv = [request["fork"][0]] + request["fork"][3:]
-    import atexit
-    import runpy
+    """In the forked child: become the kernel ``request`` describes; never returns (a failure before the kernel
+    runs is printed and exits with 1, so the server never runs on in a child)."""
+    code = 1
     try:
-        runpy.run_module("ipykernel_launcher", run_name="__main__", alter_sys=True)
-        code = 0
-    except SystemExit as exit_:
-        code = exit_.code if isinstance(exit_.code, int) else (0 if exit_.code is None else 1)
-    # the kernel's exit functions, then out at once: the interpreter's teardown of ~1500 preloaded modules (~1 s)
-    # would outlast jupyter_client's grace period for a kernel asked to shut down
-    atexit._run_exitfuncs()
-    for stream in (sys.stdout, sys.stderr):
+        sock.close()
+        os.setsid()                             # a session of its own, as jupyter_client's launch makes it
+        os.chdir(request["cwd"])
+        null = os.open(os.devnull, os.O_RDONLY)  # jupyter_client gives a kernel a closed stdin pipe
+        os.dup2(null, 0)
+        os.close(null)
+        os.environ.clear()
+        os.environ.update(request["env"])
+        sys.argv = [request["fork"][0]] + request["fork"][3:]
+        os.write(ready, b"1")                   # the server answers the fork request now
+        os.close(ready)
+        import runpy
         try:
-            stream.flush()
-        except (OSError, ValueError):
-            pass
-    os._exit(code)
+            runpy.run_module("ipykernel_launcher", run_name="__main__", alter_sys=True)
+            code = 0
+        except SystemExit as exit_:
+            code = exit_.code if isinstance(exit_.code, int) else (0 if exit_.code is None else 1)
+        # the kernel's exit functions, then out at once: the interpreter's teardown of ~1500 preloaded modules
+        # (~1 s) would outlast jupyter_client's grace period for a kernel asked to shut down
+        import atexit
+        atexit._run_exitfuncs()
+    except BaseException:                       # noqa: BLE001 - whatever it is, this process must not go on
+        import traceback
+        traceback.print_exc()
+    finally:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(code)
 
 
 def serve(fd):
@@ -179,9 +186,13 @@ def serve(fd):
             reader.close()
             _child(sock, request, ready_w)
         os.close(ready_w)
-        os.read(ready, 1)                       # the child is in its own session before jupyter_client asks
+        started = os.read(ready, 1)             # the child is in its own session before jupyter_client asks
         os.close(ready)
-        reply({"pid": pid})
+        if started:
+            reply({"pid": pid})
+        else:                                   # it failed before it became the kernel (and printed why)
+            os.waitpid(pid, 0)
+            reply({"error": "the forked child failed before the kernel started"})
 
 
 # ------------------------------------------------------------------------------------------------ the client
@@ -245,7 +256,11 @@ class ForkServer:
     def fork(self, cmd, env, cwd):
         """A :class:`ForkedKernel` running ``cmd`` (``python -m ipykernel_launcher ...``), or None where the server
         cannot fork it as launched."""
-        answer = self._ask({"fork": list(cmd), "env": env, "cwd": cwd})
+        try:
+            answer = self._ask({"fork": list(cmd), "env": env, "cwd": cwd})
+        except (OSError, ValueError) as err:    # the server is gone: launch this kernel and the next ones
+            self.why_not = f"the fork server failed: {err}"
+            return None
         return ForkedKernel(answer["pid"], self) if "pid" in answer else None
 
     def status(self, pid):

@@ -153,3 +153,15 @@ def test_enabled_when_a_process_will_start_two_kernels(monkeypatch, notebooks, w
     assert forkserver.ENABLED is enabled
     _pytest_startup.pytest_collection_finish(SimpleNamespace(items=[]))     # a later (inner) session: no say
     assert forkserver.ENABLED is enabled
+
+
+def test_a_dead_server_means_launched_kernels(kernel, tmp_path):
+    km, _ = kernel(cwd=tmp_path)                              # a server of its own (this folder's)
+    server = forkserver._SERVERS[str(tmp_path.resolve())]
+    assert isinstance(km.provisioner.process, forkserver.ForkedKernel)
+    server.process.kill()
+    server.process.wait(timeout=10)
+    km2, kc2 = kernel(cwd=tmp_path)
+    assert isinstance(km2.provisioner.process, subprocess.Popen) and server.why_not
+    out, _ = _run(kc2, "print(6 * 7)")
+    assert out.strip() == "42"
