@@ -44,7 +44,7 @@ import numpy as np
 from .. import checks
 from ..viscoelastic import TABLE4_MATERIALS, load_table4
 from ..units import celsius_to_kelvin, kelvin_to_celsius, m_to_mm, m_to_um, mm_to_m, rad_s_to_rpm
-from . import cases, results
+from . import cases, results, stored
 from .figures.explorer import ExplorerFigure, live_figure, plot_explorer, plot_temperature_sweep  # noqa: F401
 
 MATERIALS = TABLE4_MATERIALS  #: Table 4 materials offered by the explorer
@@ -291,11 +291,12 @@ def ve_transmissibility(f, x, xU):
 
 
 def reference_state(case="didactic"):
-    """The explorer state of the paper-style optimum (``results.optimum(case)``, default 25 degC, Butylic).
+    """The explorer state of the paper-style optimum (``results.optimum(case)``, default 25 degC, Butylic;
+    its design read from :func:`rotorlib.paper.stored.optimum`, not searched again in every process).
 
     Notebook: 10_explorer.ipynb
     """
-    x = results.optimum(case).x
+    x = stored.optimum(case).x
     b = design_bounds_display(case)
     clip = lambda v, k: float(np.clip(v, *b[k]))  # noqa: E731 - the optimum sits on the bounds to rounding
     return explorer_state(clip(m_to_mm(x[0]), "h1_mm"), clip(m_to_mm(x[1]), "h2_mm"), clip(x[2], "m_kg"),

@@ -274,6 +274,40 @@ def get(name):
     return entries[name][0]()
 
 
+def optimum(case, material_name=None):
+    """The stored paper-style optimum of ``case`` (entry ``optimum.<case>.<material>``): what
+    ``results.optimum(case, material_name)`` computes by the hybrid search (Eq. 37-39), read from the store
+    (recomputed if its fingerprint does not match, as :func:`get` does).
+
+    Parameters
+    ----------
+    case : {'didactic', 'commercial'}
+    material_name : str, optional
+        Sheet material (a Table 4 name); default the case's own (Butylic).
+
+    Returns
+    -------
+    rotorlib.paper.results.DesignResult
+        ``x`` = (h1 [m], h2 [m], m [kg]), ``fun`` = peak probe amplitude [m], ``sag_m`` [m].
+
+    Examples
+    --------
+    >>> from rotorlib.paper import results
+    >>> o = optimum("didactic")                      # (h1, h2, m); its peak is the live objective's there
+    >>> o.x.shape, bool(abs(results.objective("didactic")(o.x) / o.fun - 1) < 1e-9)
+    ((3,), True)
+
+    Notebooks: 10_explorer.ipynb, 13_pareto_and_area.ipynb
+    """
+    from . import cases
+    if case not in cases.CASES:
+        checks.error(f"case must be one of {list(cases.CASES)}; got {case!r}")
+    name = f"optimum.{case}.{material_name or cases.assumption(case, 'sheet_material')}"
+    if name not in _entries():
+        checks.error(f"material_name must be a Table 4 material with a stored optimum; got {material_name!r}")
+    return get(name)
+
+
 def compute(name):
     """Entry ``name`` computed by the model now (what :func:`refresh` stores).
 

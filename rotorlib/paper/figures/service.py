@@ -11,7 +11,7 @@ from matplotlib.patches import Patch
 
 from ...plots.common import new_figure, readable_log_ticks
 from ...units import kelvin_to_celsius, m_to_mm, m_to_um
-from .. import cases, design, results
+from .. import cases, design, results, stored
 from . import registry
 from .registry import figure
 
@@ -119,7 +119,8 @@ def service_price_of_robustness(rows=None):
 def service_pareto(fronts=None):
     """Pareto fronts peak [um] against static sag [mm] (with the support's weight), both rotors;
     the commercial one also with the sheet area as a fourth variable. Markers: the paper-style
-    optimum; line: the 1 mm sag limit.
+    optimum (``results.optimum(case)``, read from :func:`rotorlib.paper.stored.optimum`); line: the 1 mm
+    sag limit.
 
     Parameters
     ----------
@@ -145,8 +146,9 @@ def service_pareto(fronts=None):
                    f"A = {results.objective(case).area:g} m² (paper design variables)")
             ax.plot(m_to_mm(pf.sag_m), m_to_um(pf.peak_m), "o-" if not area else "s-", ms=3, lw=1.3,
                     color="tab:orange" if area else "tab:blue", label=f"{lab}, {len(pf.sag_m)} optima")
-        o = results.optimum(case)
-        ax.plot([m_to_mm(o.sag_m)], [m_to_um(o.fun)], "*", ms=12, color="k", label="paper-style optimum")
+        o = stored.optimum(case)            # results.optimum(case), stored: not a hybrid search per process
+        sag = float(results.objective(case).static_sag(o.x))   # live, as results.optimum computes its sag_m
+        ax.plot([m_to_mm(sag)], [m_to_um(o.fun)], "*", ms=12, color="k", label="paper-style optimum")
         ax.axvline(m_to_mm(results.SAG_LIMIT), color="tab:red", ls=":", label="1 mm sag")
         ax.set_xscale("log")
         ax.set_yscale("log")
