@@ -797,7 +797,7 @@ def time_update(n=20, case="didactic"):
     return float(statistics.median(times))
 
 
-def time_redraw(n=10, case="didactic"):
+def time_redraw(n=10, case="didactic", kinds=("blit", "full")):
     """Median in-kernel time [s] to show a new state in the explorer's figure, per kind of redraw:
     update the artists (:meth:`ExplorerFigure.update`), render into the canvas buffer
     (:meth:`ExplorerFigure.render`: 'blit' redraws only the design's curves, 'full' the whole
@@ -805,16 +805,28 @@ def time_redraw(n=10, case="didactic"):
     canvas class (ipympl; nothing is sent without a browser). The browser's part is not included
     (``tests/test_browser.py`` measures the whole path, input event to pixels).
 
+    Parameters
+    ----------
+    n : int
+        Number of timed redraws of each kind, >= 1.
+    case : {'didactic', 'commercial'}
+    kinds : sequence of {'blit', 'full'}
+        The kinds to time (default both; a full redraw costs about ten blits, so leave it out when its
+        time is not shown).
+
     Returns
     -------
     dict
-        {'blit': median [s], 'full': median [s]} (n updates each: small h1 steps, then jumps
-        between the two ends of the mass range with the kept backgrounds dropped, as for limits
-        not seen before).
+        {'blit': median [s], 'full': median [s]} for the ``kinds`` asked (n updates each: small h1
+        steps, then jumps between the two ends of the mass range with the kept backgrounds dropped,
+        as for limits not seen before).
 
     Notebook: 10_explorer.ipynb
     """
     n = checks.integer("n", n, low=1)
+    kinds = tuple(kinds)
+    if not kinds or any(k not in ("blit", "full") for k in kinds):
+        checks.error(f"kinds must be a non-empty sequence of 'blit' and 'full'; got {kinds!r}")
     b = design_bounds_display(case)
     ref = reference_state(case)
     fig, canvas = live_figure()
@@ -822,9 +834,10 @@ def time_redraw(n=10, case="didactic"):
     ef.render()
     canvas.get_diff_image()
     h1 = np.clip(ref["h1_mm"] + 0.1 * (np.arange(n) + 1) * (1 if ref["h1_mm"] < b["h1_mm"][1] - 5 else -1), *b["h1_mm"])
-    small = [explorer_state(v, ref["h2_mm"], ref["m_kg"], ref["T_C"], ref["material"], case) for v in h1]
+    small = [explorer_state(v, ref["h2_mm"], ref["m_kg"], ref["T_C"], ref["material"], case) for v in h1] \
+        if "blit" in kinds else []
     jumps = [explorer_state(b["h1_mm"][0], b["h2_mm"][0], b["m_kg"][k % 2], ref["T_C"], ref["material"], case)
-             for k in range(n)]
+             for k in range(n)] if "full" in kinds else []
     times = {"blit": [], "full": []}
     for k, st in enumerate(small + jumps):
         if k >= len(small):               # a limit change to limits not seen before: no kept background
@@ -836,7 +849,7 @@ def time_redraw(n=10, case="didactic"):
         canvas._png_is_old = True
         canvas.get_diff_image()
         times[mode].append(time.perf_counter() - t0)
-    return {k: (float(statistics.median(v)) if v else float("nan")) for k, v in times.items()}
+    return {k: (float(statistics.median(v)) if v else float("nan")) for k, v in times.items() if k in kinds}
 
 
 def temperature_sweep(h1_mm, h2_mm, m_kg, T_C, material_name="Butylic", case="didactic"):
