@@ -10,16 +10,18 @@ system into its whirl halves, 13 s before) and the exact complex modes of Fig. 1
 ``complex_modes`` calls, about 1.3 s; kept without their mode shapes, which the figure does not use) take
 minutes together. They are computed by the model, written to
 ``data/stored_results.json`` by :func:`refresh` (``python -m rotorlib.paper.stored``), and read back
-by :func:`get`. Each entry carries a fingerprint of the inputs it depends on (the data tables and
-the settings named in :data:`ENTRIES`); when the fingerprint does not match -- a data table was
-edited -- :func:`get` recomputes the entry instead of returning a stale value.
+by :func:`get` (:func:`optimum` reads a case's paper-style optimum, which the explorer's reference state
+and the Pareto figure's marker use instead of a hybrid search in every process). Each entry carries a
+fingerprint of the inputs it depends on (the data tables and the settings named in :data:`ENTRIES`); when
+the fingerprint does not match -- a data table was edited -- :func:`get` recomputes the entry instead of
+returning a stale value.
 ``tests/test_stored_results.py`` checks every entry against the model at its stored point (an optimum
 re-evaluated and shown to be a local minimum, a stored eigenvalue shown to be one of the current model, a
 front's designs re-evaluated, rows of the Campbell surface recomputed), so the file cannot drift from the
 model; :func:`refresh` recomputes everything, global searches included.
 
-Notebooks: 05_campbell.ipynb, 09_commercial_rotor.ipynb, 11_stability.ipynb, 12_design_for_service.ipynb,
-13_pareto_and_area.ipynb, 14_bounds_sensitivity.ipynb
+Notebooks: 05_campbell.ipynb, 09_commercial_rotor.ipynb, 10_explorer.ipynb, 11_stability.ipynb,
+12_design_for_service.ipynb, 13_pareto_and_area.ipynb, 14_bounds_sensitivity.ipynb
 """
 import dataclasses
 import hashlib
