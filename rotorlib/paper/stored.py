@@ -10,16 +10,18 @@ system into its whirl halves, 13 s before) and the exact complex modes of Fig. 1
 ``complex_modes`` calls, about 1.3 s; kept without their mode shapes, which the figure does not use) take
 minutes together. They are computed by the model, written to
 ``data/stored_results.json`` by :func:`refresh` (``python -m rotorlib.paper.stored``), and read back
-by :func:`get`. Each entry carries a fingerprint of the inputs it depends on (the data tables and
-the settings named in :data:`ENTRIES`); when the fingerprint does not match -- a data table was
-edited -- :func:`get` recomputes the entry instead of returning a stale value.
+by :func:`get` (:func:`optimum` reads a case's paper-style optimum, which the explorer's reference state
+and the Pareto figure's marker use instead of a hybrid search in every process). Each entry carries a
+fingerprint of the inputs it depends on (the data tables and the settings named in :data:`ENTRIES`); when
+the fingerprint does not match -- a data table was edited -- :func:`get` recomputes the entry instead of
+returning a stale value.
 ``tests/test_stored_results.py`` checks every entry against the model at its stored point (an optimum
 re-evaluated and shown to be a local minimum, a stored eigenvalue shown to be one of the current model, a
 front's designs re-evaluated, rows of the Campbell surface recomputed), so the file cannot drift from the
 model; :func:`refresh` recomputes everything, global searches included.
 
-Notebooks: 05_campbell.ipynb, 09_commercial_rotor.ipynb, 11_stability.ipynb, 12_design_for_service.ipynb,
-13_pareto_and_area.ipynb, 14_bounds_sensitivity.ipynb
+Notebooks: 05_campbell.ipynb, 09_commercial_rotor.ipynb, 10_explorer.ipynb, 11_stability.ipynb,
+12_design_for_service.ipynb, 13_pareto_and_area.ipynb, 14_bounds_sensitivity.ipynb
 """
 import dataclasses
 import hashlib
@@ -272,6 +274,40 @@ def get(name):
     if item is not None and item.get("fingerprint") == fingerprint(name):
         return _decode(item["value"])
     return entries[name][0]()
+
+
+def optimum(case, material_name=None):
+    """The stored paper-style optimum of ``case`` (entry ``optimum.<case>.<material>``): what
+    ``results.optimum(case, material_name)`` computes by the hybrid search (Eq. 37-39), read from the store
+    (recomputed if its fingerprint does not match, as :func:`get` does).
+
+    Parameters
+    ----------
+    case : {'didactic', 'commercial'}
+    material_name : str, optional
+        Sheet material (a Table 4 name); default the case's own (Butylic).
+
+    Returns
+    -------
+    rotorlib.paper.results.DesignResult
+        ``x`` = (h1 [m], h2 [m], m [kg]), ``fun`` = peak probe amplitude [m], ``sag_m`` [m].
+
+    Examples
+    --------
+    >>> from rotorlib.paper import results
+    >>> o = optimum("didactic")                      # (h1, h2, m); its peak is the live objective's there
+    >>> o.x.shape, bool(abs(results.objective("didactic")(o.x) / o.fun - 1) < 1e-9)
+    ((3,), True)
+
+    Notebooks: 10_explorer.ipynb, 13_pareto_and_area.ipynb
+    """
+    from . import cases
+    if case not in cases.CASES:
+        checks.error(f"case must be one of {list(cases.CASES)}; got {case!r}")
+    name = f"optimum.{case}.{material_name or cases.assumption(case, 'sheet_material')}"
+    if name not in _entries():
+        checks.error(f"material_name must be a Table 4 material with a stored optimum; got {material_name!r}")
+    return get(name)
 
 
 def compute(name):
