@@ -38,12 +38,13 @@ import sys
 import threading
 import time
 
-#: modules the fork server imports before it forks (the union of what the notebooks' first cells import, about
-#: 1500 modules); a module a notebook does not use costs its kernel nothing, it is already in memory
+#: modules the fork server imports before it forks (what the notebooks' first cells import, scipy.stats that the
+#: differential evolution of five notebooks imports, jinja2 that pandas's table styles of ten need: about 1800
+#: modules); a module a notebook does not use costs its kernel nothing, it is already in memory
 PRELOAD = (
     "ipykernel.ipkernel", "ipykernel.zmqshell", "IPython.display",
     "numpy", "scipy.linalg", "scipy.sparse", "scipy.sparse.linalg", "scipy.optimize", "scipy.integrate",
-    "scipy.interpolate", "scipy.special", "sympy", "matplotlib", "matplotlib.pyplot",
+    "scipy.interpolate", "scipy.special", "scipy.stats", "sympy", "matplotlib", "matplotlib.pyplot", "jinja2",
     "rotorlib.derivations", "rotorlib.material_fit", "rotorlib.dma", "rotorlib.stability", "rotorlib.time_response",
     "rotorlib.plots", "rotorlib.paper.cases", "rotorlib.paper.results", "rotorlib.paper.stored",
     "rotorlib.paper.design", "rotorlib.paper.report", "rotorlib.paper.time_cases", "rotorlib.paper.explorer",
