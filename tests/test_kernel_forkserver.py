@@ -6,6 +6,7 @@ a launch the server cannot reproduce falls back to jupyter_client's own.
 import os
 import signal
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -56,9 +57,10 @@ def kernel(monkeypatch):
         km.shutdown_kernel(now=True)
 
 
-pytestmark = pytest.mark.skipif(os.name != "posix" or os.environ.get(forkserver.OFF) == "0"
-                                or any(os.environ.get(v, "1") != "1" for v in forkserver.THREAD_VARIABLES),
-                                reason="kernels are forked on POSIX with one BLAS thread only")
+pytestmark = [pytest.mark.xdist_group("forkserver"),      # one worker (whose notebooks' server it may reuse)
+              pytest.mark.skipif(os.name != "posix" or os.environ.get(forkserver.OFF) == "0"
+                                 or any(os.environ.get(v, "1") != "1" for v in forkserver.THREAD_VARIABLES),
+                                 reason="kernels are forked on POSIX with one BLAS thread only")]
 
 
 def test_a_forked_kernel_is_a_fresh_kernel_of_the_test_profile(kernel):
@@ -112,27 +114,35 @@ def test_siblings_are_independent_and_stop_as_jupyter_client_stops_them(kernel):
     assert p2.wait(timeout=10) == 0
 
 
-def test_a_launch_it_cannot_reproduce_is_jupyter_clients(kernel, tmp_path):
-    km, kc = kernel(ROTORLIB_SOME_OTHER_VARIABLE="1")         # another environment than the server imported with
-    assert isinstance(km.provisioner.process, subprocess.Popen)
-    out, _ = _run(kc, "import os; print(os.environ['ROTORLIB_SOME_OTHER_VARIABLE'])")
-    assert out.strip() == "1"
-    km2, _ = kernel(cwd=tmp_path)                             # another folder: a server of its own
-    assert isinstance(km2.provisioner.process, forkserver.ForkedKernel)
-    assert forkserver._SERVERS[str(tmp_path.resolve())] is not forkserver._SERVERS[str(NOTEBOOKS)]
+def _launch(cwd=NOTEBOOKS, **env):
+    """``python -m ipykernel_launcher --version`` through the installed launch (a process that starts as a kernel
+    would and exits at once; cheaper than a kernel where only the route taken is checked): its process, finished."""
+    process = forkserver.launch_kernel([sys.executable, "-m", "ipykernel_launcher", "--version"],
+                                       env=dict(os.environ, **env), cwd=str(cwd))
+    assert process.wait(timeout=60) == 0
+    return process
 
 
-def test_switched_off_by_its_variable(kernel, monkeypatch):
-    """The variable turns it off; so does a session with no more notebooks than processes."""
-    monkeypatch.setenv(forkserver.OFF, "0")
+def test_a_launch_it_cannot_reproduce_is_jupyter_clients(kernel, monkeypatch):
+    assert isinstance(_launch(ROTORLIB_SOME_OTHER_VARIABLE="1"), subprocess.Popen)   # not the server's environment
+    assert isinstance(_launch(), forkserver.ForkedKernel)
+    monkeypatch.setenv(forkserver.OFF, "0")                   # the variable turns it off
     km, kc = kernel()
     assert isinstance(km.provisioner.process, subprocess.Popen)
     out, _ = _run(kc, "import sys; print('scipy' in sys.modules)")
-    assert out.strip() == "False"                             # a launched kernel has imported nothing yet
+    assert out.strip() == "False"                             # a launched kernel: nothing imported yet
     monkeypatch.delenv(forkserver.OFF)
-    monkeypatch.setattr(forkserver, "ENABLED", False)
-    km, _ = kernel()
-    assert isinstance(km.provisioner.process, subprocess.Popen)
+    monkeypatch.setattr(forkserver, "ENABLED", False)         # so does a session with no more notebooks than processes
+    assert isinstance(_launch(), subprocess.Popen)
+
+
+def test_a_server_per_folder_and_a_dead_one_means_launched_kernels(kernel, tmp_path):
+    assert isinstance(_launch(cwd=tmp_path), forkserver.ForkedKernel)
+    server = forkserver._SERVERS[str(tmp_path.resolve())]    # another folder: a server of its own
+    assert server is not forkserver._SERVERS.get(str(NOTEBOOKS))
+    server.process.kill()
+    server.process.wait(timeout=10)
+    assert isinstance(_launch(cwd=tmp_path), subprocess.Popen) and server.why_not
 
 
 @pytest.mark.parametrize("notebooks, workers, enabled", [(18, "2", True), (2, "2", False), (2, None, True),
@@ -154,14 +164,3 @@ def test_enabled_when_a_process_will_start_two_kernels(monkeypatch, notebooks, w
     _pytest_startup.pytest_collection_finish(SimpleNamespace(items=[]))     # a later (inner) session: no say
     assert forkserver.ENABLED is enabled
 
-
-def test_a_dead_server_means_launched_kernels(kernel, tmp_path):
-    km, _ = kernel(cwd=tmp_path)                              # a server of its own (this folder's)
-    server = forkserver._SERVERS[str(tmp_path.resolve())]
-    assert isinstance(km.provisioner.process, forkserver.ForkedKernel)
-    server.process.kill()
-    server.process.wait(timeout=10)
-    km2, kc2 = kernel(cwd=tmp_path)
-    assert isinstance(km2.provisioner.process, subprocess.Popen) and server.why_not
-    out, _ = _run(kc2, "print(6 * 7)")
-    assert out.strip() == "42"
