@@ -98,3 +98,17 @@ def test_a_bad_screen_is_named():
         hybrid_minimize(f, f.bounds, seed=3, batch=f.batch, screen=lambda X, c: X[0], **SMALL)
     with pytest.raises(TypeError, match="screen"):
         hybrid_minimize(f, f.bounds, seed=3, batch=f.batch, screen=3, **SMALL)
+
+
+def test_band_screen_edge_peaks_are_the_coarse_grid_edge_columns():
+    """The band screen's fourth stage computes the exact peaks at the band's edges first and hands them to
+    the worst-case evaluation: the coarse grid built around them is the one computed whole, bit for bit."""
+    F = design.band_objective("commercial", "Neoprene")
+    rng = np.random.default_rng(2)
+    b = F.bounds
+    X = b[:, :1] + (b[:, 1:] - b[:, :1]) * rng.random((3, 9))
+    whole = F._coarse(X)
+    edges = F._edge_peaks(X)
+    assert np.array_equal(edges, whole[:, [0, -1]])
+    assert np.array_equal(F._coarse(X, edges=edges), whole)
+    assert np.array_equal(F._worst(X, edges=edges)[0], F._worst(X)[0])

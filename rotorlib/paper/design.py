@@ -172,10 +172,25 @@ class BandObjective:
         checks.error("BandObjective: the peak [m] is not finite for a design (an undamped internal resonance "
                      "on a grid speed omega [rad/s]); check the design and the speed grid")
 
-    def _coarse(self, X, chunk=2):
+    def _coarse(self, X, chunk=2, edges=None):
+        """Peak [m] of designs X (3, P) at each coarse-grid temperature, (P, nT). ``edges`` (P, 2): the
+        peaks at the band's edges T_lo, T_hi if already at hand (from :meth:`_edge_peaks`; the same
+        numbers bit for bit: each (design, temperature, speed) value is computed alone)."""
         out = np.empty((X.shape[1], len(self.temperatures)))
+        GA = self.GA[None] if edges is None else self.GA[None, 1:-1]
+        cols = slice(None) if edges is None else slice(1, -1)
         for a in range(0, X.shape[1], chunk):           # chunks keep the (P, nT, nf) temporaries in cache
-            out[a:a + chunk] = self._peaks(X[:, a:a + chunk], self.GA[None])
+            out[a:a + chunk, cols] = self._peaks(X[:, a:a + chunk], GA)
+        if edges is not None:
+            out[:, 0], out[:, -1] = edges[:, 0], edges[:, 1]
+        return out
+
+    def _edge_peaks(self, X, chunk=6):
+        """Peak [m] of designs X (3, P) over every grid speed at the band's edges T_lo and T_hi, (P, 2)."""
+        out = np.empty((X.shape[1], 2))
+        GA = self.GA[None, [0, -1]]
+        for a in range(0, X.shape[1], chunk):
+            out[a:a + chunk] = self._peaks(X[:, a:a + chunk], GA)
         return out
 
     def _design(self, X):
@@ -215,10 +230,10 @@ class BandObjective:
         self.ncalls += X2.shape[1]
         return (float(v[0]), float(T[0])) if one else (v, T)
 
-    def _worst(self, X):
+    def _worst(self, X, edges=None):
         Tg = self.temperatures
         n, P = len(Tg), X.shape[1]
-        Fc = self._coarse(X)                                                     # (P, nT)
+        Fc = self._coarse(X, edges=edges)                                        # (P, nT)
         idx = np.arange(P)
         up = np.concatenate([np.ones((P, 1), bool), Fc[:, 1:] >= Fc[:, :-1]], axis=1)
         down = np.concatenate([Fc[:, :-1] >= Fc[:, 1:], np.ones((P, 1), bool)], axis=1)
@@ -326,17 +341,40 @@ class BandObjective:
             # second stage: every coarse temperature on the strided grid, then every grid speed around
             # the peak of the highest of them (each a peak at a coarse temperature: a lower bound)
             Xr, f = X[:, rest], self.base
-            v, j = f._peak_fast(Xr[0][:, None, None], Xr[1][:, None, None], Xr[2][:, None, None], self.GA[None],
-                                stride=SCREEN_STRIDE, arg=True)                              # (P, nT)
+            v, j = (np.concatenate(u) for u in zip(*[        # (P, nT); blocks of designs that stay in cache
+                f._peak_fast(Xr[0][a:a + 8, None, None], Xr[1][a:a + 8, None, None], Xr[2][a:a + 8, None, None],
+                             self.GA[None], stride=SCREEN_STRIDE, arg=True) for a in range(0, len(rest), 8)]))
             k = np.argmax(v, axis=1)
             i = np.arange(len(rest))
             with np.errstate(invalid="ignore"):
                 w = f._window_peak(Xr, j[i, k] * SCREEN_STRIDE, SCREEN_STRIDE, GA=self.GA[k])
                 lb[rest] = np.maximum(lb[rest], np.maximum(v[i, k], w))
+            # third stage: every grid speed around the strided peaks at both band edges (where the worst
+            # case of a trial that passed so far mostly lies)
+            keep = ~(lb[rest] > c[rest])
+            if keep.any():
+                s, jk = rest[keep], j[keep]
+                n2 = len(s)
+                with np.errstate(invalid="ignore"):
+                    we = f._window_peak(np.concatenate([X[:, s], X[:, s]], axis=1),
+                                        np.concatenate([jk[:, 0], jk[:, -1]]) * SCREEN_STRIDE, SCREEN_STRIDE,
+                                        GA=self.GA[np.repeat([0, -1], n2)])
+                    lb[s] = np.maximum(lb[s], np.maximum(we[:n2], we[n2:]))
         exact = ~(np.isfinite(lb) & (lb > c))
         v = lb.copy()
         if exact.any():
-            v[exact] = self.batch(X[:, exact])
+            # fourth stage: the exact peaks at both edges over every grid speed, a lower bound; where
+            # they do not exceed the ceiling they are the edge columns of the exact worst peak
+            s = np.flatnonzero(exact)
+            e = self._edge_peaks(X[:, s])
+            lb[s] = np.maximum(lb[s], e.max(axis=1))
+            over = lb[s] > c[s]
+            exact[s[over]] = False
+            v[s[over]] = lb[s[over]]
+            s, e = s[~over], e[~over]
+            if s.size:
+                v[s] = self._worst(X[:, s], edges=e)[0]
+                self.ncalls += s.size
         return v, exact
 
 
