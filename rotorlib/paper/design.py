@@ -159,16 +159,17 @@ class BandObjective:
         x = self._x0[None, :] * a[:, None]
         return (mat.G0 + mat.G1 * x) / (1.0 + x) * self.base.area
 
-    def _peaks(self, X, GA, stride=None):
+    def _peaks(self, X, GA, stride=None, arg=False):
         """Peak [m] of designs X (3, P) at the sheet moduli GA: (nT, nf) -> (P, nT), (P, nf) -> (P,)
-        (``stride``: over every stride-th grid speed only, a lower bound)."""
+        (``stride``: over every stride-th grid speed only, a lower bound; ``arg``: also the index of
+        each peak's speed on the (strided) grid)."""
         if GA.ndim == 3:                                  # (1, nT, nf): every design at every temperature
             h = (X[0][:, None, None], X[1][:, None, None], X[2][:, None, None])
         else:
             h = (X[0][:, None], X[1][:, None], X[2][:, None])
-        v = self.base._peak_fast(*h, GA, stride=stride)
-        if np.isfinite(v).all():
-            return v
+        out = self.base._peak_fast(*h, GA, stride=stride, arg=arg)
+        if np.isfinite(out[0] if arg else out).all():
+            return out
         checks.error("BandObjective: the peak [m] is not finite for a design (an undamped internal resonance "
                      "on a grid speed omega [rad/s]); check the design and the speed grid")
 
@@ -313,13 +314,19 @@ class BandObjective:
 
     def screen(self, X, ceiling):
         """(values, exact) for a population X (3, P) against ceilings [m] (P,), for
-        :func:`rotorlib.optimize.hybrid_minimize`: the worst peak over the band is at least the peak at
-        either band edge (both are coarse-grid temperatures) over every
-        ``rotorlib.paper.objective.SCREEN_STRIDE``-th grid speed; where that does not exceed the ceiling,
-        the peak at each coarse-grid temperature over those speeds, and at the highest of them over
-        every grid speed around its peak, is a second (the coarse grid is part of the worst case). A
-        design whose bound exceeds its ceiling keeps that bound (``exact`` False), the others get
-        :meth:`batch`'s exact worst peak.
+        :func:`rotorlib.optimize.hybrid_minimize`. The worst peak over the band is at least the peak at
+        either band edge (both are coarse-grid temperatures), so each stage below is a lower bound, and
+        a design goes on to the next only while its bound does not exceed its ceiling:
+
+        1. the peak at both edges over every ``rotorlib.paper.objective.SCREEN_STRIDE``-th grid speed;
+        2. at both edges over every grid speed within ``SCREEN_STRIDE`` steps of those strided peaks;
+        3. at both edges over every grid speed (where a rejected trial's worst case almost always lies);
+        4. at every coarse-grid temperature over the strided speeds, and at the highest of them over
+           every grid speed around its peak (a worst case inside the band).
+
+        A design whose bound exceeds its ceiling keeps that bound (``exact`` False), the others get
+        :meth:`batch`'s exact worst peak (stage 3's edge peaks are its coarse grid's edge columns, bit
+        for bit, so they are not computed twice).
 
         Examples
         --------
@@ -332,49 +339,43 @@ class BandObjective:
 
         Notebook: 12_design_for_service.ipynb
         """
-        from .objective import SCREEN_STRIDE
+        from .objective import SCREEN_STRIDE as S
         X = self._design(X)
         c = np.asarray(ceiling, dtype=float).reshape(X.shape[1])
-        lb = self._peaks(X, self.GA[[0, -1]][None], stride=SCREEN_STRIDE).max(axis=1)   # (P,)
-        rest = np.flatnonzero(~(lb > c))
-        if rest.size:
-            # second stage: every coarse temperature on the strided grid, then every grid speed around
-            # the peak of the highest of them (each a peak at a coarse temperature: a lower bound)
-            Xr, f = X[:, rest], self.base
-            v, j = (np.concatenate(u) for u in zip(*[        # (P, nT); blocks of designs that stay in cache
-                f._peak_fast(Xr[0][a:a + 8, None, None], Xr[1][a:a + 8, None, None], Xr[2][a:a + 8, None, None],
-                             self.GA[None], stride=SCREEN_STRIDE, arg=True) for a in range(0, len(rest), 8)]))
-            k = np.argmax(v, axis=1)
-            i = np.arange(len(rest))
+        f = self.base
+        pe, j = self._peaks(X, self.GA[[0, -1]][None], stride=S, arg=True)        # stage 1: (P, 2) each
+        lb = pe.max(axis=1)
+        s = np.flatnonzero(~(lb > c))
+        if s.size:                                                                  # stage 2
+            n = s.size
             with np.errstate(invalid="ignore"):
-                w = f._window_peak(Xr, j[i, k] * SCREEN_STRIDE, SCREEN_STRIDE, GA=self.GA[k])
-                lb[rest] = np.maximum(lb[rest], np.maximum(v[i, k], w))
-            # third stage: every grid speed around the strided peaks at both band edges (where the worst
-            # case of a trial that passed so far mostly lies)
-            keep = ~(lb[rest] > c[rest])
-            if keep.any():
-                s, jk = rest[keep], j[keep]
-                n2 = len(s)
-                with np.errstate(invalid="ignore"):
-                    we = f._window_peak(np.concatenate([X[:, s], X[:, s]], axis=1),
-                                        np.concatenate([jk[:, 0], jk[:, -1]]) * SCREEN_STRIDE, SCREEN_STRIDE,
-                                        GA=self.GA[np.repeat([0, -1], n2)])
-                    lb[s] = np.maximum(lb[s], np.maximum(we[:n2], we[n2:]))
-        exact = ~(np.isfinite(lb) & (lb > c))
-        v = lb.copy()
-        if exact.any():
-            # fourth stage: the exact peaks at both edges over every grid speed, a lower bound; where
-            # they do not exceed the ceiling they are the edge columns of the exact worst peak
-            s = np.flatnonzero(exact)
-            e = self._edge_peaks(X[:, s])
+                w = f._window_peak(np.concatenate([X[:, s], X[:, s]], axis=1), np.concatenate([j[s, 0], j[s, 1]]) * S,
+                                   S, GA=self.GA[np.repeat([0, -1], n)])
+                lb[s] = np.maximum(lb[s], np.maximum(w[:n], w[n:]))
+            s = s[~(lb[s] > c[s])]
+        e = self._edge_peaks(X[:, s])                                               # stage 3: (n, 2)
+        if s.size:
             lb[s] = np.maximum(lb[s], e.max(axis=1))
-            over = lb[s] > c[s]
-            exact[s[over]] = False
-            v[s[over]] = lb[s[over]]
-            s, e = s[~over], e[~over]
-            if s.size:
-                v[s] = self._worst(X[:, s], edges=e)[0]
-                self.ncalls += s.size
+            keep = ~(lb[s] > c[s])
+            s, e = s[keep], e[keep]
+        if s.size:                                                                  # stage 4
+            Xr = X[:, s]
+            v, jt = (np.concatenate(u) for u in zip(*[        # (n, nT); blocks of designs that stay in cache
+                f._peak_fast(Xr[0][a:a + 8, None, None], Xr[1][a:a + 8, None, None], Xr[2][a:a + 8, None, None],
+                             self.GA[None], stride=S, arg=True) for a in range(0, s.size, 8)]))
+            k = np.argmax(v, axis=1)
+            i = np.arange(s.size)
+            with np.errstate(invalid="ignore"):
+                w = f._window_peak(Xr, jt[i, k] * S, S, GA=self.GA[k])
+                lb[s] = np.maximum(lb[s], np.maximum(v[i, k], w))
+            keep = ~(lb[s] > c[s])
+            s, e = s[keep], e[keep]
+        exact = np.zeros(X.shape[1], bool)
+        exact[s] = True
+        v = lb.copy()
+        if s.size:
+            v[s] = self._worst(X[:, s], edges=e)[0]
+            self.ncalls += s.size
         return v, exact
 
 
