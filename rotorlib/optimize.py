@@ -15,7 +15,8 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.optimize import differential_evolution, minimize
+from scipy.optimize import minimize
+from scipy.optimize._differentialevolution import DifferentialEvolutionSolver   # what differential_evolution runs
 
 from . import checks
 from .threads import single_threaded
@@ -192,16 +193,18 @@ def hybrid_minimize(fun: Callable[[np.ndarray], float], bounds: ArrayLike, seed:
 
     de_kw: dict[str, Any] = dict(bounds=[(0.0, 1.0)] * len(lo), rng=np.random.default_rng(seed), popsize=popsize,
                  maxiter=maxiter, tol=tol, polish=False, init="sobol", updating="deferred")
-    # the population's energies after the last generation (screen): trial k replaces parent k
-    parents: list[np.ndarray | None] = [None]
+    # the solver (screen): while it evaluates a generation's trials, its population_energies are the
+    # parents' (trial k replaces parent k if its energy is lower), from the first generation on
+    solver: list[Any] = [None]
 
     if batch is not None:
         @keep
         def fzb(Z: np.ndarray) -> Any:
             count[0] += Z.shape[1]
             X = lo[:, None] + span[:, None] * np.clip(Z, 0.0, 1.0)
-            E = parents[0]
-            if screen is None or E is None or len(E) != X.shape[1] or scale[0] != 1.0:
+            E = None if solver[0] is None else np.array(solver[0].population_energies, dtype=float)
+            if (screen is None or E is None or len(E) != X.shape[1] or scale[0] != 1.0
+                    or not np.isfinite(E).any()):     # the initial population (no parents yet)
                 return pen(_values("batch", batch(X), (X.shape[1],)), X) / scale[0]
             return _screened(X, E)
 
@@ -226,14 +229,12 @@ def hybrid_minimize(fun: Callable[[np.ndarray], float], bounds: ArrayLike, seed:
                 e[redo] = pen(_values("batch", batch(Xr), (Xr.shape[1],)), Xr)
             return e
 
-        def _keep_parents(intermediate_result: Any) -> None:
-            parents[0] = np.array(intermediate_result.population_energies, dtype=float)
-
-        if screen is not None:
-            de_kw["callback"] = _keep_parents
     try:
-        g = differential_evolution(fzb, vectorized=True, **de_kw) if batch is not None else \
-            differential_evolution(fz, **de_kw)
+        # scipy's differential_evolution is this solver's solve() (run here so that fzb sees its energies)
+        with DifferentialEvolutionSolver(fzb, vectorized=True, **de_kw) if batch is not None else \
+                DifferentialEvolutionSolver(fz, **de_kw) as de:
+            solver[0] = de if screen is not None else None
+            g = de.solve()
     except RuntimeError:
         if raised:
             raise raised[0] from None
