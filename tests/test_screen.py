@@ -13,6 +13,7 @@ import pytest
 
 from rotorlib.optimize import hybrid_minimize
 from rotorlib.paper import design, results
+from rotorlib.paper.objective import SCREEN_STRIDE
 
 SMALL = dict(popsize=6, maxiter=25, tol=1e-4)     # a short global stage: the comparison, not the optimum
 
@@ -112,3 +113,10 @@ def test_band_screen_edge_peaks_are_the_coarse_grid_edge_columns():
     assert np.array_equal(edges, whole[:, [0, -1]])
     assert np.array_equal(F._coarse(X, edges=edges), whole)
     assert np.array_equal(F._worst(X, edges=edges)[0], F._worst(X)[0])
+    # ... and with the inner temperatures' strided peaks (the fourth stage's), only the other speeds computed
+    h = (X[0][:, None, None], X[1][:, None, None], X[2][:, None, None])
+    strided = F.base._peak_fast(*h, F.GA[None, 1:-1], stride=SCREEN_STRIDE)
+    rest = F.base._peak_fast(*h, F.GA[None, 1:-1], stride=SCREEN_STRIDE, skip=True)
+    assert np.all(rest <= whole[:, 1:-1]) and np.all(strided <= whole[:, 1:-1])
+    assert np.array_equal(np.maximum(strided, rest), whole[:, 1:-1])
+    assert np.array_equal(F._coarse(X, edges=edges, strided=strided), whole)

@@ -159,7 +159,7 @@ class BandObjective:
         x = self._x0[None, :] * a[:, None]
         return (mat.G0 + mat.G1 * x) / (1.0 + x) * self.base.area
 
-    def _peaks(self, X, GA, stride=None, arg=False):
+    def _peaks(self, X, GA, stride=None, arg=False, skip=False):
         """Peak [m] of designs X (3, P) at the sheet moduli GA: (nT, nf) -> (P, nT), (P, nf) -> (P,)
         (``stride``: over every stride-th grid speed only, a lower bound; ``arg``: also the index of
         each peak's speed on the (strided) grid)."""
@@ -167,24 +167,44 @@ class BandObjective:
             h = (X[0][:, None, None], X[1][:, None, None], X[2][:, None, None])
         else:
             h = (X[0][:, None], X[1][:, None], X[2][:, None])
-        out = self.base._peak_fast(*h, GA, stride=stride, arg=arg)
+        out = self.base._peak_fast(*h, GA, stride=stride, arg=arg, skip=skip)
         if np.isfinite(out[0] if arg else out).all():
             return out
         checks.error("BandObjective: the peak [m] is not finite for a design (an undamped internal resonance "
                      "on a grid speed omega [rad/s]); check the design and the speed grid")
 
-    def _coarse(self, X, chunk=2, edges=None):
+    def _coarse(self, X, chunk=2, edges=None, strided=None):
         """Peak [m] of designs X (3, P) at each coarse-grid temperature, (P, nT). ``edges`` (P, 2): the
-        peaks at the band's edges T_lo, T_hi if already at hand (from :meth:`_edge_peaks`; the same
-        numbers bit for bit: each (design, temperature, speed) value is computed alone)."""
+        peaks at the band's edges T_lo, T_hi if already at hand (from :meth:`_edge_peaks`); ``strided``
+        (P, nT - 2), with ``edges``: the peaks at the other temperatures over every ``SCREEN_STRIDE``-th
+        grid speed (the screen's fourth stage), so that only the other speeds are computed. The same
+        numbers bit for bit: each (design, temperature, speed) value is computed alone, and the peak
+        over the grid is the larger of the peaks over two sets of speeds that cover it."""
+        from .objective import SCREEN_STRIDE
         out = np.empty((X.shape[1], len(self.temperatures)))
-        GA = self.GA[None] if edges is None else self.GA[None, 1:-1]
+        GA, kw = self.GA[None], {}
+        if edges is not None:
+            GA = self.GA[None, 1:-1]
+            if strided is not None:
+                kw = dict(stride=SCREEN_STRIDE, skip=True)
+                GA = self._skip_GA()
         cols = slice(None) if edges is None else slice(1, -1)
         for a in range(0, X.shape[1], chunk):           # chunks keep the (P, nT, nf) temporaries in cache
-            out[a:a + chunk, cols] = self._peaks(X[:, a:a + chunk], GA)
+            out[a:a + chunk, cols] = self._peaks(X[:, a:a + chunk], GA, **kw)
         if edges is not None:
             out[:, 0], out[:, -1] = edges[:, 0], edges[:, 1]
+            if strided is not None:
+                np.maximum(out[:, 1:-1], strided, out=out[:, 1:-1])
         return out
+
+    def _skip_GA(self):
+        """G A [N] at the inner coarse temperatures on the speeds :meth:`_coarse` computes beside the
+        strided ones, (1, nT - 2, n) (cached)."""
+        if "_GA_skip" not in self.__dict__:
+            from .objective import SCREEN_STRIDE
+            i = self.base._grid_arrays(SCREEN_STRIDE, skip=True)[-1]
+            self._GA_skip = np.ascontiguousarray(self.GA[1:-1][:, i])[None]
+        return self._GA_skip
 
     def _edge_peaks(self, X, chunk=6):
         """Peak [m] of designs X (3, P) over every grid speed at the band's edges T_lo and T_hi, (P, 2)."""
@@ -231,10 +251,10 @@ class BandObjective:
         self.ncalls += X2.shape[1]
         return (float(v[0]), float(T[0])) if one else (v, T)
 
-    def _worst(self, X, edges=None):
+    def _worst(self, X, edges=None, strided=None):
         Tg = self.temperatures
         n, P = len(Tg), X.shape[1]
-        Fc = self._coarse(X, edges=edges)                                        # (P, nT)
+        Fc = self._coarse(X, edges=edges, strided=strided)                       # (P, nT)
         idx = np.arange(P)
         up = np.concatenate([np.ones((P, 1), bool), Fc[:, 1:] >= Fc[:, :-1]], axis=1)
         down = np.concatenate([Fc[:, :-1] >= Fc[:, 1:], np.ones((P, 1), bool)], axis=1)
@@ -325,8 +345,8 @@ class BandObjective:
            every grid speed around its peak (a worst case inside the band).
 
         A design whose bound exceeds its ceiling keeps that bound (``exact`` False), the others get
-        :meth:`batch`'s exact worst peak (stage 3's edge peaks are its coarse grid's edge columns, bit
-        for bit, so they are not computed twice).
+        :meth:`batch`'s exact worst peak (stage 3's edge peaks are its coarse grid's edge columns and
+        stage 4's strided peaks a part of its other columns, bit for bit, so they are not computed twice).
 
         Examples
         --------
@@ -358,23 +378,26 @@ class BandObjective:
             lb[s] = np.maximum(lb[s], e.max(axis=1))
             keep = ~(lb[s] > c[s])
             s, e = s[keep], e[keep]
-        if s.size:                                                                  # stage 4
+        vi = None
+        if s.size:                                    # stage 4 (the edges' strided peaks are stage 1's)
             Xr = X[:, s]
-            v, jt = (np.concatenate(u) for u in zip(*[        # (n, nT); blocks of designs that stay in cache
+            vi, ji = (np.concatenate(u) for u in zip(*[        # (n, nT - 2); blocks that stay in cache
                 f._peak_fast(Xr[0][a:a + 8, None, None], Xr[1][a:a + 8, None, None], Xr[2][a:a + 8, None, None],
-                             self.GA[None], stride=S, arg=True) for a in range(0, s.size, 8)]))
+                             self.GA[None, 1:-1], stride=S, arg=True) for a in range(0, s.size, 8)]))
+            v = np.concatenate([pe[s, :1], vi, pe[s, 1:]], axis=1)                 # (n, nT)
+            jt = np.concatenate([j[s, :1], ji, j[s, 1:]], axis=1)
             k = np.argmax(v, axis=1)
             i = np.arange(s.size)
             with np.errstate(invalid="ignore"):
                 w = f._window_peak(Xr, jt[i, k] * S, S, GA=self.GA[k])
                 lb[s] = np.maximum(lb[s], np.maximum(v[i, k], w))
             keep = ~(lb[s] > c[s])
-            s, e = s[keep], e[keep]
+            s, e, vi = s[keep], e[keep], vi[keep]
         exact = np.zeros(X.shape[1], bool)
         exact[s] = True
         v = lb.copy()
         if s.size:
-            v[s] = self._worst(X[:, s], edges=e)[0]
+            v[s] = self._worst(X[:, s], edges=e, strided=vi)[0]
             self.ncalls += s.size
         return v, exact
 

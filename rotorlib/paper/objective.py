@@ -110,32 +110,38 @@ class SupportObjective:
             return a
         return self.check_design(x, population)
 
-    def _grid_arrays(self, stride=None):
+    def _grid_arrays(self, stride=None, skip=False):
         """The design-independent arrays of :meth:`_peak_fast` on the grid, or on every ``stride``-th
-        speed (cached; shared with the objectives of :meth:`at`, which differ only in G A)."""
+        speed, or (``skip``) on every speed but those (cached; shared with the objectives of :meth:`at`,
+        which differ only in G A). The last entry: the grid indices (a slice for the whole grid)."""
         F = self._fast
         if stride is None:
             return (self.w2, self._a0, self._kb2, self.kb - self.solver.k_ref, F["d"], F["t"], F["B"], F["A"],
                     F["h0"], slice(None))
         cache = self.__dict__.setdefault("_sub_grids", {})
-        if stride not in cache:
+        key = (int(stride), bool(skip))
+        if key not in cache:
             i = np.arange(0, len(self.omega), int(stride))
+            if skip:
+                i = np.setdiff1d(np.arange(len(self.omega)), i)
             full = self._grid_arrays()[:-1]
-            cache[stride] = tuple(np.ascontiguousarray(a[..., i]) for a in full) + (i,)
-        return cache[stride]
+            cache[key] = tuple(np.ascontiguousarray(a[..., i]) for a in full) + (i,)
+        return cache[key]
 
-    def _peak_fast(self, h1, h2, m, GA=None, stride=None, arg=False):
+    def _peak_fast(self, h1, h2, m, GA=None, stride=None, arg=False, skip=False):
         """Peak |q| [m] over grid and outputs; h1, h2, m floats or (P, 1) arrays -> float or (P,).
 
         ``GA`` (default this objective's G(Omega, T) A on the grid, (nf,)) may be any array
         (..., nf) of sheet moduli times area [N] broadcasting against h1, h2, m: e.g. (nT, nf)
         for several temperatures at once (:class:`rotorlib.paper.design.BandObjective`).
-        ``stride``: only every ``stride``-th grid speed (a lower bound of the peak, :meth:`screen`).
+        ``stride``: only every ``stride``-th grid speed (a lower bound of the peak, :meth:`screen`);
+        with ``skip``, every speed but those (the max of both peaks is the peak, bit for bit). GA may
+        then be given on those speeds already.
         ``arg``: also return the index of the peak's speed on the (strided) grid.
         """
-        arrays = self._grid_arrays(stride)
+        arrays = self._grid_arrays(stride, skip)
         GA = self.GA if GA is None else GA
-        if stride is not None:
+        if stride is not None and GA.shape[-1] == len(self.omega):
             GA = np.ascontiguousarray(GA[..., arrays[-1]])      # (fancy indexing may return another memory order)
         return self._kernel(arrays[:-1], h1, h2, m, GA, arg)
 
