@@ -361,6 +361,61 @@ class _Banded:
 
 
 # ====================================================================== the reduced (low-rank) system
+_FACTORS = {}          #: the last few factorisations of _mass_factors / _stiffness_factors, by their exact inputs
+_FACTORS_KEPT = 8
+
+
+def _factor_cache(key, compute):
+    """compute() for the inputs ``key`` (a tuple of arrays), kept for the next solve with equal inputs
+    (the speeds of one stability map share the rotor's M and G, and K_ref when the supports do not
+    depend on the spin): the same LAPACK calls on the same numbers give the same numbers."""
+    k = tuple((a.dtype.str, a.shape, a.tobytes()) for a in map(np.asarray, key))
+    if k in _FACTORS:
+        return _FACTORS[k]
+    out = compute()
+    for a in out:
+        a.setflags(write=False)
+    if len(_FACTORS) >= _FACTORS_KEPT:
+        _FACTORS.pop(next(iter(_FACTORS)))
+    _FACTORS[k] = out
+    return out
+
+
+def _cholesky_or_fail(A):
+    try:
+        return np.linalg.cholesky(A)
+    except np.linalg.LinAlgError:
+        checks.error("complex_modes needs a rotor whose mass matrix is positive definite and whose stiffness "
+                     "is positive definite once held at two nodes (a connected shaft)")
+
+
+def _unit_columns(n, dofs):
+    U = np.zeros((n, len(dofs)))
+    U[dofs, np.arange(len(dofs))] = 1.0
+    return U
+
+
+def _mass_factors(M, G, dofs):
+    """(L_M, L_M^-1 G L_M^-T, L_M^-1 U) of the rotor, U the unit columns of the support DOFs."""
+    def compute():
+        LM = _cholesky_or_fail(M)
+        Y = sla.solve_triangular(LM, G, lower=True)
+        Gh = sla.solve_triangular(LM, Y.T, lower=True).T                 # L_M^-1 G L_M^-T
+        return LM, Gh, sla.solve_triangular(LM, _unit_columns(len(M), dofs), lower=True)
+    return _factor_cache((M, G, dofs), compute)
+
+
+def _stiffness_factors(K, dofs, kref, LM):
+    """(L_K, L_M^-1 L_K, L_K^-1 U) of K_p = K + U K_ref U^T."""
+    def compute():
+        Kp = K.copy()
+        Kp[dofs, dofs] += kref
+        LK = _cholesky_or_fail(Kp)
+        X = sla.solve_triangular(LM, LK, lower=True)                     # L_M^-1 L_K
+        return LK, X, sla.solve_triangular(LK, _unit_columns(len(K), dofs), lower=True)
+    return _factor_cache((K, dofs, kref, LM), compute)
+
+
 class _Reduced:
     """Exact modal sum of the reference system P(s) and the r x r functions R(s), phase of det T_c(s)."""
 
@@ -387,19 +442,8 @@ class _Reduced:
         base = float(np.mean(kref)) if kref else float(np.max(np.abs(np.diagonal(rotor.K)))) * 1e-3
         kref += [base] * len(extra)
         self.kref = np.repeat(np.asarray(kref), 2)
-        Kp = rotor.K.copy()
-        Kp[self.dofs, self.dofs] += self.kref
-        try:
-            LK = np.linalg.cholesky(Kp)
-            LM = np.linalg.cholesky(rotor.M)
-        except np.linalg.LinAlgError:
-            LK = LM = None
-        if LK is None or LM is None:
-            checks.error("complex_modes needs a rotor whose mass matrix is positive definite and whose stiffness "
-                         "is positive definite once held at two nodes (a connected shaft)")
-        X = sla.solve_triangular(LM, LK, lower=True)                       # L_M^-1 L_K
-        Y = sla.solve_triangular(LM, rotor.G, lower=True)
-        Gh = sla.solve_triangular(LM, Y.T, lower=True).T                   # L_M^-1 G L_M^-T
+        LM, Gh, Cm = _mass_factors(rotor.M, rotor.G, self.dofs)
+        LK, X, Ck = _stiffness_factors(rotor.K, self.dofs, self.kref, LM)
         S = np.zeros((2 * n, 2 * n))
         S[:n, n:] = -X.T
         S[n:, :n] = X
@@ -415,11 +459,9 @@ class _Reduced:
         if info != 0:   # pragma: no cover - LAPACK argument error
             raise RuntimeError(f"dgehrd failed (info = {info})")
         e = np.diagonal(ht, -1).copy()
-        U = np.zeros((n, self.r))
-        U[self.dofs, np.arange(self.r)] = 1.0
         Ct = np.zeros((n2, 2 * self.r))
-        Ct[:n, :self.r] = sla.solve_triangular(LK, U, lower=True)         # a = (L_K^-1 U)^T W_top
-        Ct[n:, self.r:] = sla.solve_triangular(LM, U, lower=True)         # b^H = (L_M^-1 U)^T W_bot
+        Ct[:n, :self.r] = Ck                                               # a = (L_K^-1 U)^T W_top
+        Ct[n:, self.r:] = Cm                                               # b^H = (L_M^-1 U)^T W_bot
         Ct[1:] = dormqr("L", "T", ht[1:, :-1], tau, Ct[1:], lwork=64 * 2 * self.r)[0]     # Q^T C^T
         # J has a zero diagonal: with x = v[0::2], y = v[1::2], J v = nu v reads L y = nu x, L^T x = nu y
         # for the n x n lower bidiagonal L (diagonal e[0::2], sub-diagonal e[1::2]), so the positive

@@ -465,3 +465,15 @@ def test_eigenvalue_on_the_region_edge(side, ve_opt):
     m = complex_modes(ve_opt, 6000 * RPM, 500.0, zeta_max=z_edge)
     inside = np.sum(ref.damping_ratio <= z_edge)
     assert m.complete and m.count == len(m) == inside
+
+
+def test_factors_shared_between_speeds_change_no_bit(ve_opt):
+    """The rotor's factorisations (L_M, L_M^-1 G L_M^-T, and L_K when K_ref does not depend on the spin) are
+    kept between the solves of a stability map: a solve that finds them cached is the solve that computes
+    them, bit for bit, and the kept arrays are read-only (no solve can alter another's)."""
+    from rotorlib import stability
+    stability._FACTORS.clear()
+    first = complex_modes(ve_opt, 3000 * RPM, 300.0)           # computes the factors
+    assert stability._FACTORS and all(not a.flags.writeable for v in stability._FACTORS.values() for a in v)
+    again = complex_modes(ve_opt, 3000 * RPM, 300.0)           # finds them
+    assert np.array_equal(first.eigenvalues, again.eigenvalues) and np.array_equal(first.shapes, again.shapes)
