@@ -361,7 +361,7 @@ class _Banded:
 
 
 # ====================================================================== the reduced (low-rank) system
-_FACTORS = {}          #: the last few factorisations of _mass_factors / _stiffness_factors, by their exact inputs
+_FACTORS: dict = {}    #: the last few factorisations of _mass_factors / _stiffness_factors, by their exact inputs
 _FACTORS_KEPT = 8
 
 
