@@ -13,6 +13,7 @@ import pytest
 
 from rotorlib.optimize import hybrid_minimize
 from rotorlib.paper import design, results
+from rotorlib.paper.objective import SCREEN_STRIDE
 
 SMALL = dict(popsize=6, maxiter=25, tol=1e-4)     # a short global stage: the comparison, not the optimum
 
@@ -98,3 +99,24 @@ def test_a_bad_screen_is_named():
         hybrid_minimize(f, f.bounds, seed=3, batch=f.batch, screen=lambda X, c: X[0], **SMALL)
     with pytest.raises(TypeError, match="screen"):
         hybrid_minimize(f, f.bounds, seed=3, batch=f.batch, screen=3, **SMALL)
+
+
+def test_band_screen_edge_peaks_are_the_coarse_grid_edge_columns():
+    """The band screen's fourth stage computes the exact peaks at the band's edges first and hands them to
+    the worst-case evaluation: the coarse grid built around them is the one computed whole, bit for bit."""
+    F = design.band_objective("commercial", "Neoprene")
+    rng = np.random.default_rng(2)
+    b = F.bounds
+    X = b[:, :1] + (b[:, 1:] - b[:, :1]) * rng.random((3, 9))
+    whole = F._coarse(X)
+    edges = F._edge_peaks(X)
+    assert np.array_equal(edges, whole[:, [0, -1]])
+    assert np.array_equal(F._coarse(X, edges=edges), whole)
+    assert np.array_equal(F._worst(X, edges=edges)[0], F._worst(X)[0])
+    # ... and with the inner temperatures' strided peaks (the fourth stage's), only the other speeds computed
+    h = (X[0][:, None, None], X[1][:, None, None], X[2][:, None, None])
+    strided = F.base._peak_fast(*h, F.GA[None, 1:-1], stride=SCREEN_STRIDE)
+    rest = F.base._peak_fast(*h, F.GA[None, 1:-1], stride=SCREEN_STRIDE, skip=True)
+    assert np.all(rest <= whole[:, 1:-1]) and np.all(strided <= whole[:, 1:-1])
+    assert np.array_equal(np.maximum(strided, rest), whole[:, 1:-1])
+    assert np.array_equal(F._coarse(X, edges=edges, strided=strided), whole)

@@ -159,23 +159,59 @@ class BandObjective:
         x = self._x0[None, :] * a[:, None]
         return (mat.G0 + mat.G1 * x) / (1.0 + x) * self.base.area
 
-    def _peaks(self, X, GA, stride=None):
+    def _peaks(self, X, GA, stride=None, arg=False, skip=False):
         """Peak [m] of designs X (3, P) at the sheet moduli GA: (nT, nf) -> (P, nT), (P, nf) -> (P,)
-        (``stride``: over every stride-th grid speed only, a lower bound)."""
+        (``stride``: over every stride-th grid speed only, a lower bound; ``arg``: also the index of
+        each peak's speed on the (strided) grid)."""
         if GA.ndim == 3:                                  # (1, nT, nf): every design at every temperature
             h = (X[0][:, None, None], X[1][:, None, None], X[2][:, None, None])
         else:
             h = (X[0][:, None], X[1][:, None], X[2][:, None])
-        v = self.base._peak_fast(*h, GA, stride=stride)
-        if np.isfinite(v).all():
-            return v
+        out = self.base._peak_fast(*h, GA, stride=stride, arg=arg, skip=skip)
+        if np.isfinite(out[0] if arg else out).all():
+            return out
         checks.error("BandObjective: the peak [m] is not finite for a design (an undamped internal resonance "
                      "on a grid speed omega [rad/s]); check the design and the speed grid")
 
-    def _coarse(self, X, chunk=2):
+    def _coarse(self, X, chunk=2, edges=None, strided=None):
+        """Peak [m] of designs X (3, P) at each coarse-grid temperature, (P, nT). ``edges`` (P, 2): the
+        peaks at the band's edges T_lo, T_hi if already at hand (from :meth:`_edge_peaks`); ``strided``
+        (P, nT - 2), with ``edges``: the peaks at the other temperatures over every ``SCREEN_STRIDE``-th
+        grid speed (the screen's fourth stage), so that only the other speeds are computed. The same
+        numbers bit for bit: each (design, temperature, speed) value is computed alone, and the peak
+        over the grid is the larger of the peaks over two sets of speeds that cover it."""
+        from .objective import SCREEN_STRIDE
         out = np.empty((X.shape[1], len(self.temperatures)))
+        GA, kw = self.GA[None], {}
+        if edges is not None:
+            GA = self.GA[None, 1:-1]
+            if strided is not None:
+                kw = dict(stride=SCREEN_STRIDE, skip=True)
+                GA = self._skip_GA()
+        cols = slice(None) if edges is None else slice(1, -1)
         for a in range(0, X.shape[1], chunk):           # chunks keep the (P, nT, nf) temporaries in cache
-            out[a:a + chunk] = self._peaks(X[:, a:a + chunk], self.GA[None])
+            out[a:a + chunk, cols] = self._peaks(X[:, a:a + chunk], GA, **kw)
+        if edges is not None:
+            out[:, 0], out[:, -1] = edges[:, 0], edges[:, 1]
+            if strided is not None:
+                np.maximum(out[:, 1:-1], strided, out=out[:, 1:-1])
+        return out
+
+    def _skip_GA(self):
+        """G A [N] at the inner coarse temperatures on the speeds :meth:`_coarse` computes beside the
+        strided ones, (1, nT - 2, n) (cached)."""
+        if "_GA_skip" not in self.__dict__:
+            from .objective import SCREEN_STRIDE
+            i = self.base._grid_arrays(SCREEN_STRIDE, skip=True)[-1]
+            self._GA_skip = np.ascontiguousarray(self.GA[1:-1][:, i])[None]
+        return self._GA_skip
+
+    def _edge_peaks(self, X, chunk=6):
+        """Peak [m] of designs X (3, P) over every grid speed at the band's edges T_lo and T_hi, (P, 2)."""
+        out = np.empty((X.shape[1], 2))
+        GA = self.GA[None, [0, -1]]
+        for a in range(0, X.shape[1], chunk):
+            out[a:a + chunk] = self._peaks(X[:, a:a + chunk], GA)
         return out
 
     def _design(self, X):
@@ -215,10 +251,10 @@ class BandObjective:
         self.ncalls += X2.shape[1]
         return (float(v[0]), float(T[0])) if one else (v, T)
 
-    def _worst(self, X):
+    def _worst(self, X, edges=None, strided=None):
         Tg = self.temperatures
         n, P = len(Tg), X.shape[1]
-        Fc = self._coarse(X)                                                     # (P, nT)
+        Fc = self._coarse(X, edges=edges, strided=strided)                       # (P, nT)
         idx = np.arange(P)
         up = np.concatenate([np.ones((P, 1), bool), Fc[:, 1:] >= Fc[:, :-1]], axis=1)
         down = np.concatenate([Fc[:, :-1] >= Fc[:, 1:], np.ones((P, 1), bool)], axis=1)
@@ -298,13 +334,19 @@ class BandObjective:
 
     def screen(self, X, ceiling):
         """(values, exact) for a population X (3, P) against ceilings [m] (P,), for
-        :func:`rotorlib.optimize.hybrid_minimize`: the worst peak over the band is at least the peak at
-        either band edge (both are coarse-grid temperatures) over every
-        ``rotorlib.paper.objective.SCREEN_STRIDE``-th grid speed; where that does not exceed the ceiling,
-        the peak at each coarse-grid temperature over those speeds, and at the highest of them over
-        every grid speed around its peak, is a second (the coarse grid is part of the worst case). A
-        design whose bound exceeds its ceiling keeps that bound (``exact`` False), the others get
-        :meth:`batch`'s exact worst peak.
+        :func:`rotorlib.optimize.hybrid_minimize`. The worst peak over the band is at least the peak at
+        either band edge (both are coarse-grid temperatures), so each stage below is a lower bound, and
+        a design goes on to the next only while its bound does not exceed its ceiling:
+
+        1. the peak at both edges over every ``rotorlib.paper.objective.SCREEN_STRIDE``-th grid speed;
+        2. at both edges over every grid speed within ``SCREEN_STRIDE`` steps of those strided peaks;
+        3. at both edges over every grid speed (where a rejected trial's worst case almost always lies);
+        4. at every coarse-grid temperature over the strided speeds, and at the highest of them over
+           every grid speed around its peak (a worst case inside the band).
+
+        A design whose bound exceeds its ceiling keeps that bound (``exact`` False), the others get
+        :meth:`batch`'s exact worst peak (stage 3's edge peaks are its coarse grid's edge columns and
+        stage 4's strided peaks a part of its other columns, bit for bit, so they are not computed twice).
 
         Examples
         --------
@@ -317,26 +359,46 @@ class BandObjective:
 
         Notebook: 12_design_for_service.ipynb
         """
-        from .objective import SCREEN_STRIDE
+        from .objective import SCREEN_STRIDE as S
         X = self._design(X)
         c = np.asarray(ceiling, dtype=float).reshape(X.shape[1])
-        lb = self._peaks(X, self.GA[[0, -1]][None], stride=SCREEN_STRIDE).max(axis=1)   # (P,)
-        rest = np.flatnonzero(~(lb > c))
-        if rest.size:
-            # second stage: every coarse temperature on the strided grid, then every grid speed around
-            # the peak of the highest of them (each a peak at a coarse temperature: a lower bound)
-            Xr, f = X[:, rest], self.base
-            v, j = f._peak_fast(Xr[0][:, None, None], Xr[1][:, None, None], Xr[2][:, None, None], self.GA[None],
-                                stride=SCREEN_STRIDE, arg=True)                              # (P, nT)
-            k = np.argmax(v, axis=1)
-            i = np.arange(len(rest))
+        f = self.base
+        pe, j = self._peaks(X, self.GA[[0, -1]][None], stride=S, arg=True)        # stage 1: (P, 2) each
+        lb = pe.max(axis=1)
+        s = np.flatnonzero(~(lb > c))
+        if s.size:                                                                  # stage 2
+            n = s.size
             with np.errstate(invalid="ignore"):
-                w = f._window_peak(Xr, j[i, k] * SCREEN_STRIDE, SCREEN_STRIDE, GA=self.GA[k])
-                lb[rest] = np.maximum(lb[rest], np.maximum(v[i, k], w))
-        exact = ~(np.isfinite(lb) & (lb > c))
+                w = f._window_peak(np.concatenate([X[:, s], X[:, s]], axis=1), np.concatenate([j[s, 0], j[s, 1]]) * S,
+                                   S, GA=self.GA[np.repeat([0, -1], n)])
+                lb[s] = np.maximum(lb[s], np.maximum(w[:n], w[n:]))
+            s = s[~(lb[s] > c[s])]
+        e = self._edge_peaks(X[:, s])                                               # stage 3: (n, 2)
+        if s.size:
+            lb[s] = np.maximum(lb[s], e.max(axis=1))
+            keep = ~(lb[s] > c[s])
+            s, e = s[keep], e[keep]
+        vi = None
+        if s.size:                                    # stage 4 (the edges' strided peaks are stage 1's)
+            Xr = X[:, s]
+            vi, ji = (np.concatenate(u) for u in zip(*[        # (n, nT - 2); blocks that stay in cache
+                f._peak_fast(Xr[0][a:a + 8, None, None], Xr[1][a:a + 8, None, None], Xr[2][a:a + 8, None, None],
+                             self.GA[None, 1:-1], stride=S, arg=True) for a in range(0, s.size, 8)]))
+            v = np.concatenate([pe[s, :1], vi, pe[s, 1:]], axis=1)                 # (n, nT)
+            jt = np.concatenate([j[s, :1], ji, j[s, 1:]], axis=1)
+            k = np.argmax(v, axis=1)
+            i = np.arange(s.size)
+            with np.errstate(invalid="ignore"):
+                w = f._window_peak(Xr, jt[i, k] * S, S, GA=self.GA[k])
+                lb[s] = np.maximum(lb[s], np.maximum(v[i, k], w))
+            keep = ~(lb[s] > c[s])
+            s, e, vi = s[keep], e[keep], vi[keep]
+        exact = np.zeros(X.shape[1], bool)
+        exact[s] = True
         v = lb.copy()
-        if exact.any():
-            v[exact] = self.batch(X[:, exact])
+        if s.size:
+            v[s] = self._worst(X[:, s], edges=e, strided=vi)[0]
+            self.ncalls += s.size
         return v, exact
 
 
