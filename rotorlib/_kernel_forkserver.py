@@ -64,13 +64,14 @@ OFF = "ROTORLIB_TEST_KERNEL_FORK"
 #: set by rotorlib._pytest_startup once pytest has collected: False when no process will start two kernels
 ENABLED = True
 PRELUDE_VARIABLE = "ROTORLIB_TEST_KERNEL_PRELUDE"   #: how the server gets the test profile's pre-import lines
+PRELOAD_VARIABLE = "ROTORLIB_TEST_KERNEL_PRELOAD"   #: and what it imports (comma-separated; :data:`PRELOAD`)
 
 
 def _comparable(env):
     """``env`` without what differs from one kernel launch to the next (jupyter_client's ``JPY_*``, pytest's
     ``PYTEST_CURRENT_TEST``) and without the server's own variable: no preloaded module reads those."""
     return {k: v for k, v in env.items()
-            if not k.startswith("JPY_") and k not in ("PYTEST_CURRENT_TEST", PRELUDE_VARIABLE)}
+            if not k.startswith("JPY_") and k not in ("PYTEST_CURRENT_TEST", PRELUDE_VARIABLE, PRELOAD_VARIABLE)}
 
 
 def _is_kernel_command(cmd):
@@ -86,16 +87,16 @@ def _same_folder(path):
         return False
 
 
-def _preload(prelude):
-    """Import :data:`PRELOAD` as a kernel would have them: after the test profile's prelude and with ipykernel's
-    MPLBACKEND, in an environment that the kernels' own start-up repeats."""
+def _preload(prelude, modules):
+    """Import ``modules`` (:data:`PRELOAD`) as a kernel would have them: after the test profile's prelude and with
+    ipykernel's MPLBACKEND, in an environment that the kernels' own start-up repeats."""
     if prelude:
         exec(prelude, {})                       # the test profile's pre-import lines (rotorlib._pytest_startup)
     os.environ.setdefault("MPLBACKEND", INLINE_BACKEND)
     if any(os.environ.get(v) != "1" for v in THREAD_VARIABLES):
         return "the BLAS thread count is not 1"
     import importlib
-    for name in PRELOAD:
+    for name in modules:
         importlib.import_module(name)
     if any(name in sys.modules for name in NOT_PRELOADED):
         return "an import brought in " + ", ".join(n for n in NOT_PRELOADED if n in sys.modules)
@@ -147,8 +148,9 @@ def serve(fd):
     sock = socket.socket(fileno=fd)
     reader = sock.makefile("r", encoding="utf-8")
     prelude = os.environ.pop(PRELUDE_VARIABLE, "")
+    modules = [m for m in os.environ.pop(PRELOAD_VARIABLE, ",".join(PRELOAD)).split(",") if m]
     base = dict(os.environ)
-    refused = _preload(prelude)
+    refused = _preload(prelude, modules)
     codes = {}
 
     def reap():
@@ -233,9 +235,9 @@ class ForkedKernel:
 class ForkServer:
     """The fork server of this process (started by :func:`launch_kernel` on the first kernel it can fork)."""
 
-    def __init__(self, env, cwd, prelude=""):
+    def __init__(self, env, cwd, prelude="", preload=PRELOAD):
         mine, theirs = socket.socketpair()
-        env = dict(env, **{PRELUDE_VARIABLE: prelude})
+        env = dict(env, **{PRELUDE_VARIABLE: prelude, PRELOAD_VARIABLE: ",".join(preload)})
         self.process = subprocess.Popen([sys.executable, "-m", "rotorlib._kernel_forkserver", str(theirs.fileno())],
                                         pass_fds=[theirs.fileno()], env=env, cwd=cwd, stdin=subprocess.DEVNULL)
         theirs.close()
@@ -295,7 +297,7 @@ def _server(env, cwd):
         from rotorlib._pytest_startup import KERNEL_PRELUDE, PROFILE_MARK
         prelude = KERNEL_PRELUDE if env.get("IPYTHONDIR") and env.get("IPYTHONDIR") == env.get(PROFILE_MARK) else ""
         try:
-            _SERVERS[cwd] = ForkServer(_comparable(env), cwd, prelude)
+            _SERVERS[cwd] = ForkServer(_comparable(env), cwd, prelude, PRELOAD)
         except (OSError, ValueError):
             _SERVERS[cwd] = None
         else:

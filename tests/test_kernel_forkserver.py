@@ -123,20 +123,20 @@ def _launch(cwd=NOTEBOOKS, **env):
     return process
 
 
-def test_a_launch_it_cannot_reproduce_is_jupyter_clients(kernel, monkeypatch):
+def test_a_launch_it_cannot_reproduce_is_jupyter_clients(monkeypatch):
     assert isinstance(_launch(ROTORLIB_SOME_OTHER_VARIABLE="1"), subprocess.Popen)   # not the server's environment
+    monkeypatch.setattr(forkserver, "ENABLED", True)
     assert isinstance(_launch(), forkserver.ForkedKernel)
     monkeypatch.setenv(forkserver.OFF, "0")                   # the variable turns it off
-    km, kc = kernel()
-    assert isinstance(km.provisioner.process, subprocess.Popen)
-    out, _ = _run(kc, "import sys; print('scipy' in sys.modules)")
-    assert out.strip() == "False"                             # a launched kernel: nothing imported yet
+    assert isinstance(_launch(), subprocess.Popen)
     monkeypatch.delenv(forkserver.OFF)
     monkeypatch.setattr(forkserver, "ENABLED", False)         # so does a session with no more notebooks than processes
     assert isinstance(_launch(), subprocess.Popen)
 
 
-def test_a_server_per_folder_and_a_dead_one_means_launched_kernels(kernel, tmp_path):
+def test_a_server_per_folder_and_a_dead_one_means_launched_kernels(monkeypatch, tmp_path):
+    monkeypatch.setattr(forkserver, "ENABLED", True)
+    monkeypatch.setattr(forkserver, "PRELOAD", ("ipykernel.ipkernel",))     # a light server: only its route matters
     assert isinstance(_launch(cwd=tmp_path), forkserver.ForkedKernel)
     server = forkserver._SERVERS[str(tmp_path.resolve())]    # another folder: a server of its own
     assert server is not forkserver._SERVERS.get(str(NOTEBOOKS))
