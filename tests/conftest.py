@@ -256,6 +256,11 @@ SLOW_TESTS = frozenset({
     "test_ross.py::test_ross_round_trip_is_exact",
     "test_ross.py::test_unrepresentable_elements_are_named",
     "test_ross.py::test_to_ross_bad_input",
+    # they start kernels and fork servers (a server imports what every notebook needs, ~3 CPU-s)
+    "test_kernel_forkserver.py::test_a_forked_kernel_is_a_fresh_kernel_of_the_test_profile",
+    "test_kernel_forkserver.py::test_siblings_are_independent_and_stop_as_jupyter_client_stops_them",
+    "test_kernel_forkserver.py::test_a_launch_it_cannot_reproduce_is_jupyter_clients",
+    "test_kernel_forkserver.py::test_a_server_per_folder_and_a_dead_one_means_launched_kernels",
 })
 
 
