@@ -311,16 +311,15 @@ def launch_kernel(cmd, stdin=None, stdout=None, stderr=None, env=None, independe
     server where that gives the same kernel (see the module's docstring), else launching it as jupyter_client does.
     Installed into ``jupyter_client.provisioning.local_provisioner`` by :func:`install`."""
     from jupyter_client.launcher import launch_kernel as launch
-    cwd = os.path.realpath(os.fspath(cwd) if cwd is not None else os.getcwd())
-    if (not ENABLED or os.environ.get(OFF, "1") == "0" or os.name != "posix" or independent or kw
-            or (stdin, stdout, stderr) != (None, None, None) or not _is_kernel_command(cmd)):
-        return launch(cmd, stdin=stdin, stdout=stdout, stderr=stderr, env=env, independent=independent, cwd=cwd, **kw)
-    env = dict(os.environ if env is None else env, JPY_PARENT_PID=str(os.getpid()))
-    server = _server(env, cwd)
-    if server is not None and server.why_not is None:
-        kernel = server.fork(cmd, env, cwd)
+    if (ENABLED and os.environ.get(OFF, "1") != "0" and os.name == "posix" and not independent and not kw
+            and (stdin, stdout, stderr) == (None, None, None) and _is_kernel_command(cmd)):
+        folder = os.path.realpath(os.fspath(cwd) if cwd is not None else os.getcwd())
+        forked_env = dict(os.environ if env is None else env, JPY_PARENT_PID=str(os.getpid()))
+        server = _server(forked_env, folder)
+        kernel = server.fork(cmd, forked_env, folder) if server is not None and server.why_not is None else None
         if kernel is not None:
             return kernel
+    # as jupyter_client launches it (the arguments untouched)
     return launch(cmd, stdin=stdin, stdout=stdout, stderr=stderr, env=env, independent=independent, cwd=cwd, **kw)
 
 
