@@ -2,9 +2,16 @@
 
 Loaded by ``-p`` before the plugins of the environment, in every pytest process (the controller, each xdist
 worker, the suite's own pytest subprocesses); nothing else in rotorlib imports it (the kernel fork server reads
-its :data:`KERNEL_PRELUDE`). It does four things,
+its :data:`KERNEL_PRELUDE`). It does five things,
 each for the tests only (``tests/test_tiers.py`` checks them):
 
+* It lets the run write Python's bytecode caches (``__pycache__``, git-ignored) where ``PYTHONDONTWRITEBYTECODE``
+  forbids them -- as on the reference machine, whose environment sets it: every process of a run (two xdist
+  workers, their kernels' fork servers, JupyterLab's, voila's and the book's kernels, the suite's pytest
+  subprocesses) would otherwise compile rotorlib's sources again, and pytest's assertion rewriting of the test
+  modules, ~1.7 CPU-s per worker before its first test. Only the pytest processes write them; the variable stays
+  as the run found it, so the kernels and servers they start only read them. ``ROTORLIB_TEST_WRITE_BYTECODE=0``
+  keeps the environment's choice.
 * It defers one third-party cost until it is needed: ``rfc3987_syntax`` compiles its Lark grammar when it is
   imported, about 1.5 CPU-s, and nbmake imports nbformat -> jsonschema -> rfc3987_syntax in every pytest
   process; the stand-in of :mod:`rotorlib._iri_stand_in` imports the real module on its first call, so
@@ -35,10 +42,16 @@ each for the tests only (``tests/test_tiers.py`` checks them):
 import atexit
 import os
 import shutil
+import sys
 import tempfile
 
-from rotorlib import _kernel_forkserver as forkserver
-from rotorlib._iri_stand_in import install
+WRITE_BYTECODE = "ROTORLIB_TEST_WRITE_BYTECODE"   #: "0": keep the environment's PYTHONDONTWRITEBYTECODE
+ENVIRONMENT_DONT_WRITE_BYTECODE = os.environ.get("PYTHONDONTWRITEBYTECODE")   #: as the run found it (left so)
+if os.environ.get(WRITE_BYTECODE, "1") != "0":
+    sys.dont_write_bytecode = False       # before the imports below (rotorlib/__init__.py imports only numpy)
+
+from rotorlib import _kernel_forkserver as forkserver  # noqa: E402 - after the bytecode switch
+from rotorlib._iri_stand_in import install  # noqa: E402
 
 #: the test kernels' ``ipython_kernel_config.py`` (read by ipykernel's IPKernelApp only, not by IPython's shell)
 #: the lines of the test kernels' profile that must run before ipykernel and NumPy are imported (the kernel fork

@@ -333,6 +333,14 @@ def test_the_startup_plugin_defers_the_iri_grammar():
     assert "stand-in" in (sys.modules["rfc3987_syntax"].__doc__ or "")
 
 
+def test_the_startup_plugin_lets_the_run_write_bytecode():
+    """In this pytest process Python writes bytecode caches, whatever PYTHONDONTWRITEBYTECODE says (the reference
+    machine sets it), and the variable itself is the one the run was started with (the kernels only read them)."""
+    from rotorlib import _pytest_startup as startup
+    assert sys.dont_write_bytecode is (os.environ.get(startup.WRITE_BYTECODE, "1") == "0")
+    assert os.environ.get("PYTHONDONTWRITEBYTECODE") == startup.ENVIRONMENT_DONT_WRITE_BYTECODE
+
+
 def test_the_startup_plugin_sets_up_the_test_kernels():
     """In this pytest process (and so in every kernel it starts): IPYTHONDIR is the plugin's test profile, whose kernel
     config is the plugin's, and nbclient stops nbmake's kernels at once. (That a kernel reads the profile is checked by
