@@ -110,6 +110,11 @@ def test_siblings_are_independent_and_stop_as_jupyter_client_stops_them(kernel):
     with pytest.raises(ProcessLookupError):
         os.kill(p1.pid, 0)                                    # gone and reaped, no zombie
     km2.shutdown_wait_time = 60.0     # jupyter_client's grace before SIGTERM (half of it) is 2.5 s: short on a busy machine
+    # ipykernel (7.4) races on a shutdown request, launched or forked alike: its control thread flushes the kernel's
+    # output after the reply while the main thread's exit function (IPKernelApp.close) stops the IOPub thread that
+    # flush waits for -- in ~1 of 6 shutdowns on a loaded machine, which then wait out the flush's 10 s timeout
+    # (posit-dev/positron#7142 reports the same hang); a 1 s timeout bounds that wait without changing the exit
+    _run(kc2, "import sys\nsys.stdout.flush_timeout = sys.stderr.flush_timeout = 1.0")
     km2.shutdown_kernel()                                     # the graceful way: a shutdown request, a clean exit
     assert p2.wait(timeout=10) == 0
 
