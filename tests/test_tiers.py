@@ -116,7 +116,7 @@ def _make_nbdir(path):
     (path / "notebooks").mkdir()
     shutil.copy(ROOT / "notebooks" / "conftest.py", path / "notebooks" / "conftest.py")
     _notebook(path / "notebooks" / "quick.ipynb", [None])              # one cell: _PROFILE_CHECK
-    _notebook(path / "notebooks" / "stalls.ipynb", [3.5, 3.5, 3.5])   # each cell < 10 s, total > 10 s
+    _notebook(path / "notebooks" / "stalls.ipynb", [2.2, 2.2, 2.2])   # each cell < 6 s, total > 6 s
     return path
 
 
@@ -127,14 +127,14 @@ GUARD = "test_timeout_guard_fails_a_slow_notebook_under_xdist"
 def guard_run(request, tmp_path_factory):
     """The timeout guard's pytest run, started when this module's first test starts (this module is one xdist
     group, so its tests run in file order on one worker) and read by the guard's test, the module's last: the
-    subprocess spends most of its ~15 s in the stalling notebook's sleeps, which the other tests here overlap
+    subprocess spends most of its ~11 s in the stalling notebook's sleeps, which the other tests here overlap
     instead of leaving a core idle. Not started when the guard's test is not selected (e.g. `-m "not slow"`)."""
     if importlib.util.find_spec("xdist") is None or not any(
             i.name == GUARD for i in request.session.items):
         yield None
         return
     d = _make_nbdir(tmp_path_factory.mktemp("guard"))
-    p = subprocess.Popen(_pytest_cmd(d, "-n", "2", "--nbmake-timeout=10"), cwd=d, env=_env(),
+    p = subprocess.Popen(_pytest_cmd(d, "-n", "2", "--nbmake-timeout=6"), cwd=d, env=_env(),
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     yield p
     if p.poll() is None:
@@ -369,8 +369,8 @@ def test_the_deferred_iri_formats_check_as_before(collections):
 def test_timeout_guard_fails_a_slow_notebook_under_xdist(guard_run):
     pytest.importorskip("xdist")
     # the quick notebook (a kernel start and one cell, _PROFILE_CHECK, ~1.5 s idle) must pass even on a loaded machine:
-    # 10 s leaves room for a kernel start several times slower than idle; the slow one's cells (3.5 s each) are
-    # each well inside it, their total (10.5 s, plus its kernel start) is not
+    # 6 s leaves room for a kernel start four times slower than idle; the slow one's cells (2.2 s each) are each well
+    # inside it, their total (6.6 s, plus its kernel start) is not
     assert guard_run is not None
     out, _ = guard_run.communicate(timeout=240)
     assert guard_run.returncode == 1, out
