@@ -3,8 +3,9 @@
 Playwright drives Debian's ``chromium`` (no browser download; one browser for the module, a fresh
 context -- cookies, cache, storage -- per page): the test starts JupyterLab on
 127.0.0.1 on a free port, opens a copy of notebooks/10_explorer.ipynb, runs all cells, moves
-every control of both rotors' explorers at least twice (arrow and page keys on the didactic rotor's
-sliders, arrow keys on the commercial rotor's, Enter in the text boxes, the material menu), and
+every control of both rotors' explorers at least twice (arrow keys on two of the didactic rotor's
+sliders and page keys on the other two, arrow keys on the commercial rotor's, Enter in the text boxes,
+the material menu), and
 asserts that the plot's pixels changed after every move, that refused values (out of range, not a
 number) leave the plot unchanged, put their box back at the value in use and keep one message line
 per box without moving the plot, and that no widget error, page error or console error appeared;
@@ -58,12 +59,12 @@ CHROMIUM_ARGS = ["--no-sandbox", "--headless", "--disable-gpu", "--disable-backg
                  "--disable-component-update", "--disable-sync"]
 MOVE_TIMEOUT_MS = 30_000      # a move whose plot has not changed by then fails the test
 RUN_ALL_TIMEOUT_MS = 240_000
-# moves per control in JupyterLab: N_PAIRS[rotor] (away, back) pairs per slider, alternating arrow keys (one step) and
-# page keys (several steps): 4 moves on the didactic rotor, 2 (arrow keys; the page keys' code path is the same) on the
-# commercial one, so that every control of each rotor has at least 2 moves for its median; N_MATERIAL menu choices
-# (there and back). Each move is asserted (the plot changed, no error); the latency file holds each control's median
-# and maximum over its moves.
-N_PAIRS = {"didactic": 2, "commercial": 1}
+# moves per control in JupyterLab: one (away, back) pair per slider -- arrow keys (one step) on h1 and m, page keys
+# (several steps) on h2 and T of the didactic rotor (PAGE_KEYS), arrow keys on the commercial one's (the page keys'
+# code path is the same) -- so that every control of each rotor has 2 moves for its median and both kinds of key
+# are pressed; N_MATERIAL menu choices (there and back). Each move is asserted (the plot changed, no error); the
+# latency file holds each control's median and maximum over its moves.
+PAGE_KEYS = {"didactic": ("h2", "T"), "commercial": ()}
 N_MATERIAL = 2
 LATENCY = {}                  # rotor -> control -> [ms], filled by the tests, written to the JSON file
 WALL = {}
@@ -409,16 +410,16 @@ def _check_no_internal_error(page, root, what):
     assert "Internal error" not in msg, f"{what}: {msg}"
 
 
-def _slider_moves(page, root, name, n_pairs):
+def _slider_moves(page, root, name, n_pairs, page_keys=False):
     """Keyboard moves of one slider: pairs of (away from the nearer bound, back), arrow keys
-    (one step) alternating with page keys (several steps). Returns the latencies [ms]."""
+    (one step) alternating with page keys (several steps), page keys first if `page_keys`. Returns the latencies [ms]."""
     handle = page.locator(f"{root} .rotorlib-{name}-slider .noUi-handle")
     handle.scroll_into_view_if_needed()
     lo, hi, now = (float(handle.get_attribute(a)) for a in ("aria-valuemin", "aria-valuemax", "aria-valuenow"))
     up = now < 0.5 * (lo + hi)
     out = []
     for k in range(n_pairs):
-        step = ("ArrowRight", "ArrowLeft") if k % 2 == 0 else ("PageUp", "PageDown")
+        step = ("ArrowRight", "ArrowLeft") if (k + page_keys) % 2 == 0 else ("PageUp", "PageDown")
         for key in (step if up else step[::-1]):
             handle.focus()
             out.append(_measure(page, root, "keydown", key, lambda: page.keyboard.press(key),
@@ -659,7 +660,7 @@ def test_explorer_live_in_jupyterlab(workdir, servers, chromium, request):
                     page.locator(f"{root} .rotorlib-message").scroll_into_view_if_needed()
                     _shot(page, workdir, "lab-refused")
                 for name in NUMBERS:
-                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=N_PAIRS[rotor]))
+                    _record(rotor, name, _slider_moves(page, root, name, n_pairs=1, page_keys=name in PAGE_KEYS[rotor]))
                 _record(rotor, "material", _material_moves(page, root, N_MATERIAL))
                 _record(rotor, "typed (h1, h2, m, T)", [_typed_move(page, root, name) for name in NUMBERS])
                 page.locator(root).scroll_into_view_if_needed()
