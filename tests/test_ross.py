@@ -75,8 +75,9 @@ def _compare(system, probe, speeds_rpm, **kw):
 
 @needs_ross
 def test_didactic_ve_optimum_unbalance_response(rs):
-    from rotorlib.paper import cases, results
-    system = cases.system("didactic", "ve", design=tuple(results.optimum("didactic").x))
+    from rotorlib.paper import cases, stored
+    # the paper-style optimum (results.optimum's, from data/stored_results.json: tests/test_stored_results.py)
+    system = cases.system("didactic", "ve", design=tuple(stored.optimum("didactic").x))
     speeds = np.linspace(60.0, 6000.0, 100)
     err = _compare(system, cases.probe("didactic"), speeds)
     assert np.all(err <= 2e-3), err           # measured ~9e-5 (u and w)
@@ -95,8 +96,9 @@ def test_commercial_journal_unbalance_response(rs):
 @needs_ross
 def test_round_trip_keeps_the_ve_chain(rs):
     """to_ross then from_ross: the VE support comes back as a two-mass n_link chain with the same response."""
-    from rotorlib.paper import cases, results
-    system = cases.system("didactic", "ve", design=tuple(results.optimum("didactic").x))
+    from rotorlib.paper import cases, stored
+    # the paper-style optimum (results.optimum's, from data/stored_results.json: tests/test_stored_results.py)
+    system = cases.system("didactic", "ve", design=tuple(stored.optimum("didactic").x))
     w = rpm_to_rad_s(np.linspace(100.0, 6000.0, 30))
     probe = cases.probe("didactic")
     rr = bridge.to_ross(system, w)
