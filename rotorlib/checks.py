@@ -490,6 +490,16 @@ def callable_(name: str, value: T) -> T:
 
 
 # ====================================================================== files
+def csv_file(path: str | Path, name: str = "path") -> Path:
+    """``path`` as a Path, checked to name an existing file (what :func:`csv_table` checks first)."""
+    if not isinstance(path, (str, Path)) and not hasattr(path, "__fspath__"):
+        fail(name, None, "be a path to a CSV file", type(path).__name__, kind=InputTypeError)
+    p = Path(path)
+    if not p.is_file():
+        fail(name, None, "be an existing CSV file", repr(str(p)))
+    return p
+
+
 def csv_table(path: str | Path, columns: Sequence[str], name: str = "path", key: str | None = None,
               numeric: Sequence[str] = ()) -> Any:
     """Read a CSV data table with pandas and check it: the file exists, it has the ``columns``,
@@ -497,11 +507,7 @@ def csv_table(path: str | Path, columns: Sequence[str], name: str = "path", key:
     Returns the DataFrame."""
     import pandas as pd
 
-    if not isinstance(path, (str, Path)) and not hasattr(path, "__fspath__"):
-        fail(name, None, "be a path to a CSV file", type(path).__name__, kind=InputTypeError)
-    p = Path(path)
-    if not p.is_file():
-        fail(name, None, "be an existing CSV file", repr(str(p)))
+    p = csv_file(path, name)
     try:
         # key column as text: a numeric name ("123") stays the string "123", not a NumPy integer
         df = pd.read_csv(p, dtype={key: str} if key is not None else None)

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import checks
+from . import _filecache, checks
 from .checks import ComplexOrArray, FloatOrArray
 from .units import MPA
 
@@ -293,6 +293,12 @@ def load_table4(path: str | Path | None = None) -> dict[str, "FractionalMaterial
     Notebook: 01_viscoelastic_material.ipynb
     """
     path = DATA_DIR / "table4_vem.csv" if path is None else path
+    checks.csv_file(path)
+    # parsed once per content of the file (rotorlib/_filecache.py); the materials are frozen, the dict a fresh copy
+    return dict(_filecache.parsed(path, lambda _: _read_table4(path), "table4"))
+
+
+def _read_table4(path):
     df = checks.csv_table(path, TABLE4_COLUMNS, key="material", numeric=TABLE4_COLUMNS[1:])
     out = {}
     for _, r in df.iterrows():

@@ -31,7 +31,7 @@ import math
 
 import numpy as np
 
-from .. import checks
+from .. import _filecache, checks
 from ..viscoelastic import DATA_DIR
 
 def _store_dir():
@@ -245,6 +245,15 @@ def _read():
         return {}
 
 
+def _read_kept():
+    """:func:`_read`, parsed once per content of the file (rotorlib/_filecache.py) and shared: read only (get decodes
+    new objects from it)."""
+    try:
+        return _filecache.parsed(STORE_FILE, json.loads, "stored_results")
+    except (OSError, ValueError):
+        return {}
+
+
 def get(name):
     """The stored value of entry ``name`` if its fingerprint matches the inputs, else computed now.
 
@@ -270,7 +279,7 @@ def get(name):
     entries = _entries()
     if name not in entries:
         checks.error(f"name must be one of the stored entries {sorted(entries)}; got {name!r}")
-    item = _read().get(name)
+    item = _read_kept().get(name)
     if item is not None and item.get("fingerprint") == fingerprint(name):
         return _decode(item["value"])
     return entries[name][0]()
