@@ -203,16 +203,22 @@ def calls(entry, n):
     The first is the valid base call; each other replaces one parameter (four in five) or two by a value drawn
     from :func:`mutations` of its valid value or, for a float half the time, by a random rescaling
     (x 10^U(-8, 8), a third of them negated). Deterministic: ``random.Random(entry.name)``.
+
+    The replacements of a parameter are listed once per call of this function and a draw picks one by index; a call
+    that is kept gets fresh copies (a new :func:`mutations` list), so no two calls share a mutable argument. (A new
+    list for every draw, most of them duplicates that are dropped, took ~0.3 s of the sweep's set-up; the calls are
+    the same, draw for draw.)
     """
     rng = random.Random(entry.name)
     names = sorted(entry.base)
     out, seen = [((), dict(entry.base), "valid")], {()}
     if not names:
         return out
+    options = {}                                  # parameter -> its replacements, listed once (for the draws)
     for _ in range(20 * n):                       # distinct draws; a small entry may have fewer than n
         if len(out) >= n:
             break
-        kw, replaced, families = dict(entry.base), [], []
+        kw, replaced, families, picked = dict(entry.base), [], [], {}
         for _ in range(1 if rng.randrange(5) else 2):
             p = rng.choice(names)
             v = entry.base[p]
@@ -220,16 +226,21 @@ def calls(entry, n):
                 e, sign = rng.uniform(-8.0, 8.0), rng.choice([1.0, 1.0, -1.0])
                 kw[p] = float(v) * 10.0 ** e * sign
                 families.append("rescaled")
+                picked.pop(p, None)
             else:
-                options = mutations(v)
-                i = rng.randrange(len(options))
-                family, kw[p] = options[i]
+                if p not in options:
+                    options[p] = mutations(v)
+                i = rng.randrange(len(options[p]))
+                family, kw[p] = options[p][i]
                 families.append(family)
+                picked[p] = i
             replaced.append(p)
         key = tuple(sorted((p, _key(kw[p])) for p in set(replaced)))
         if key in seen:
             continue
         seen.add(key)
+        for p, i in picked.items():               # the kept call's own copies
+            kw[p] = mutations(entry.base[p])[i][1]
         out.append((tuple(replaced), kw, families[0] if len(families) == 1 else "two replaced at once"))
     return out
 
