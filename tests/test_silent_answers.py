@@ -77,7 +77,8 @@ def test_orbit_overflow_and_semi_major_shape():
     raises(lambda: orbit(1.5e308, 1.5e308), r"u, w \[m\] must be small enough")
     raises(lambda: design.orbit_semi_major(np.ones(3)), r"d \[m\] must have a last axis of 2")
     d = np.array([1e-5 + 2e-5j, -3e-5j])
-    ref = max(np.hypot(np.real(d[0] * np.exp(1j * t)), np.real(d[1] * np.exp(1j * t))) for t in np.linspace(0, 2 * np.pi, 20001))
+    e = np.exp(1j * np.linspace(0, 2 * np.pi, 20001))       # the orbit sampled at 20001 phases, as arrays
+    ref = float(np.max(np.hypot(np.real(d[0] * e), np.real(d[1] * e))))
     assert float(design.orbit_semi_major(d)) == pytest.approx(ref, rel=1e-6)    # against sampling the orbit
 
 
