@@ -56,7 +56,9 @@ def _sdof_runup(zeta, eta, r0, r1):
     """Classical SDOF run-up, non-dimensional: z'' + 2 zeta z' + z = (W^2 - i eta) e^{i th}, W = r0 + eta tau,
     from its steady state at W = r0. Returns (peak |z|, W at the peak). (Real and imaginary parts written out,
     (W^2 - i eta) e^{i th} = W^2 cos th + eta sin th + i (W^2 sin th - eta cos th): the same ODE as in complex
-    arithmetic, the same steps, about half the time per evaluation.)"""
+    arithmetic, the same steps, about half the time per evaluation.) The steps are DOP853's own at rtol 1e-10 (no
+    max_step: a cap of 0.2 forced 2503 steps where the error control takes 1501, and moved the peak by 7e-11 of it
+    on the three runs of this file)."""
     cos, sin = math.cos, math.sin
 
     def f(tau, y):
@@ -69,7 +71,7 @@ def _sdof_runup(zeta, eta, r0, r1):
     v0 = 1j * r0 * z0
     T = (r1 - r0) / eta
     sol = solve_ivp(f, (0, T), [z0.real, z0.imag, v0.real, v0.imag], method="DOP853", rtol=1e-10, atol=1e-12,
-                    dense_output=True, max_step=0.2)
+                    dense_output=True)
     tau = np.linspace(0, T, 20001)
     y = sol.sol(tau)
     amp = np.hypot(y[0], y[1])
