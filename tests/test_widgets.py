@@ -378,15 +378,32 @@ def test_dashboard_command_and_notebook():
     assert guide.startswith("# ") and "Sliders" in guide and "10_explorer" in guide
 
 
+def _voila_paths():
+    """voila's own ``voila/paths.py`` (the template search of the installed voila), loaded from its file without
+    running ``voila/__init__.py``, which imports voila's server extension and with it jupyter_server: ~0.25 CPU-s
+    in a test process, for a module that needs only nbconvert and jupyter_core. (If the file ever needs its
+    package, the plain import is used.)"""
+    import importlib.util
+    spec = importlib.util.find_spec("voila")
+    try:
+        file = pathlib.Path(spec.submodule_search_locations[0]) / "paths.py"
+        mod_spec = importlib.util.spec_from_file_location("_voila_paths_for_tests", file)
+        mod = importlib.util.module_from_spec(mod_spec)
+        mod_spec.loader.exec_module(mod)
+        return mod
+    except ImportError:
+        import voila.paths
+        return voila.paths
+
+
 def test_dashboard_template_removes_every_cdn_link_of_voilas_lab_template():
     """The template's replace filters must match voila's installed lab template text exactly (else
     they silently remove nothing): every external stylesheet link of that block is one of them."""
     import re
-    import voila.paths
     from rotorlib.paper import dashboard
     ours = (dashboard.JUPYTER_DIR / "voila" / "templates" / "rotorlib" / "index.html.j2").read_text()
     removed = re.findall(r"replace\('(<link [^']+>)', ''\)", ours)
-    paths = voila.paths.collect_template_paths(["voila", "nbconvert"], "lab")
+    paths = _voila_paths().collect_template_paths(["voila", "nbconvert"], "lab")
     candidates = [pathlib.Path(p) / "index.html.j2" for p in paths]
     lab = next(c for c in candidates if c.is_file() and "fontawesome" in c.read_text())
     links = re.findall(r"<link [^>]*https?://[^>]*>", lab.read_text())
