@@ -386,6 +386,8 @@ def _voila_paths():
     import importlib.util
     spec = importlib.util.find_spec("voila")
     try:
+        if spec is None or not spec.submodule_search_locations:
+            raise ImportError("voila is not installed")          # the plain import below says so
         file = pathlib.Path(spec.submodule_search_locations[0]) / "paths.py"
         mod_spec = importlib.util.spec_from_file_location("_voila_paths_for_tests", file)
         mod = importlib.util.module_from_spec(mod_spec)
