@@ -16,6 +16,7 @@ from ..optimize import SEED, OptimizationResult, hybrid_minimize  # SEED: every 
 from ..response import LowRankGEP, Response, response_direct, transmissibility
 from ..units import rad_s_to_rpm
 from . import cases
+from . import kinds as _kinds
 from .objective import REFERENCE_STIFFNESS, AreaObjective, SupportObjective
 
 SAG_LIMIT = cases.assumption("common", "sag_limit")  #: m, constrained optimum (data/assumptions.csv)
@@ -177,18 +178,48 @@ def _solver(case):
                       reference_stiffness=REFERENCE_STIFFNESS[case])
 
 
+_RESPONSES: dict = {}   #: the last few results of case_response, by (case, kind, its builder, design)
+_RESPONSES_KEPT = 8
+
+
+def _response_key(case, kind, design):
+    """The cache key of :func:`case_response`, or None (inputs that are not a plain case, a registered
+    kind and None or three real numbers are computed, and their errors raised, without the cache).
+    The kind's builder is part of the key: a kind unregistered and registered anew is not confused."""
+    k = _kinds.REGISTRY.get(kind) if isinstance(kind, str) else None
+    if not isinstance(case, str) or case not in cases.CASES or k is None:
+        return None
+    if design is None:
+        return case, kind, k.build, None
+    d = np.asarray(design)
+    if d.shape != (3,) or d.dtype.kind not in "iuf":
+        return None
+    return case, kind, k.build, tuple(float(v) for v in d)
+
+
 def case_response(case, kind, design=None):
     """Unbalance response of a paper case on its speed grid, all rotor DOFs.
 
     Returns (system, Response with q of shape (nf, n)). Isotropic supports use the exact
     low-rank GEP; the journal bearing (cross-coupled) uses the same solver's general path.
+    The last few results are kept (the summary asks for the probe response and the
+    transmissibility of the same case): the same objects are returned again, their ``q`` read-only.
 
     Notebooks: 08_optimization.ipynb, 09_commercial_rotor.ipynb
     """
     if kind == "ve" and design is None:
         design = tuple(optimum(case).x)
+    key = _response_key(case, kind, design)
+    if key is not None and key in _RESPONSES:
+        return _RESPONSES[key]
     s = cases.system(case, kind, design=design)
-    return s, _solver(case).response(s)
+    out = (s, _solver(case).response(s))
+    if key is not None:
+        out[1].q.setflags(write=False)
+        if len(_RESPONSES) >= _RESPONSES_KEPT:
+            _RESPONSES.pop(next(iter(_RESPONSES)))
+        _RESPONSES[key] = out
+    return out
 
 
 def probe_response(case, kind, design=None):
