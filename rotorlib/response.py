@@ -546,6 +546,33 @@ class ForwardCoefficients(NamedTuple):
 
 
 LOWRANK_MAX_BYTES = 2 * 2 ** 30   #: most memory [bytes] a LowRankGEP set-up may allocate (2 GiB)
+_SOLVES: list = []    #: the last few primary solves of LowRankGEP set-ups: (K_p, Mhat, omega, rhs, X), read-only
+_SOLVES_KEPT = 2
+
+
+def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
+    """a and b hold the same numbers bit for bit (shape, dtype and every byte; -0.0 differs from 0.0)."""
+    return a.shape == b.shape and a.dtype == b.dtype and \
+        np.array_equal(np.ascontiguousarray(a).view(np.uint8), np.ascontiguousarray(b).view(np.uint8))
+
+
+def _primary_solve(primary: "PrimarySystem", omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """``primary.solve(omega, rhs)``, kept for the next LowRankGEP set-up with the same inputs bit for bit
+    (an objective's solver on the probe and the response solver on every DOF share the primary system, the
+    grid and the right-hand sides: the same banded solves on the same numbers give the same numbers)."""
+    if type(primary).solve is not PrimarySystem.solve:      # another solve: not this cache's business
+        return primary.solve(omega, rhs)
+    for K, Mhat, w, b, X in _SOLVES:
+        if _same_bits(w, omega) and _same_bits(K, primary.K) and _same_bits(Mhat, primary.Mhat) and _same_bits(b, rhs):
+            return X
+    X = primary.solve(omega, rhs)
+    entry = tuple(np.array(a) for a in (primary.K, primary.Mhat, omega)) + (rhs, X)   # rhs: the caller's, unused after
+    for a in entry:
+        a.setflags(write=False)
+    if len(_SOLVES) >= _SOLVES_KEPT:
+        _SOLVES.pop(0)
+    _SOLVES.append(entry)
+    return X
 
 
 class LowRankGEP:
@@ -594,7 +621,7 @@ class LowRankGEP:
         rhs = np.zeros((nf, n, r + 1), dtype=complex)
         rhs[:, sd, np.arange(r)] = 1.0
         rhs[:, :, r] = system.unbalance_force(self.omega)
-        X = self.primary.solve(self.omega, rhs)
+        X = _primary_solve(self.primary, self.omega, rhs)
         self.H_UU = np.ascontiguousarray(X[:, sd, :r])     # (nf, r, r)
         self.g = np.ascontiguousarray(X[:, sd, r])          # (nf, r)
         self.H_OU = np.ascontiguousarray(X[:, self.out, :r])  # (nf, o, r)
