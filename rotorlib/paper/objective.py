@@ -183,17 +183,33 @@ class SupportObjective:
         D += Ft
         D *= sp
         D += 1.0                                                         # 1 + s (t + s d)
-        r = (sp / D)[..., None, :]                                       # (..., 1, nf)
-        q = FB * sp[..., None, :]
-        q += FA
-        q *= r
-        np.subtract(h0, q, out=q)                                        # q = h0 - s (A + s B) / (1 + s (t + s d))
-        q2 = q.view(float)
-        q2 *= q2
-        a2 = q2[..., 0::2] + q2[..., 1::2]
+        np.divide(sp, D, out=D)                                          # r = s / (1 + s (t + s d))
+        if FB.ndim == 2:
+            # grid arrays (o, nf): one output at a time on (..., nf) arrays (the same operations on the
+            # same numbers as on (..., o, nf) arrays, without the broadcast over o: ~5-10 % faster)
+            a = q = None
+            for o in range(FB.shape[0]):
+                q = np.multiply(FB[o], sp, out=q)
+                q += FA[o]
+                q *= D
+                np.subtract(h0[o], q, out=q)                             # q = h0 - s (A + s B) / (1 + s (t + s d))
+                q2 = q.view(float)
+                q2 *= q2
+                a2 = q2[..., 0::2] + q2[..., 1::2]
+                a = a2 if a is None else np.maximum(a, a2, out=a)        # (..., nf): the larger output
+        else:                                                            # windows (P, o, w): short rows
+            q = FB * sp[..., None, :]
+            q += FA
+            q *= D[..., None, :]
+            np.subtract(h0, q, out=q)
+            q2 = q.view(float)
+            q2 *= q2
+            a2 = q2[..., 0::2] + q2[..., 1::2]
+            if not arg:
+                return np.sqrt(np.max(a2, axis=(-2, -1)))
+            a = a2.max(axis=-2)
         if not arg:
-            return np.sqrt(np.max(a2, axis=(-2, -1)))
-        a = a2.max(axis=-2)                                              # (..., nf): the larger output
+            return np.sqrt(np.max(a, axis=-1))
         j = np.argmax(a, axis=-1)
         return np.sqrt(np.take_along_axis(a, j[..., None], axis=-1)[..., 0]), j
 
