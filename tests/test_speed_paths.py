@@ -420,3 +420,26 @@ def test_in_place_peak_equals_the_plain_closed_form(case):
     GA = design.band_objective(case).GA[None]                                  # (1, nT, nf)
     P3 = (X[0][:, None, None], X[1][:, None, None], X[2][:, None, None])
     np.testing.assert_allclose(f._peak_fast(*P3, GA), plain(*P3, GA), rtol=1e-12)
+
+
+@pytest.mark.parametrize("case", ["didactic", "commercial"])
+def test_kernel_per_output_path_equals_the_broadcast_path_bit_for_bit(case):
+    """SupportObjective._kernel takes grid arrays (o, nf) one output at a time and window arrays
+    (P, o, w) with a broadcast over the outputs: the same operations on the same numbers, so the
+    same bits (peaks and peak indices), here on every grid speed of each design as a 'window'."""
+    from rotorlib.paper import design, results
+    f = results.objective(case)
+    rng = np.random.default_rng(11)
+    b = f.bounds
+    X = b[:, :1] + (b[:, 1:] - b[:, :1]) * rng.random((3, 6))
+    GA = design.band_objective(case).GA_at(np.linspace(275.0, 320.0, X.shape[1]))      # (P, nf) N
+    grid = f._grid_arrays()[:-1]
+    P = X.shape[1]
+    windows = tuple(np.ascontiguousarray(np.broadcast_to(a, (P,) + a.shape)) for a in grid)   # (P, nf), (P, o, nf)
+    h = (X[0][:, None], X[1][:, None], X[2][:, None])
+    assert windows[6].ndim == 3 and grid[6].ndim == 2
+    for arg in (False, True):
+        a = f._kernel(grid, *h, GA, arg)
+        w = f._kernel(windows, *h, GA, arg)
+        for u, v in zip(*((a, w) if arg else ((a,), (w,)))):
+            assert u.shape == v.shape and u.tobytes() == v.tobytes()
