@@ -546,25 +546,43 @@ class ForwardCoefficients(NamedTuple):
 
 
 LOWRANK_MAX_BYTES = 2 * 2 ** 30   #: most memory [bytes] a LowRankGEP set-up may allocate (2 GiB)
-_SOLVES: list = []    #: the last few primary solves of LowRankGEP set-ups: (K_p, Mhat, omega, rhs, X), read-only
+_SOLVES: list = []    #: the last few primary solves of LowRankGEP set-ups: (K_p, Mhat, omega, support DOFs, F, X), read-only
 _SOLVES_KEPT = 2
 
 
 def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
     """a and b hold the same numbers bit for bit (shape, dtype and every byte; -0.0 differs from 0.0)."""
-    return a.shape == b.shape and a.dtype == b.dtype and \
-        np.array_equal(np.ascontiguousarray(a).view(np.uint8), np.ascontiguousarray(b).view(np.uint8))
+    if a.shape != b.shape or a.dtype != b.dtype:
+        return False
+    a, b = np.ascontiguousarray(a).reshape(-1), np.ascontiguousarray(b).reshape(-1)
+    word = np.uint64 if a.nbytes % 8 == 0 else np.uint8        # compared as 8-byte words where they fit
+    return bool(np.array_equal(a.view(word), b.view(word)))
 
 
-def _primary_solve(primary: "PrimarySystem", omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """``primary.solve(omega, rhs)``, kept for the next LowRankGEP set-up with the same inputs bit for bit
-    (an objective's solver on the probe and the response solver on every DOF share the primary system, the
-    grid and the right-hand sides: the same banded solves on the same numbers give the same numbers)."""
-    if type(primary).solve is not PrimarySystem.solve:      # another solve: not this cache's business
-        return primary.solve(omega, rhs)
-    for K, Mhat, w, b, X in _SOLVES:
-        if _same_bits(w, omega) and _same_bits(K, primary.K) and _same_bits(Mhat, primary.Mhat) and _same_bits(b, rhs):
-            return X
+def _primary_solve(primary: "PrimarySystem", omega: np.ndarray, sd: np.ndarray, F: np.ndarray) -> np.ndarray:
+    """The primary solves of a LowRankGEP set-up, X_i = Z_p(Omega_i)^-1 [U, F_i] (nf, n, r + 1) for the unit
+    columns U of the support DOFs ``sd`` and the unbalance forces F (nf, n), kept for the next set-up with the
+    same inputs bit for bit (an objective's solver on the probe and the response solver on every DOF share the
+    primary system, the grid and the loads: the same banded solves on the same numbers give the same numbers)."""
+    cache = type(primary).solve is PrimarySystem.solve          # another solve: not this cache's business
+    if cache:
+        for K, Mhat, w, d, f, X in _SOLVES:
+            if (_same_bits(w, omega) and _same_bits(d, sd) and _same_bits(K, primary.K)
+                    and _same_bits(Mhat, primary.Mhat) and _same_bits(f, F)):
+                return X
+    nf, n, r = len(omega), primary.K.shape[0], len(sd)
+    rhs = np.zeros((nf, n, r + 1), dtype=complex)
+    rhs[:, sd, np.arange(r)] = 1.0
+    rhs[:, :, r] = F
+    X = primary.solve(omega, rhs)
+    if cache:
+        entry = tuple(np.array(a) for a in (primary.K, primary.Mhat, omega, sd, F)) + (X,)
+        for a in entry:
+            a.setflags(write=False)
+        if len(_SOLVES) >= _SOLVES_KEPT:
+            _SOLVES.pop(0)
+        _SOLVES.append(entry)
+    return X
     X = primary.solve(omega, rhs)
     entry = tuple(np.array(a) for a in (primary.K, primary.Mhat, omega)) + (rhs, X)   # rhs: the caller's, unused after
     for a in entry:
@@ -618,10 +636,7 @@ class LowRankGEP:
                          f"DOFs (limit LOWRANK_MAX_BYTES = {LOWRANK_MAX_BYTES / 2 ** 30:.3g} GiB): omega [rad/s] must "
                          f"have fewer speeds, or ask for fewer outputs (probe [m] or dofs)")
         system.check_restrained(self.omega, "the response")
-        rhs = np.zeros((nf, n, r + 1), dtype=complex)
-        rhs[:, sd, np.arange(r)] = 1.0
-        rhs[:, :, r] = system.unbalance_force(self.omega)
-        X = _primary_solve(self.primary, self.omega, rhs)
+        X = _primary_solve(self.primary, self.omega, np.asarray(sd), system.unbalance_force(self.omega))
         self.H_UU = np.ascontiguousarray(X[:, sd, :r])     # (nf, r, r)
         self.g = np.ascontiguousarray(X[:, sd, r])          # (nf, r)
         self.H_OU = np.ascontiguousarray(X[:, self.out, :r])  # (nf, o, r)
