@@ -746,6 +746,21 @@ def time_response(system: RotorSystem, t, spin, probe: float, *, q0="steady", jo
                         n_factor=nfac, model=model)
 
 
+def _sheet_terms(model, h, mu):
+    """The sheet branches' parts of :class:`_Iteration`'s matrices, which depend on the step h only (not on
+    the spin or the state): d1 (2, nz), M^-1 B diag(d2) P (2, Nr, Nr), P^T diag(d2) (M^-1 B)^T (2, Nr, Nr) and
+    d1 (M^-1 B)^T (2, nz, Nr), computed once per step size of a run (a run-up refactorises at every
+    few steps, always with the same h) and kept on the model."""
+    kept = model.__dict__.setdefault("_sheet_terms", {})
+    if h not in kept:
+        d1 = 1.0 / (mu[:, None] + 1.0 / model.tz)                         # (2, nz)
+        d2 = d1 / (mu[:, None] * model.tz)
+        MBzT = model.MBz.T
+        kept[h] = (d1, (model.MBz[None, :, :] * d2[:, None, :]) @ model.Pzr,
+                   model.Pzr.T[None, :, :] @ (d2[:, :, None] * MBzT), d1[:, :, None] * MBzT)
+    return kept[h]
+
+
 class _Iteration:
     """The simplified-Newton matrices of one step size and one linearisation, condensed.
 
@@ -767,12 +782,10 @@ class _Iteration:
         R[:, :N] = -MK.T[None, :, :] / mu[:, None, None]
         R[:, N:2 * N] = np.eye(N)
         if model.nz:
-            d1 = 1.0 / (mu[:, None] + 1.0 / model.tz)                     # (2, nz)
-            d2 = d1 / (mu[:, None] * model.tz)
-            S = S - (model.MBz[None, :, :] * d2[:, None, :]) @ model.Pzr
-            MBzT = model.MBz.T
-            R[:, :N] += model.Pzr.T[None, :, :] @ (d2[:, :, None] * MBzT)
-            R[:, 2 * N:] = d1[:, :, None] * MBzT
+            d1, SB, RB, RZ = _sheet_terms(model, h, mu)
+            S = S - SB
+            R[:, :N] += RB
+            R[:, 2 * N:] = RZ
             self.d1 = d1
             self.d1t = d1 / model.tz
         Sinv = np.linalg.inv(S)
