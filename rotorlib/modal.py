@@ -9,6 +9,8 @@ frequency equals the trial one.
 
 Notebook: 05_campbell.ipynb
 """
+import contextlib
+import contextvars
 from dataclasses import dataclass
 from typing import Any
 
@@ -582,9 +584,41 @@ def modal_analysis(system: RotorSystem, spin: float = 0.0, trial_omega: float | 
              if use_si and n_modes is not None else None)
     _LAST["method"] = "shift-invert" if found is not None else "dense"
     if found is None:
-        found = _modes_dense(M, C, K, min_frequency)
+        found = _dense_kept(M, C, K, min_frequency)
     lam, vec, n_rigid = found
     return _finish(system, spin, lam, vec, n_modes, n_rigid)
+
+
+_DENSE_KEPT: contextvars.ContextVar = contextvars.ContextVar("rotorlib_modal_dense_kept", default=None)
+
+
+@contextlib.contextmanager
+def _keep_dense():
+    """Within this block (of :func:`natural_frequencies_fd`, :func:`crossings`), the dense eig of the same
+    (M, C, K, min_frequency), bit for bit, is computed once: Brent's method starts from the trial
+    frequencies the auxiliary Campbell has solved already, and the modes crossing in one bracket share
+    its ends. LAPACK gives the same bits for the same matrices, so no answer changes."""
+    if _DENSE_KEPT.get() is not None:             # nested: the outer block's
+        yield
+        return
+    token = _DENSE_KEPT.set({})
+    try:
+        yield
+    finally:
+        _DENSE_KEPT.reset(token)
+
+
+def _dense_kept(M, C, K, min_frequency):
+    """:func:`_modes_dense`, or within :func:`_keep_dense` its result for the same inputs (``_finish``
+    reads the arrays and copies what it keeps)."""
+    kept = _DENSE_KEPT.get()
+    if kept is None:
+        return _modes_dense(M, C, K, min_frequency)
+    key = tuple((X.dtype.str, X.shape, X.tobytes()) for X in map(np.ascontiguousarray, (M, C, K))) + \
+        (float(min_frequency),)
+    if key not in kept:
+        kept[key] = _modes_dense(M, C, K, min_frequency)
+    return kept[key]
 
 
 def mac(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -898,6 +932,11 @@ def crossings(trial_omegas: ArrayLike, aux: ArrayLike, system: RotorSystem | Non
     aux = aux.astype(float)
     if aux.ndim != 2 or aux.shape[0] != len(trial_omegas):
         checks.fail("aux", "rad/s", f"have shape (n_trial, n_modes) with n_trial = {len(trial_omegas)}", f"{aux.shape}")
+    with _keep_dense():
+        return _crossings(trial_omegas, aux, system, spin, refine, xtol)
+
+
+def _crossings(trial_omegas, aux, system, spin, refine, xtol):
     out = []
     for i in range(aux.shape[1]):
         d = aux[:, i] - trial_omegas
@@ -931,8 +970,9 @@ def natural_frequencies_fd(system: RotorSystem, spin: float, max_frequency: floa
     max_frequency = checks.positive_scalar("max_frequency", max_frequency, "rad/s",
                                            bounds=(n_trial * checks.MIN_SPEED, checks.MAX_SPEED))
     trial = np.linspace(max_frequency / n_trial, max_frequency, n_trial)
-    aux = auxiliary_campbell(system, spin, trial, n_modes=n_modes)
-    return np.sort([x for _, x in crossings(trial, aux, system, spin)])
+    with _keep_dense():                     # Brent's method starts from the scan's trial frequencies
+        aux = auxiliary_campbell(system, spin, trial, n_modes=n_modes)
+        return np.sort([x for _, x in crossings(trial, aux, system, spin)])
 
 
 # ====================================================================== Campbell surface (Fig. 5)
