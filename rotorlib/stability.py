@@ -103,6 +103,7 @@ Notebook: 11_stability.ipynb
 """
 import math
 import warnings
+import weakref
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -242,13 +243,33 @@ class _Springs:
         return np.sum(vals * w, axis=1) / rad[:, None, None, None]
 
 
+_BANDED: "weakref.WeakKeyDictionary[RotorSystem, dict]" = weakref.WeakKeyDictionary()   #: _Banded's spin-free part
+
+
 class _Banded:
-    """T_c(s) of Eq. (1) in LAPACK band storage; internal DOFs ordered after their support node."""
+    """T_c(s) of Eq. (1) in LAPACK band storage; internal DOFs ordered after their support node.
+
+    Everything but the spin (the band of M_c, G_c, K_c's rotor part, the springs' scatter, the norms) is
+    built once per RotorSystem object (a stability map solves one system at a dozen spins) and shared:
+    the arrays are read only (:meth:`assemble` builds new bands)."""
 
     def __init__(self, system, spin, springs):
+        base = _BANDED.get(system)
+        if base is None:                       # the spin-independent part: once per system
+            self._build(system, springs)
+            for a in self.__dict__.values():
+                if isinstance(a, np.ndarray):
+                    a.setflags(write=False)
+            _BANDED[system] = dict(self.__dict__)
+        else:
+            self.__dict__.update(base)
+        self.spin, self.springs = spin, springs
+        self.norm_G = self.norm_G1 * spin
+
+    def _build(self, system, springs):
         rotor = system.rotor
         n, N = system.n, system.n_composed
-        self.N, self.n, self.spin, self.springs = N, n, spin, springs
+        self.N, self.n = N, n
         internal = {node: idof.reshape(-1) for (node, _), idof in zip(system.supports, system.internal_dofs)}
         order = []
         for node in range(rotor.n_nodes):
@@ -296,7 +317,7 @@ class _Banded:
         np.add.at(S, (inv, np.asarray(src, dtype=int)), np.asarray(sgn))
         self.scatter = S.T.copy()                            # (4 n_springs, n_targets)
         self.norm_M = np.linalg.norm(Mc)
-        self.norm_G = np.linalg.norm(Gc) * spin
+        self.norm_G1 = np.linalg.norm(Gc)                 # x spin: norm_G
         self.norm_K = np.linalg.norm(K0)
         self.Mc, self.Gc, self.K0 = Mc, Gc, K0
 
