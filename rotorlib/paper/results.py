@@ -210,14 +210,15 @@ def case_response(case, kind, design=None):
     if kind == "ve" and design is None:
         design = tuple(optimum(case).x)
     key = _response_key(case, kind, design)
-    if key is not None and key in _RESPONSES:
-        return _RESPONSES[key]
+    kept = None if key is None else _RESPONSES.get(key)
+    if kept is not None:
+        return kept
     s = cases.system(case, kind, design=design)
     out = (s, _solver(case).response(s))
     if key is not None:
         out[1].q.setflags(write=False)
-        if len(_RESPONSES) >= _RESPONSES_KEPT:
-            _RESPONSES.pop(next(iter(_RESPONSES)))
+        while len(_RESPONSES) >= _RESPONSES_KEPT:
+            _RESPONSES.pop(next(iter(_RESPONSES), None), None)
         _RESPONSES[key] = out
     return out
 
