@@ -16,6 +16,23 @@ from .chain import ChainSupport
 from .linear import LinearBearing, LinearSpring
 
 
+_LAST_MODULUS: list = [None]   #: ((material, T, s), G(s, T)) of the last ShearSheet.laplace
+
+
+def _sheet_modulus(material: FractionalMaterial, s: Any, T: float) -> Any:
+    """``material.shear_modulus_laplace(s, T)``, or the last result if (material, T, s) are the same, s bit for
+    bit: the two sheets of a support (one material, one temperature) are continued at the same points one
+    after the other (notebook 11's stability maps). The result is only read (times A / h)."""
+    a = np.asarray(s)
+    key = (material, float(T), a.dtype.str, a.shape, a.tobytes())
+    last = _LAST_MODULUS[0]
+    if last is not None and last[0] == key:
+        return last[1]
+    G = material.shear_modulus_laplace(s, T)
+    _LAST_MODULUS[0] = (key, G)
+    return G
+
+
 class ShearSheet(Spring):
     """Viscoelastic sheet in shear: k(Omega, T) = G(Omega, T) A / h, isotropic in (x, z).
 
@@ -73,7 +90,7 @@ class ShearSheet(Spring):
         """
         s = _laplace_variable(s)
         _laplace_spin(spin)
-        k = self.material.shear_modulus_laplace(s, self.temperature) * (self.area / self.thickness)
+        k = _sheet_modulus(self.material, s, self.temperature) * (self.area / self.thickness)
         return np.asarray(k)[..., None, None] * EYE2
 
 
