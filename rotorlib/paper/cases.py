@@ -103,7 +103,13 @@ def unbalances(case):
     """Unbalance loads (Table 3 or Table 7)."""
     if case not in CASES:
         checks.error(f"case must be one of {CASES}; got {case!r}")
-    return _unbalances(table("table3_loads_didactic" if case == "didactic" else "table7_loads_commercial"))
+    return list(_case_unbalances(case))
+
+
+@lru_cache(maxsize=None)
+def _case_unbalances(case):
+    """The case's Unbalance objects (frozen), read once; :func:`unbalances` hands out a new list of them."""
+    return tuple(_unbalances(table("table3_loads_didactic" if case == "didactic" else "table7_loads_commercial")))
 
 
 def speed_grid(case, n_speeds=None):
