@@ -292,7 +292,23 @@ def load_table4(path: str | Path | None = None) -> dict[str, "FractionalMaterial
 
     Notebook: 01_viscoelastic_material.ipynb
     """
-    path = DATA_DIR / "table4_vem.csv" if path is None else path
+    if path is None:                  # data/table4_vem.csv: read once while the file is unchanged (a new dict each call)
+        default = DATA_DIR / "table4_vem.csv"
+        try:
+            st = default.stat()
+            stamp = (st.st_mtime_ns, st.st_size)
+        except OSError:
+            stamp = None
+        if stamp is None or _TABLE4[0] is None or _TABLE4[0][0] != stamp:
+            _TABLE4[0] = (stamp, _read_table4(default))
+        return dict(_TABLE4[0][1])
+    return _read_table4(path)
+
+
+_TABLE4: list = [None]   #: ((mtime_ns, size) of data/table4_vem.csv, its materials) for load_table4()
+
+
+def _read_table4(path: str | Path) -> dict[str, "FractionalMaterial"]:
     df = checks.csv_table(path, TABLE4_COLUMNS, key="material", numeric=TABLE4_COLUMNS[1:])
     out = {}
     for _, r in df.iterrows():
