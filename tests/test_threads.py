@@ -87,7 +87,8 @@ def _entry_points(big_system, didactic):
          (didactic, "composed_matrices")),
         ("response_gep_modal", lambda: response.response_gep_modal(didactic, w, probe=0.4),
          (response, "_normalised_modes")),
-        ("LowRankGEP", lambda: response.LowRankGEP(didactic, w, probe=0.4).response(),
+        ("LowRankGEP", lambda: (response._SOLVES.clear(),                # its primary solve, not a kept one
+                                response.LowRankGEP(didactic, w, probe=0.4).response()),
          (response.PrimarySystem, "solve")),
         ("complex_modes", lambda: stability.complex_modes(didactic, 300.0, f_max_hz=150.0),
          (stability._Reduced, "evaluate")),
