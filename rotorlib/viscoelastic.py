@@ -298,7 +298,7 @@ def load_table4(path: str | Path | None = None) -> dict[str, "FractionalMaterial
     return dict(_filecache.parsed(path, lambda _: _read_table4(path), "table4"))
 
 
-def _read_table4(path):
+def _read_table4(path: str | Path) -> dict[str, "FractionalMaterial"]:
     df = checks.csv_table(path, TABLE4_COLUMNS, key="material", numeric=TABLE4_COLUMNS[1:])
     out = {}
     for _, r in df.iterrows():

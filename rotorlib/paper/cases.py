@@ -7,7 +7,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .. import checks
+from .. import _filecache, checks
 from ..viscoelastic import DATA_DIR, FractionalMaterial, load_table4
 from ..rotor import Disc, Rotor, ShaftSection
 from ..supports import (
@@ -103,7 +103,9 @@ def unbalances(case):
     """Unbalance loads (Table 3 or Table 7)."""
     if case not in CASES:
         checks.error(f"case must be one of {CASES}; got {case!r}")
-    return _unbalances(table("table3_loads_didactic" if case == "didactic" else "table7_loads_commercial"))
+    name = "table3_loads_didactic" if case == "didactic" else "table7_loads_commercial"
+    # the Unbalance objects (frozen) parsed once per content of the table (rotorlib/_filecache.py), a new list each call
+    return list(_filecache.parsed(DATA_DIR / f"{name}.csv", lambda _: tuple(_unbalances(table(name))), "unbalances"))
 
 
 def speed_grid(case, n_speeds=None):
