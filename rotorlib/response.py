@@ -583,14 +583,6 @@ def _primary_solve(primary: "PrimarySystem", omega: np.ndarray, sd: np.ndarray, 
             _SOLVES.pop(0)
         _SOLVES.append(entry)
     return X
-    X = primary.solve(omega, rhs)
-    entry = tuple(np.array(a) for a in (primary.K, primary.Mhat, omega)) + (rhs, X)   # rhs: the caller's, unused after
-    for a in entry:
-        a.setflags(write=False)
-    if len(_SOLVES) >= _SOLVES_KEPT:
-        _SOLVES.pop(0)
-    _SOLVES.append(entry)
-    return X
 
 
 class LowRankGEP:
