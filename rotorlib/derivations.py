@@ -186,10 +186,12 @@ def gep_from_newton():
     """Eq. (10) from Newton's second law on the three nodes of Fig. 3, in the frequency domain.
 
     Nodes: rotor node X (force F), shell X_bs (mass m_bs), tuning mass X_m (mass m); springs
-    k_b (X - X_bs), k1 (X_bs - X_m), k2 (X_m - ground). Harmonic motion e^{i Omega t}:
+    k_b (X - X_bs), k1 (X_bs - X_m), k2 (X_m - ground). Harmonic motion e^{i Omega t}::
+
         F        = k_b (X - X_bs)
         -W2 m_bs X_bs = k_b (X - X_bs) - k1 (X_bs - X_m)
         -W2 m    X_m  = k1 (X_bs - X_m) - k2 X_m              (W2 = Omega^2)
+
     Solve for X_bs, X_m and form F / X.
 
     Returns
@@ -220,8 +222,10 @@ def gep_from_newton():
 def timoshenko_pinned_exact(mode, length, E, G, rho, area, inertia, kappa):
     """Exact bending natural frequency [rad/s] of a pinned-pinned Timoshenko beam.
 
-    With k = mode pi / L, omega solves the frequency equation
+    With k = mode pi / L, omega solves the frequency equation::
+
         (rho A w^2 - kappa G A k^2)(rho I w^2 - E I k^2 - kappa G A) - (kappa G A k)^2 = 0,
+
     a quadratic in w^2; the lower root is the bending (flexural) branch.
 
     Parameters

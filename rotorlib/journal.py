@@ -226,16 +226,16 @@ def short_bearing(load, spin, diameter, length, clearance, viscosity) -> ShortBe
     eps^8 - 4 eps^6 + (6 - Ss^2 (16 - pi^2)) eps^4 - (4 + pi^2 Ss^2) eps^2 + 1 = 0
     (unique root in (0, 1)), tan(phi) = pi sqrt(1 - eps^2) / (4 eps),
     h0 = (pi^2 (1 - eps^2) + 16 eps^2)^(-3/2) and, in Friswell's (u, v) frame
-    (v up, spin from +u to +v),
+    (v up, spin from +u to +v)::
 
-    a_uu = 4 h0 (pi^2 (2 - eps^2) + 16 eps^2)
-    a_uv = h0 pi (pi^2 (1 - eps^2)^2 - 16 eps^4) / (eps sqrt(1 - eps^2))
-    a_vu = -h0 pi (pi^2 (1 - eps^2)(1 + 2 eps^2) + 32 eps^2 (1 + eps^2))
-           / (eps sqrt(1 - eps^2))
-    a_vv = 4 h0 (pi^2 (1 + 2 eps^2) + 32 eps^2 (1 + eps^2) / (1 - eps^2))
-    b_uu = 2 pi h0 sqrt(1 - eps^2) (pi^2 (1 + 2 eps^2) - 16 eps^2) / eps
-    b_uv = b_vu = -8 h0 (pi^2 (1 + 2 eps^2) - 16 eps^2)
-    b_vv = 2 pi h0 (pi^2 (1 - eps^2)^2 + 48 eps^2) / (eps sqrt(1 - eps^2))
+        a_uu = 4 h0 (pi^2 (2 - eps^2) + 16 eps^2)
+        a_uv = h0 pi (pi^2 (1 - eps^2)^2 - 16 eps^4) / (eps sqrt(1 - eps^2))
+        a_vu = -h0 pi (pi^2 (1 - eps^2)(1 + 2 eps^2) + 32 eps^2 (1 + eps^2))
+               / (eps sqrt(1 - eps^2))
+        a_vv = 4 h0 (pi^2 (1 + 2 eps^2) + 32 eps^2 (1 + eps^2) / (1 - eps^2))
+        b_uu = 2 pi h0 sqrt(1 - eps^2) (pi^2 (1 + 2 eps^2) - 16 eps^2) / eps
+        b_uv = b_vu = -8 h0 (pi^2 (1 + 2 eps^2) - 16 eps^2)
+        b_vv = 2 pi h0 (pi^2 (1 - eps^2)^2 + 48 eps^2) / (eps sqrt(1 - eps^2))
 
     K_F = (W/c) a, C_F = (W/(c Omega)) b.  As eps -> 0 (high speed) the
     stiffness becomes purely cross-coupled, |K_xz| = |K_zx| ->

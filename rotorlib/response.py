@@ -589,8 +589,10 @@ class LowRankGEP:
     """Route (4): exact GEP by the Woodbury identity on a fixed speed grid.
 
     With Z_p(Omega) the primary system (rotor + k_ref at the support DOFs) and
-    S(Omega) = K_eq(Omega) - k_ref on the r = 2 s support DOFs (U),
+    S(Omega) = K_eq(Omega) - k_ref on the r = 2 s support DOFs (U)::
+
         q = H F - H U S (I + U^T H U S)^-1 U^T H F,     H = Z_p^-1,
+
     which is the composed system's response with no truncation. Everything that does not
     depend on the supports -- H_UU = U^T H U, H_OU = O^T H U, g = U^T H F, h0 = O^T H F for the
     output DOFs O -- is computed once per speed in the constructor; a design then costs one

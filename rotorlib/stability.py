@@ -143,7 +143,7 @@ class ComplexModes(Modes):
     """All eigenvalues of T_c(s) q = 0 in a region of the s-plane, with completeness information.
 
     Attributes (besides those of :class:`rotorlib.modal.Modes`)
-    ----------------------------------------------------------
+    -----------------------------------------------------------
     spin : float
         [rad/s].
     eigenvalues : ndarray (m,)
