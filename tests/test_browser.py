@@ -57,6 +57,12 @@ ROTORS = ("didactic", "commercial")
 NUMBERS = ("h1", "h2", "m", "T")
 CHROMIUM_ARGS = ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync"]
+# the servers' kernels talk to them over Unix sockets (in JUPYTER_RUNTIME_DIR), not TCP: jupyter_client picks a
+# kernel's TCP ports by binding port 0 and releasing it, and the kernel binds them later -- in between, another
+# kernel starting on the machine or one of the browser's many outgoing connections may take one (seen once in a
+# full run: "ZMQError: Address already in use" in lab.log, the kernel dead, the test timed out). What the page
+# sees, the websocket to the server, is the same.
+KERNEL_TRANSPORT = ["--KernelManager.transport=ipc"]
 MOVE_TIMEOUT_MS = 30_000      # a move whose plot has not changed by then fails the test
 RUN_ALL_TIMEOUT_MS = 240_000
 # moves per control in JupyterLab: one (away, back) pair per slider -- arrow keys (one step) on h1 and m, page keys
@@ -210,7 +216,8 @@ class Servers:
         if self.voila is None:
             self.port = _free_port()
             self.voila = _start_server([sys.executable, "-m", "rotorlib.paper.dashboard", "--no-browser",
-                                        f"--port={self.port}", "--Voila.ip=127.0.0.1", "--Voila.port_retries=0"],
+                                        f"--port={self.port}", "--Voila.ip=127.0.0.1", "--Voila.port_retries=0",
+                                        *KERNEL_TRANSPORT],
                                        self.workdir, "dashboard.log")
         return self.voila, self.port
 
@@ -626,7 +633,8 @@ def test_explorer_live_in_jupyterlab(workdir, servers, chromium, request):
     port = _free_port()
     lab = _start_server([sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root",
                          f"--ServerApp.port={port}", "--ServerApp.ip=127.0.0.1", "--ServerApp.token=",
-                         "--ServerApp.password=", "--ServerApp.port_retries=0", "--ServerApp.root_dir=."],
+                         "--ServerApp.password=", "--ServerApp.port_retries=0", "--ServerApp.root_dir=.",
+                         *KERNEL_TRANSPORT],
                         workdir, "lab.log")
     try:
         with Diagnose(workdir) as failing:
