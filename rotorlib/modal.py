@@ -19,7 +19,7 @@ import scipy.linalg as sla
 from numpy.typing import ArrayLike
 from scipy.optimize import brentq, linear_sum_assignment
 
-from . import checks
+from . import _bits, checks
 from .system import RotorSystem
 from .threads import single_threaded
 
@@ -614,8 +614,7 @@ def _dense_kept(M, C, K, min_frequency):
     kept = _DENSE_KEPT.get()
     if kept is None:
         return _modes_dense(M, C, K, min_frequency)
-    key = tuple((X.dtype.str, X.shape, X.tobytes()) for X in map(np.ascontiguousarray, (M, C, K))) + \
-        (float(min_frequency),)
+    key = _bits.key(M, C, K) + (float(min_frequency),)
     if key not in kept:
         kept[key] = _modes_dense(M, C, K, min_frequency)
     return kept[key]

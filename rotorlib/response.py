@@ -20,7 +20,7 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike
 
-from . import checks
+from . import _bits, checks
 from .system import RotorSystem
 from .threads import single_threaded
 
@@ -550,15 +550,6 @@ _SOLVES: list = []    #: the last few primary solves of LowRankGEP set-ups: (K_p
 _SOLVES_KEPT = 2
 
 
-def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
-    """a and b hold the same numbers bit for bit (shape, dtype and every byte; -0.0 differs from 0.0)."""
-    if a.shape != b.shape or a.dtype != b.dtype:
-        return False
-    a, b = np.ascontiguousarray(a).reshape(-1), np.ascontiguousarray(b).reshape(-1)
-    word = np.uint64 if a.nbytes % 8 == 0 else np.uint8        # compared as 8-byte words where they fit
-    return bool(np.array_equal(a.view(word), b.view(word)))
-
-
 def _primary_solve(primary: "PrimarySystem", omega: np.ndarray, sd: np.ndarray, F: np.ndarray) -> np.ndarray:
     """The primary solves of a LowRankGEP set-up, X_i = Z_p(Omega_i)^-1 [U, F_i] (nf, n, r + 1) for the unit
     columns U of the support DOFs ``sd`` and the unbalance forces F (nf, n), kept for the next set-up with the
@@ -567,8 +558,8 @@ def _primary_solve(primary: "PrimarySystem", omega: np.ndarray, sd: np.ndarray, 
     cache = type(primary).solve is PrimarySystem.solve          # another solve: not this cache's business
     if cache:
         for K, Mhat, w, d, f, X in _SOLVES:
-            if (_same_bits(w, omega) and _same_bits(d, sd) and _same_bits(K, primary.K)
-                    and _same_bits(Mhat, primary.Mhat) and _same_bits(f, F)):
+            if (_bits.same(w, omega) and _bits.same(d, sd) and _bits.same(K, primary.K)
+                    and _bits.same(Mhat, primary.Mhat) and _bits.same(f, F)):
                 return X
     nf, n, r = len(omega), primary.K.shape[0], len(sd)
     rhs = np.zeros((nf, n, r + 1), dtype=complex)

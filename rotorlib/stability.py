@@ -112,7 +112,7 @@ import scipy.linalg as sla
 from scipy.linalg.blas import zgbmv
 from scipy.linalg.lapack import dgehrd, dormqr, zgbtrf, zgbtrs
 
-from . import checks
+from . import _bits, checks
 from .modal import Modes, _whirl
 from .optimize import SEED  # the Newton start vectors' seed (results are deterministic)
 from .system import RotorSystem
@@ -390,7 +390,7 @@ def _factor_cache(key, compute):
     """compute() for the inputs ``key`` (a tuple of arrays), kept for the next solve with equal inputs
     (the speeds of one stability map share the rotor's M and G, and K_ref when the supports do not
     depend on the spin): the same LAPACK calls on the same numbers give the same numbers."""
-    k = tuple((a.dtype.str, a.shape, a.tobytes()) for a in map(np.asarray, key))
+    k = _bits.key(*key)
     if k in _FACTORS:
         return _FACTORS[k]
     out = compute()

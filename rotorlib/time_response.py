@@ -750,15 +750,21 @@ def _sheet_terms(model, h, mu):
     """The sheet branches' parts of :class:`_Iteration`'s matrices, which depend on the step h only (not on
     the spin or the state): d1 (2, nz), M^-1 B diag(d2) P (2, Nr, Nr), P^T diag(d2) (M^-1 B)^T (2, Nr, Nr) and
     d1 (M^-1 B)^T (2, nz, Nr), computed once per step size of a run (a run-up refactorises at every
-    few steps, always with the same h) and kept on the model."""
+    few steps, always with the same h) and kept on the model: the last _SHEET_TERMS_KEPT step sizes (a run-up's
+    step shrinks interval by interval, so older ones do not come back)."""
     kept = model.__dict__.setdefault("_sheet_terms", {})
     if h not in kept:
         d1 = 1.0 / (mu[:, None] + 1.0 / model.tz)                         # (2, nz)
         d2 = d1 / (mu[:, None] * model.tz)
         MBzT = model.MBz.T
+        while len(kept) >= _SHEET_TERMS_KEPT:
+            kept.pop(next(iter(kept)))
         kept[h] = (d1, (model.MBz[None, :, :] * d2[:, None, :]) @ model.Pzr,
                    model.Pzr.T[None, :, :] @ (d2[:, :, None] * MBzT), d1[:, :, None] * MBzT)
     return kept[h]
+
+
+_SHEET_TERMS_KEPT = 4
 
 
 class _Iteration:

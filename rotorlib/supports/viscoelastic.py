@@ -9,7 +9,7 @@ from typing import Any, Optional
 
 import numpy as np
 
-from .. import checks
+from .. import _bits, checks
 from ..viscoelastic import FractionalMaterial
 from .base import EYE2, ArrayLike, ComplexArray, FloatArray, Spring, _laplace_spin, _laplace_variable, _omega, check_spring
 from .chain import ChainSupport
@@ -23,8 +23,7 @@ def _sheet_modulus(material: FractionalMaterial, s: Any, T: float) -> Any:
     """``material.shear_modulus_laplace(s, T)``, or the last result if (material, T, s) are the same, s bit for
     bit: the two sheets of a support (one material, one temperature) are continued at the same points one
     after the other (notebook 11's stability maps). The result is only read (times A / h)."""
-    a = np.asarray(s)
-    key = (material, float(T), a.dtype.str, a.shape, a.tobytes())
+    key = (material, float(T)) + _bits.key(s)
     last = _LAST_MODULUS[0]
     if last is not None and last[0] == key:
         return last[1]
